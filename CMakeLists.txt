@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(alphanav VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ALPHANAV_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(ALPHANAV_TSAN "Build with ThreadSanitizer" OFF)
+set(ALPHANAV_ROS_DISTRO "jazzy" CACHE STRING
+    "ROS 2 distribution whose graph wire format we speak: jazzy (16-byte Gid) or humble (24-byte Gid)")
+set_property(CACHE ALPHANAV_ROS_DISTRO PROPERTY STRINGS jazzy humble)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(ALPHANAV_TSAN)
+  add_compile_options(-fsanitize=thread -g)
+  add_link_options(-fsanitize=thread)
+endif()
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own code; generated code gets none (see idl/).
+add_library(alphanav_warnings INTERFACE)
+target_compile_options(alphanav_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+add_subdirectory(idl)
+add_subdirectory(components)
+
+if(ALPHANAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

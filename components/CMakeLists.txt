@@ -1,0 +1,17 @@
+add_subdirectory(runtime)
+
+# Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
+# An OBJECT library, so every registration is linked into each executable.
+set(ALPHANAV_COMPONENTS
+  talker
+  listener
+)
+set(component_sources "")
+foreach(c IN LISTS ALPHANAV_COMPONENTS)
+  list(APPEND component_sources ${c}/${c}.cpp)
+endforeach()
+add_library(alphanav_components OBJECT ${component_sources})
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime PRIVATE alphanav_warnings)
+set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
+
+add_subdirectory(cli)

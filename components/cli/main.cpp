@@ -1,0 +1,64 @@
+// alphanav: one CLI for the whole stack.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "alphanav/runtime/component.hpp"
+#include "commands.hpp"
+
+namespace {
+
+const char* kUsage = R"(alphanav - a navigation stack for low-cost robots, ROS 2-compatible over Fast DDS
+
+usage: alphanav <command> [options]
+
+commands:
+  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L]
+                  compose the launch file's components in this process and run
+                  them until SIGINT/SIGTERM (or a component finishes its job)
+  components      list the registered component types
+  --help          this text
+  --version       the version
+
+environment: ROS_DOMAIN_ID, ROS_AUTOMATIC_DISCOVERY_RANGE (LOCALHOST|SUBNET|OFF|
+SYSTEM_DEFAULT), ROS_STATIC_PEERS, FASTRTPS_DEFAULT_PROFILES_FILE, as in ROS 2.
+)";
+
+}  // namespace
+
+namespace alphanav::cli {
+
+int components_command(const Args& args) {
+  if (!args.empty()) {
+    std::cerr << "alphanav components: takes no arguments (got '" << args.front() << "')\n";
+    return 2;
+  }
+  for (const auto* info : runtime::ComponentRegistry::instance().list())
+    std::cout << info->name << "\t" << info->class_name << "\n";
+  return 0;
+}
+
+}  // namespace alphanav::cli
+
+int main(int argc, char** argv) {
+  alphanav::cli::Args args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "alphanav 0.1.0\n";
+    return 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return alphanav::cli::run_command(args);
+    if (command == "components") return alphanav::cli::components_command(args);
+  } catch (const std::exception& e) {
+    std::cerr << "alphanav " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "alphanav: unknown command '" << command << "' (see alphanav --help)\n";
+  return 2;
+}

@@ -1,0 +1,24 @@
+# The DDS runtime: nodes, pub/sub, services, graph, parameters, launch and the
+# container. The only library that talks to Fast DDS.
+add_library(alphanav_runtime STATIC
+  src/component.cpp
+  src/container.cpp
+  src/context.cpp
+  src/discovery.cpp
+  src/graph.cpp
+  src/launch.cpp
+  src/logging.cpp
+  src/names.cpp
+  src/node.cpp
+  src/parameters.cpp
+  src/params_file.cpp
+  src/publisher.cpp
+  src/qos.cpp
+  src/service.cpp
+  src/strand.cpp
+  src/subscription.cpp
+)
+target_include_directories(alphanav_runtime PUBLIC include)
+target_link_libraries(alphanav_runtime
+  PUBLIC alphanav_msgs fastrtps fastcdr Threads::Threads
+  PRIVATE yaml-cpp alphanav_warnings)

@@ -1,0 +1,57 @@
+// A typed DDS writer on a ROS 2 topic (DDS name rt/<topic>).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "alphanav/msgs/type_support.hpp"
+#include "alphanav/runtime/endpoint_owner.hpp"
+#include "alphanav/runtime/gid.hpp"
+#include "alphanav/runtime/qos.hpp"
+
+namespace eprosima::fastdds::dds {
+class DataWriter;
+class Topic;
+}  // namespace eprosima::fastdds::dds
+
+namespace alphanav::runtime {
+
+class PublisherBase {
+ public:
+  PublisherBase(EndpointOwner owner, std::string topic_fqn, eprosima::fastdds::dds::TypeSupport type,
+                const QoS& qos);
+  virtual ~PublisherBase();
+  PublisherBase(const PublisherBase&) = delete;
+  PublisherBase& operator=(const PublisherBase&) = delete;
+
+  /// ROS topic name (absolute, after remapping).
+  const std::string& topic() const { return topic_; }
+  Gid gid() const { return gid_; }
+  std::size_t matched_count() const;
+  /// Waits until at least `n` readers matched; false on timeout.
+  bool wait_for_matched(std::size_t n, std::chrono::milliseconds timeout) const;
+
+ protected:
+  /// Throws DdsError naming the topic when DDS refuses the sample.
+  void write_sample(void* sample);
+
+ private:
+  EndpointOwner owner_;
+  std::string topic_;
+  eprosima::fastdds::dds::Topic* dds_topic_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  Gid gid_{};
+};
+
+template <class M>
+class Publisher : public PublisherBase {
+ public:
+  Publisher(EndpointOwner owner, std::string topic_fqn, const QoS& qos)
+      : PublisherBase(std::move(owner), std::move(topic_fqn),
+                      eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<M>::type()), qos) {}
+  void publish(const M& message) { write_sample(const_cast<M*>(&message)); }
+};
+
+}  // namespace alphanav::runtime

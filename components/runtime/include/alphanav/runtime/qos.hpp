@@ -1,0 +1,74 @@
+// QoS presets matching ROS 2 (rmw/qos_profiles.h). Only reliability and
+// durability decide whether a reader and writer match: a reliable reader never
+// matches a best-effort writer, a transient-local reader never a volatile writer.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace eprosima::fastdds::dds {
+class DataWriterQos;
+class DataReaderQos;
+}  // namespace eprosima::fastdds::dds
+
+namespace alphanav::runtime {
+
+enum class Reliability { Reliable, BestEffort };
+enum class Durability { Volatile, TransientLocal };
+enum class History { KeepLast, KeepAll };
+
+struct QoS {
+  Reliability reliability = Reliability::Reliable;
+  Durability durability = Durability::Volatile;
+  History history = History::KeepLast;
+  std::size_t depth = 10;
+
+  /// rmw_qos_profile_default: reliable, volatile, keep last 10.
+  static QoS default_profile() { return {}; }
+  /// rmw_qos_profile_sensor_data: best effort, volatile, keep last 5. Matches
+  /// any writer, so it also receives realsense-ros' reliable transient-local images.
+  static QoS sensor_data() { return {Reliability::BestEffort, Durability::Volatile, History::KeepLast, 5}; }
+  /// Maps and costmaps (nav2_map_server, RViz's Map display): reliable,
+  /// transient local, keep last 1. A late-joining reader gets the last sample.
+  static QoS latched() { return {Reliability::Reliable, Durability::TransientLocal, History::KeepLast, 1}; }
+  /// rmw_qos_profile_services_default.
+  static QoS services() { return {}; }
+  /// What realsense-ros offers under Fast DDS with SYSTEM_DEFAULT (the Fast DDS
+  /// DataWriterQos defaults): reliable, transient local, keep last 1.
+  static QoS realsense_default() { return latched(); }
+  /// ros_discovery_info: reliable, transient local, keep last 1.
+  static QoS graph_info() { return latched(); }
+
+  QoS& keep_last(std::size_t d) {
+    history = History::KeepLast;
+    depth = d;
+    return *this;
+  }
+  QoS& reliable() {
+    reliability = Reliability::Reliable;
+    return *this;
+  }
+  QoS& best_effort() {
+    reliability = Reliability::BestEffort;
+    return *this;
+  }
+  QoS& transient_local() {
+    durability = Durability::TransientLocal;
+    return *this;
+  }
+  QoS& durability_volatile() {
+    durability = Durability::Volatile;
+    return *this;
+  }
+
+  /// Parses "reliable"/"best_effort" and "volatile"/"transient_local"
+  /// (ConfigError naming `what` otherwise).
+  static Reliability parse_reliability(const std::string& text, const std::string& what);
+  static Durability parse_durability(const std::string& text, const std::string& what);
+  std::string describe() const;
+};
+
+void apply_qos(const QoS& qos, eprosima::fastdds::dds::DataWriterQos& out);
+void apply_qos(const QoS& qos, eprosima::fastdds::dds::DataReaderQos& out);
+
+}  // namespace alphanav::runtime

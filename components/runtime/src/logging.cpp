@@ -1,0 +1,127 @@
+#include "alphanav/runtime/logging.hpp"
+
+#include <atomic>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+namespace alphanav::runtime {
+namespace {
+
+LogLevel initial_level() {
+  if (const char* env = std::getenv("ALPHANAV_LOG_LEVEL")) {
+    if (auto level = parse_log_level(env)) return *level;
+  }
+  return LogLevel::Info;
+}
+
+std::atomic<LogLevel>& level_ref() {
+  static std::atomic<LogLevel> level{initial_level()};
+  return level;
+}
+
+struct Sinks {
+  std::mutex mutex;
+  std::map<int, LogSink> sinks;
+  int next_id = 1;
+};
+Sinks& sinks() {
+  static Sinks s;
+  return s;
+}
+
+FILE* output_stream() {
+  static FILE* stream = [] {
+    const char* env = std::getenv("RCUTILS_LOGGING_USE_STDOUT");
+    return (env != nullptr && std::string_view(env) == "1") ? stdout : stderr;
+  }();
+  return stream;
+}
+
+thread_local bool in_sink = false;
+
+}  // namespace
+
+std::optional<LogLevel> parse_log_level(std::string_view text) {
+  std::string lower;
+  for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "debug") return LogLevel::Debug;
+  if (lower == "info") return LogLevel::Info;
+  if (lower == "warn" || lower == "warning") return LogLevel::Warn;
+  if (lower == "error") return LogLevel::Error;
+  if (lower == "fatal") return LogLevel::Fatal;
+  return std::nullopt;
+}
+
+std::string_view log_level_name(LogLevel level) {
+  switch (level) {
+    case LogLevel::Debug: return "DEBUG";
+    case LogLevel::Info: return "INFO";
+    case LogLevel::Warn: return "WARN";
+    case LogLevel::Error: return "ERROR";
+    case LogLevel::Fatal: return "FATAL";
+  }
+  return "INFO";
+}
+
+void set_log_level(LogLevel level) { level_ref().store(level); }
+LogLevel log_level() { return level_ref().load(); }
+
+int add_log_sink(LogSink sink) {
+  std::lock_guard<std::mutex> lock(sinks().mutex);
+  const int id = sinks().next_id++;
+  sinks().sinks.emplace(id, std::move(sink));
+  return id;
+}
+
+void remove_log_sink(int id) {
+  std::lock_guard<std::mutex> lock(sinks().mutex);
+  sinks().sinks.erase(id);
+}
+
+void log_message(LogLevel level, std::string_view logger, std::string_view message) {
+  if (level < log_level()) return;
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const auto us = std::chrono::duration_cast<std::chrono::microseconds>(now).count();
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "%lld.%06lld", static_cast<long long>(us / 1000000),
+                static_cast<long long>(us % 1000000));
+  std::string line;
+  line.reserve(message.size() + logger.size() + 48);
+  line.append("[").append(log_level_name(level)).append("] [").append(stamp).append("] [");
+  line.append(logger).append("]: ").append(message).append("\n");
+  std::fwrite(line.data(), 1, line.size(), output_stream());
+  std::fflush(output_stream());
+  if (in_sink) return;  // a sink that logs must not recurse
+  in_sink = true;
+  {
+    std::lock_guard<std::mutex> lock(sinks().mutex);
+    for (auto& entry : sinks().sinks) entry.second(level, std::string(logger), std::string(message));
+  }
+  in_sink = false;
+}
+
+void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& key,
+                       std::string_view message) {
+  const auto now = std::chrono::steady_clock::now();
+  unsigned suppressed = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Entry& e = entries_[key];
+    if (e.seen && now - e.last < period_) {
+      ++e.suppressed;
+      return;
+    }
+    suppressed = e.suppressed;
+    e = Entry{now, 0, true};
+  }
+  if (suppressed == 0) {
+    logger.log(level, message);
+  } else {
+    logger.log(level, std::string(message) + " (" + std::to_string(suppressed) +
+                          " similar messages suppressed)");
+  }
+}
+
+}  // namespace alphanav::runtime

@@ -1,0 +1,137 @@
+#include "alphanav/runtime/parameters.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "alphanav/runtime/errors.hpp"
+
+namespace alphanav::runtime {
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os.precision(15);
+  os << v;
+  return os.str();
+}
+
+template <class T>
+std::string join(const std::vector<T>& items) {
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (i) out += ", ";
+    out += parameter_value_text(ParameterValue(items[i]));
+  }
+  return out + "]";
+}
+
+std::string join(const std::vector<bool>& items) {
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) out += std::string(i ? ", " : "") + (items[i] ? "true" : "false");
+  return out + "]";
+}
+
+}  // namespace
+
+std::string parameter_type_name(const ParameterValue& value) {
+  static const char* names[] = {"bool", "integer", "double", "string",
+                                "bool array", "integer array", "double array", "string array"};
+  return names[value.index()];
+}
+
+std::string parameter_value_text(const ParameterValue& value) {
+  struct Visitor {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(double d) const { return number_text(d); }
+    std::string operator()(const std::string& s) const { return "'" + s + "'"; }
+    std::string operator()(const std::vector<bool>& v) const { return join(v); }
+    std::string operator()(const std::vector<std::int64_t>& v) const { return join(v); }
+    std::string operator()(const std::vector<double>& v) const { return join(v); }
+    std::string operator()(const std::vector<std::string>& v) const { return join(v); }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+ParameterStore::ParameterStore(std::string node_fqn, ParameterOverrides overrides)
+    : node_fqn_(std::move(node_fqn)), overrides_(std::move(overrides)) {}
+
+ParameterValue ParameterStore::declare_value(const std::string& name, ParameterValue default_value,
+                                             const ParameterDescriptor& desc) {
+  if (values_.count(name) != 0)
+    throw ParameterError("node " + node_fqn_ + ": parameter '" + name + "' declared twice");
+  ParameterValue value = default_value;
+  std::string where = "default";
+  auto it = overrides_.find(name);
+  if (it != overrides_.end()) {
+    const ParameterValue& given = it->second.value;
+    where = it->second.source;
+    auto bad_type = [&]() {
+      return ParameterError(where + ": node " + node_fqn_ + ": parameter '" + name + "' must be " +
+                            parameter_type_name(default_value) + ", got " + parameter_type_name(given) + " " +
+                            parameter_value_text(given));
+    };
+    if (given.index() == default_value.index()) {
+      value = given;
+    } else if (std::holds_alternative<double>(default_value) && std::holds_alternative<std::int64_t>(given)) {
+      value = static_cast<double>(std::get<std::int64_t>(given));  // YAML "1" for a double is fine
+    } else if (std::holds_alternative<std::vector<double>>(default_value) &&
+               std::holds_alternative<std::vector<std::int64_t>>(given)) {
+      std::vector<double> converted;
+      for (auto i : std::get<std::vector<std::int64_t>>(given)) converted.push_back(static_cast<double>(i));
+      value = converted;
+    } else if (default_value.index() >= 4 && std::holds_alternative<std::vector<std::string>>(given) &&
+               std::get<std::vector<std::string>>(given).empty()) {
+      // "[]" carries no element type: it empties whatever array was declared.
+      value = std::visit(
+          [](auto v) -> ParameterValue {
+            if constexpr (!std::is_same_v<decltype(v), bool> && !std::is_same_v<decltype(v), std::int64_t> &&
+                          !std::is_same_v<decltype(v), double> && !std::is_same_v<decltype(v), std::string>)
+              v.clear();
+            return v;
+          },
+          default_value);
+    } else {
+      throw bad_type();
+    }
+  }
+  auto range_error = [&](const std::string& why) {
+    return ParameterError((where == "default" ? std::string("default") : where) + ": node " + node_fqn_ +
+                          ": parameter '" + name + "' = " + parameter_value_text(value) + " " + why);
+  };
+  auto check_number = [&](double v) {
+    if (std::isnan(v)) throw range_error("is NaN");
+    if (desc.min && v < *desc.min) throw range_error("is below the minimum " + number_text(*desc.min));
+    if (desc.max && v > *desc.max) throw range_error("is above the maximum " + number_text(*desc.max));
+  };
+  if (auto* i = std::get_if<std::int64_t>(&value)) check_number(static_cast<double>(*i));
+  if (auto* d = std::get_if<double>(&value)) check_number(*d);
+  if (auto* vd = std::get_if<std::vector<double>>(&value))
+    for (double d : *vd) check_number(d);
+  if (auto* vi = std::get_if<std::vector<std::int64_t>>(&value))
+    for (auto i : *vi) check_number(static_cast<double>(i));
+  if (auto* s = std::get_if<std::string>(&value); s != nullptr && !desc.allowed.empty()) {
+    bool ok = false;
+    std::string list;
+    for (const auto& a : desc.allowed) {
+      ok = ok || a == *s;
+      list += (list.empty() ? "" : ", ") + a;
+    }
+    if (!ok) throw range_error("is not one of: " + list);
+  }
+  values_[name] = value;
+  return value;
+}
+
+void ParameterStore::check_all_overrides_declared() const {
+  for (const auto& [key, ov] : overrides_) {
+    if (values_.count(key) == 0) {
+      std::string known;
+      for (const auto& [k, v] : values_) known += (known.empty() ? "" : ", ") + k;
+      throw ParameterError(ov.source + ": node " + node_fqn_ + ": unknown parameter '" + key +
+                           "' (this node declares: " + (known.empty() ? "none" : known) + ")");
+    }
+  }
+}
+
+}  // namespace alphanav::runtime

@@ -1,0 +1,51 @@
+#include "alphanav/runtime/qos.hpp"
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "alphanav/runtime/errors.hpp"
+
+namespace alphanav::runtime {
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+template <class Q>
+void apply_common(const QoS& qos, Q& out) {
+  out.reliability().kind =
+      qos.reliability == Reliability::Reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  out.durability().kind = qos.durability == Durability::TransientLocal ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                                        : dds::VOLATILE_DURABILITY_QOS;
+  out.history().kind = qos.history == History::KeepLast ? dds::KEEP_LAST_HISTORY_QOS : dds::KEEP_ALL_HISTORY_QOS;
+  out.history().depth = static_cast<int32_t>(qos.depth == 0 ? 1 : qos.depth);
+  // As rmw_fastrtps: let histories grow instead of preallocating for the
+  // largest sample (maps and images vary in size).
+  out.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+}
+}  // namespace
+
+void apply_qos(const QoS& qos, dds::DataWriterQos& out) {
+  apply_common(qos, out);
+  out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+}
+
+void apply_qos(const QoS& qos, dds::DataReaderQos& out) { apply_common(qos, out); }
+
+Reliability QoS::parse_reliability(const std::string& text, const std::string& what) {
+  if (text == "reliable") return Reliability::Reliable;
+  if (text == "best_effort") return Reliability::BestEffort;
+  throw ConfigError(what + ": reliability must be 'reliable' or 'best_effort', got '" + text + "'");
+}
+
+Durability QoS::parse_durability(const std::string& text, const std::string& what) {
+  if (text == "volatile") return Durability::Volatile;
+  if (text == "transient_local") return Durability::TransientLocal;
+  throw ConfigError(what + ": durability must be 'volatile' or 'transient_local', got '" + text + "'");
+}
+
+std::string QoS::describe() const {
+  return std::string(reliability == Reliability::Reliable ? "reliable" : "best_effort") + ", " +
+         (durability == Durability::TransientLocal ? "transient_local" : "volatile") + ", " +
+         (history == History::KeepLast ? "keep_last " + std::to_string(depth) : std::string("keep_all"));
+}
+
+}  // namespace alphanav::runtime

@@ -1,0 +1,228 @@
+#include "alphanav/runtime/service.hpp"
+
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/common/WriteParams.h>
+#include <thread>
+
+#include "alphanav/runtime/context.hpp"
+#include "alphanav/runtime/graph.hpp"
+#include "alphanav/runtime/logging.hpp"
+#include "alphanav/runtime/names.hpp"
+#include "alphanav/runtime/qos.hpp"
+#include "alphanav/runtime/strand.hpp"
+
+namespace alphanav::runtime {
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+std::int64_t sequence_to_int(const rtps::SequenceNumber_t& sn) {
+  return (static_cast<std::int64_t>(sn.high) << 32) | static_cast<std::int64_t>(sn.low);
+}
+
+// ------------------------------------------------------------ endpoints
+
+ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& service_fqn,
+                                   const std::string& writer_topic, dds::TypeSupport writer_type,
+                                   const std::string& reader_topic, dds::TypeSupport reader_type,
+                                   dds::DataReaderListener* reader_listener,
+                                   dds::DataWriterListener* writer_listener)
+    : owner_(std::move(owner)) {
+  Context& ctx = *owner_.context;
+  writer_topic_ = ctx.acquire_topic(writer_topic, writer_type);
+  reader_topic_ = ctx.acquire_topic(reader_topic, reader_type);
+  dds::DataWriterQos wqos = ctx.publisher()->get_default_datawriter_qos();
+  apply_qos(QoS::services(), wqos);
+  dds::DataReaderQos rqos = ctx.subscriber()->get_default_datareader_qos();
+  apply_qos(QoS::services(), rqos);
+  writer_ = ctx.publisher()->create_datawriter(
+      writer_topic_, wqos, writer_listener,
+      writer_listener ? dds::StatusMask::publication_matched() : dds::StatusMask::none());
+  reader_ = ctx.subscriber()->create_datareader(reader_topic_, rqos, reader_listener,
+                                                dds::StatusMask::data_available());
+  if (writer_ == nullptr || reader_ == nullptr) {
+    if (writer_) ctx.publisher()->delete_datawriter(writer_);
+    if (reader_) ctx.subscriber()->delete_datareader(reader_);
+    ctx.release_topic(writer_topic_);
+    ctx.release_topic(reader_topic_);
+    throw DdsError("cannot create the DDS endpoints of service " + service_fqn);
+  }
+  ctx.graph().add_writer(owner_.node_namespace, owner_.node_name, to_gid(writer_->guid()));
+  ctx.graph().add_reader(owner_.node_namespace, owner_.node_name, to_gid(reader_->guid()));
+}
+
+ServiceEndpoints::~ServiceEndpoints() {
+  Context& ctx = *owner_.context;
+  reader_->set_listener(nullptr);
+  writer_->set_listener(nullptr);
+  ctx.graph().remove_writer(owner_.node_namespace, owner_.node_name, to_gid(writer_->guid()));
+  ctx.graph().remove_reader(owner_.node_namespace, owner_.node_name, to_gid(reader_->guid()));
+  ctx.subscriber()->delete_datareader(reader_);
+  ctx.publisher()->delete_datawriter(writer_);
+  ctx.release_topic(reader_topic_);
+  ctx.release_topic(writer_topic_);
+}
+
+std::size_t ServiceEndpoints::writer_matched() const {
+  dds::PublicationMatchedStatus status;
+  writer_->get_publication_matched_status(status);
+  return static_cast<std::size_t>(status.current_count);
+}
+
+std::size_t ServiceEndpoints::reader_matched() const {
+  dds::SubscriptionMatchedStatus status;
+  reader_->get_subscription_matched_status(status);
+  return static_cast<std::size_t>(status.current_count);
+}
+
+// ------------------------------------------------------------ server
+
+ServiceBase::ServiceBase(EndpointOwner owner, std::string service_fqn, dds::TypeSupport request_type,
+                         dds::TypeSupport response_type)
+    : owner_(std::move(owner)),
+      name_(std::move(service_fqn)),
+      request_type_(std::move(request_type)),
+      response_type_(std::move(response_type)) {}
+
+void ServiceBase::init() {
+  endpoints_ = std::make_unique<ServiceEndpoints>(owner_, name_, dds_reply_topic(name_), response_type_,
+                                                  dds_request_topic(name_), request_type_,
+                                                  static_cast<dds::DataReaderListener*>(this),
+                                                  static_cast<dds::DataWriterListener*>(this));
+  if (endpoints_->reader()->get_unread_count() > 0) on_data_available(endpoints_->reader());
+}
+
+ServiceBase::~ServiceBase() { endpoints_.reset(); }
+
+std::size_t ServiceBase::clients_matched() const { return endpoints_ ? endpoints_->reader_matched() : 0; }
+
+void ServiceBase::on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) {
+  rtps::GUID_t guid;
+  rtps::iHandle2GUID(guid, info.last_subscription_handle);
+  {
+    std::lock_guard<std::mutex> lock(matched_mutex_);
+    if (info.current_count_change > 0) {
+      matched_readers_.insert(guid);
+    } else if (info.current_count_change < 0) {
+      matched_readers_.erase(guid);
+    }
+  }
+  matched_cv_.notify_all();
+}
+
+bool ServiceBase::wait_for_reader(const rtps::GUID_t& reader, std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(matched_mutex_);
+  return matched_cv_.wait_for(lock, timeout, [&] { return matched_readers_.count(reader) != 0; });
+}
+
+void ServiceBase::on_data_available(dds::DataReader*) {
+  if (pending_.exchange(true)) return;
+  std::weak_ptr<ServiceBase> weak = weak_from_this();
+  owner_.strand->post([weak] {
+    if (auto self = weak.lock()) self->process_requests();
+  });
+}
+
+void ServiceBase::process_requests() {
+  pending_.store(false);
+  // Requests are served one by one, in arrival order, on the node's strand.
+  dds::SampleInfo info;
+  while (take_request(info)) {
+    if (!info.valid_data) continue;
+    rtps::SampleIdentity reply_to = info.sample_identity;
+    if (info.related_sample_identity.writer_guid() != rtps::GUID_t::unknown())
+      reply_to.writer_guid(info.related_sample_identity.writer_guid());
+    void* response = handle_request();
+    constexpr std::uint8_t kEntityIsReader = 0x04;
+    if ((reply_to.writer_guid().entityId.value[3] & kEntityIsReader) != 0 &&
+        !wait_for_reader(reply_to.writer_guid(), std::chrono::milliseconds(1000))) {
+      log_message(LogLevel::Warn, owner_.node_name,
+                  "service " + name_ + ": the client's reply reader did not match within 1 s; replying anyway");
+    }
+    rtps::WriteParams params;
+    params.related_sample_identity(reply_to);
+    if (!endpoints_->writer()->write(response, params))
+      log_message(LogLevel::Error, owner_.node_name, "service " + name_ + ": DDS refused the reply");
+  }
+}
+
+// ------------------------------------------------------------ client
+
+ClientBase::ClientBase(EndpointOwner owner, std::string service_fqn, dds::TypeSupport request_type,
+                       dds::TypeSupport response_type)
+    : owner_(std::move(owner)),
+      name_(std::move(service_fqn)),
+      request_type_(std::move(request_type)),
+      response_type_(std::move(response_type)) {}
+
+void ClientBase::init() {
+  endpoints_ = std::make_unique<ServiceEndpoints>(owner_, name_, dds_request_topic(name_), request_type_,
+                                                  dds_reply_topic(name_), response_type_,
+                                                  static_cast<dds::DataReaderListener*>(this), nullptr);
+  reader_guid_ = endpoints_->reader()->guid();
+  writer_guid_ = endpoints_->writer()->guid();
+}
+
+ClientBase::~ClientBase() { endpoints_.reset(); }
+
+bool ClientBase::service_is_ready() const {
+  return endpoints_->writer_matched() > 0 && endpoints_->reader_matched() > 0;
+}
+
+bool ClientBase::wait_for_service(std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!service_is_ready()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+void ClientBase::call_raw(void* request, std::chrono::milliseconds timeout,
+                          const std::function<void(std::shared_ptr<void>)>& deliver) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + timeout;
+  if (!wait_for_service(timeout))
+    throw ServiceUnavailable("service " + name_ + ": no server available (waited " +
+                             std::to_string(timeout.count()) + " ms)");
+  std::unique_lock<std::mutex> lock(mutex_);  // held across write: the reply cannot overtake the bookkeeping
+  rtps::WriteParams params;
+  params.related_sample_identity().writer_guid(reader_guid_);
+  if (!endpoints_->writer()->write(request, params))
+    throw DdsError("service " + name_ + ": DDS refused the request");
+  const std::int64_t seq = sequence_to_int(params.sample_identity().sequence_number());
+  pending_[seq];
+  const bool done = cv_.wait_until(lock, deadline, [&] { return pending_[seq].done; });
+  auto reply = std::move(pending_[seq].reply);
+  pending_.erase(seq);
+  if (!done) {
+    const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
+    throw ServiceTimeout("service " + name_ + ": no reply within " + std::to_string(waited.count()) + " ms");
+  }
+  lock.unlock();
+  deliver(std::move(reply));
+}
+
+void ClientBase::on_data_available(dds::DataReader*) {
+  dds::SampleInfo info;
+  while (auto reply = take_reply(info)) {
+    if (!info.valid_data) continue;
+    const rtps::GUID_t& related = info.related_sample_identity.writer_guid();
+    if (related != reader_guid_ && related != writer_guid_) continue;  // another client's reply
+    const std::int64_t seq = sequence_to_int(info.related_sample_identity.sequence_number());
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = pending_.find(seq);
+    if (it == pending_.end()) continue;  // late reply to a call that timed out
+    it->second.reply = std::move(reply);
+    it->second.done = true;
+    cv_.notify_all();
+  }
+}
+
+}  // namespace alphanav::runtime

@@ -1,0 +1,103 @@
+# The wire truth: ROS 2 types with the rosidl field layout, plus alphanav_msgs.
+# C++ is generated at build time by fastddsgen -typeros2 (type names
+# pkg::msg::dds_::T_); nothing generated is committed.
+
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(ALPHANAV_IDL_FILES
+  builtin_interfaces/msg/Time.idl
+  builtin_interfaces/msg/Duration.idl
+  std_msgs/msg/Header.idl
+  std_msgs/msg/String.idl
+  geometry_msgs/msg/Point.idl
+  geometry_msgs/msg/Vector3.idl
+  geometry_msgs/msg/Quaternion.idl
+  geometry_msgs/msg/Pose.idl
+  geometry_msgs/msg/PoseStamped.idl
+  geometry_msgs/msg/PoseWithCovariance.idl
+  geometry_msgs/msg/PoseWithCovarianceStamped.idl
+  geometry_msgs/msg/Twist.idl
+  geometry_msgs/msg/TwistWithCovariance.idl
+  geometry_msgs/msg/Transform.idl
+  geometry_msgs/msg/TransformStamped.idl
+  nav_msgs/msg/MapMetaData.idl
+  nav_msgs/msg/OccupancyGrid.idl
+  nav_msgs/msg/Path.idl
+  nav_msgs/msg/Odometry.idl
+  nav_msgs/srv/GetPlan.idl
+  sensor_msgs/msg/RegionOfInterest.idl
+  sensor_msgs/msg/Image.idl
+  sensor_msgs/msg/CameraInfo.idl
+  tf2_msgs/msg/TFMessage.idl
+  rmw_dds_common/msg/Gid.idl
+  rmw_dds_common/msg/NodeEntitiesInfo.idl
+  rmw_dds_common/msg/ParticipantEntitiesInfo.idl
+  rcl_interfaces/msg/Log.idl
+  alphanav_msgs/msg/PlannerStats.idl
+)
+
+if(ALPHANAV_ROS_DISTRO STREQUAL "jazzy")
+  set(ALPHANAV_GID_SIZE 16)
+elseif(ALPHANAV_ROS_DISTRO STREQUAL "humble")
+  set(ALPHANAV_GID_SIZE 24)
+else()
+  message(FATAL_ERROR "ALPHANAV_ROS_DISTRO must be jazzy or humble, not '${ALPHANAV_ROS_DISTRO}'")
+endif()
+
+# The IDL tree as fastddsgen (and the Cyclone interop test's idlc) read it.
+set(ALPHANAV_IDL_DIR "${CMAKE_CURRENT_BINARY_DIR}/idl" CACHE INTERNAL "")
+set(ALPHANAV_IDL_FILES "${ALPHANAV_IDL_FILES}" CACHE INTERNAL "")
+set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/gen")
+set(idl_inputs "")
+set(gen_sources "")
+set(names_seen "")
+set(traits "")
+foreach(rel IN LISTS ALPHANAV_IDL_FILES)
+  get_filename_component(dir "${rel}" DIRECTORY)
+  get_filename_component(name "${rel}" NAME_WE)
+  if(name IN_LIST names_seen)
+    message(FATAL_ERROR "Two IDL files are named ${name}: fastddsgen writes them to one folder")
+  endif()
+  list(APPEND names_seen ${name})
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${rel}.in")
+    configure_file("${rel}.in" "${ALPHANAV_IDL_DIR}/${rel}" @ONLY)
+  else()
+    configure_file("${rel}" "${ALPHANAV_IDL_DIR}/${rel}" COPYONLY)
+  endif()
+  list(APPEND idl_inputs "${ALPHANAV_IDL_DIR}/${rel}")
+  list(APPEND gen_sources "${gen_dir}/${dir}/${name}.cxx" "${gen_dir}/${dir}/${name}PubSubTypes.cxx")
+  string(REPLACE "/" "::" ns "${dir}")
+  string(REGEX MATCH "^[^/]+" pkg "${dir}")
+  string(APPEND traits "#include \"${dir}/${name}PubSubTypes.h\"\n")
+  if(dir MATCHES "/srv$")
+    foreach(part Request Response)
+      string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}_${part}, ${ns}::${name}_${part}PubSubType)\n")
+    endforeach()
+    string(APPEND traits
+      "namespace ${pkg} { namespace srv { struct ${name} {\n"
+      "  using Request = ${name}_Request;\n  using Response = ${name}_Response;\n"
+      "  static constexpr const char* kRosName = \"${dir}/${name}\";\n} ; } }\n")
+  else()
+    string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}, ${ns}::${name}PubSubType)\n")
+  endif()
+endforeach()
+
+set(ALPHANAV_TYPE_SUPPORT_LINES "${traits}")
+configure_file(type_support.hpp.in "${gen_dir}/alphanav/msgs/type_support.hpp" @ONLY)
+
+add_custom_command(
+  OUTPUT ${gen_sources}
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${ALPHANAV_IDL_DIR} -DOUT_DIR=${gen_dir}
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_scratch
+          "-DIDL_FILES=${ALPHANAV_IDL_FILES}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_types.cmake
+  DEPENDS ${idl_inputs} ${CMAKE_CURRENT_SOURCE_DIR}/generate_types.cmake
+  COMMENT "Generating ROS 2 message types with fastddsgen -typeros2"
+  VERBATIM)
+
+add_library(alphanav_msgs STATIC ${gen_sources})
+target_include_directories(alphanav_msgs SYSTEM PUBLIC "${gen_dir}")
+target_link_libraries(alphanav_msgs PUBLIC fastcdr fastrtps)
+target_compile_options(alphanav_msgs PRIVATE -w)
+set_target_properties(alphanav_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_definitions(alphanav_msgs PUBLIC ALPHANAV_GID_SIZE=${ALPHANAV_GID_SIZE})
