@@ -1,1 +1,34 @@
-# filled below
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_library(alphanav_catch_main OBJECT catch_main.cpp)
+target_link_libraries(alphanav_catch_main PUBLIC Catch2::Catch2)
+
+# Every test sees loopback-only discovery (see scripts/test.sh for the netns).
+set(ALPHANAV_TEST_ENV "ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST")
+set(ALPHANAV_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared data folder (tests skip without it)")
+
+# alphanav_add_catch_test(NAME sources... LIBS libs...)
+function(alphanav_add_catch_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE alphanav_catch_main ${T_LIBS} alphanav_warnings)
+  target_compile_definitions(${name} PRIVATE ALPHANAV_SHARED_DIR="${ALPHANAV_SHARED_DIR}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 120)
+endfunction()
+
+# --- backbone -----------------------------------------------------------------
+alphanav_add_catch_test(test_runtime_config
+  SOURCES runtime/test_names.cpp runtime/test_parameters.cpp runtime/test_launch.cpp
+  LIBS alphanav_runtime)
+
+alphanav_add_catch_test(test_registry SOURCES runtime/test_registry.cpp LIBS alphanav_components)
+string(REPLACE ";" "," component_names "${ALPHANAV_COMPONENTS}")
+target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${component_names}")
+
+alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
+
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
+set_tests_properties(cli PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 180)
+
+add_subdirectory(interop)

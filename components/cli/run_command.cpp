@@ -23,8 +23,7 @@ int run_command(const Args& args) {
     } else if (a == "--log-level") {
       const std::string level = value("--log-level");
       auto parsed = runtime::parse_log_level(level);
-      if (!parsed)
-        throw runtime::ConfigError("--log-level '" + level + "': use debug, info, warn, error or fatal");
+      if (!parsed) throw runtime::ConfigError("--log-level '" + level + "': use debug, info, warn, error or fatal");
       runtime::set_log_level(*parsed);
     } else if (!a.empty() && a[0] == '-') {
       throw runtime::ConfigError("unknown option '" + a + "' (see alphanav --help)");
@@ -41,12 +40,11 @@ int run_command(const Args& args) {
   {
     runtime::Container container;
     for (const auto& spec : launch.components) container.add(spec, extra);
-    runtime::log_message(runtime::LogLevel::Info, "alphanav",
-                         "running " + std::to_string(launch.components.size()) + " component(s) from " +
-                             launch_path + " (discovery " +
-                             runtime::discovery_range_name(runtime::Context::default_context()->discovery().range) +
-                             ", domain " +
-                             std::to_string(runtime::Context::default_context()->discovery().domain_id) + ")");
+    runtime::log_message(
+        runtime::LogLevel::Info, "alphanav",
+        "running " + std::to_string(launch.components.size()) + " component(s) from " + launch_path + " (discovery " +
+            runtime::discovery_range_name(runtime::Context::default_context()->discovery().range) + ", domain " +
+            std::to_string(runtime::Context::default_context()->discovery().domain_id) + ")");
     container.start();
     const auto [reason, code] = runtime::wait_for_shutdown();
     runtime::log_message(runtime::LogLevel::Info, "alphanav", "shutdown: " + reason);

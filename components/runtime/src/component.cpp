@@ -27,8 +27,7 @@ std::unique_ptr<Node> ComponentRegistry::create(const std::string& type, NodeOpt
   if (info == nullptr) {
     std::string known;
     for (const auto& [name, i] : components_) known += (known.empty() ? "" : ", ") + name;
-    throw UnknownComponent("unknown component type '" + type + "' (known: " + (known.empty() ? "none" : known) +
-                           ")");
+    throw UnknownComponent("unknown component type '" + type + "' (known: " + (known.empty() ? "none" : known) + ")");
   }
   return info->factory(std::move(options));
 }

@@ -1,5 +1,7 @@
 #include "alphanav/runtime/container.hpp"
 
+#include <chrono>
+
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
@@ -12,7 +14,9 @@ namespace alphanav::runtime {
 Container::Container(std::shared_ptr<Context> context)
     : context_(context ? std::move(context) : Context::default_context()) {}
 
-Container::~Container() { shutdown(); }
+Container::~Container() {
+  shutdown();
+}
 
 Node& Container::add(const ComponentSpec& spec, const std::vector<ParamsFileEntry>& extra_params) {
   NodeOptions options;
@@ -60,17 +64,23 @@ SignalWatcher::SignalWatcher() {
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   thread_ = std::thread([this, set] {
     bool first = true;
+    auto first_at = std::chrono::steady_clock::now();
     while (!done_.load()) {
       timespec timeout{0, 100 * 1000 * 1000};
       const int sig = sigtimedwait(&set, nullptr, &timeout);
       if (sig <= 0) continue;
+      // One Ctrl-C can arrive twice (a terminal signals the process group, and
+      // wrappers such as `timeout` forward it too): only a signal a while after
+      // the first means "stop waiting for a clean shutdown".
+      if (!first && std::chrono::steady_clock::now() - first_at < std::chrono::milliseconds(500)) continue;
       if (!first) {
         log_message(LogLevel::Fatal, "alphanav", "second signal: exiting immediately");
         std::_Exit(130);
       }
       first = false;
-      log_message(LogLevel::Info, "alphanav", std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") +
-                                                  " received: shutting down");
+      first_at = std::chrono::steady_clock::now();
+      log_message(LogLevel::Info, "alphanav",
+                  std::string(sig == SIGINT ? "SIGINT" : "SIGTERM") + " received: shutting down");
       request_shutdown(sig == SIGINT ? "SIGINT" : "SIGTERM", 0);
     }
   });

@@ -20,7 +20,10 @@ std::shared_ptr<Context> default_instance;
 
 Context::Context(ContextOptions options) : options_(std::move(options)) {
   for (const auto& w : options_.discovery.warnings) log_message(LogLevel::Warn, "alphanav.context", w);
-  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Holding the factory keeps it alive until this context is gone, even when
+  // the last context is a static destroyed after Fast DDS' own statics.
+  factory_ = dds::DomainParticipantFactory::get_shared_instance();
+  auto* factory = factory_.get();
   // Start from the factory default so FASTRTPS_DEFAULT_PROFILES_FILE applies.
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   apply_discovery(options_.discovery, qos);
@@ -52,7 +55,7 @@ Context::~Context() {
   graph_.reset();
   if (participant_ != nullptr) {
     participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    factory_->delete_participant(participant_);
   }
 }
 

@@ -1,9 +1,9 @@
 #include "alphanav/runtime/discovery.hpp"
 
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <cstdlib>
 #include <sstream>
@@ -28,7 +28,7 @@ DiscoveryOptions parse_discovery_options(const char* domain_id, const char* rang
   const std::string r = range != nullptr ? range : "";
   if (r.empty()) {
     out.range = (localhost_only != nullptr && std::string(localhost_only) == "1") ? DiscoveryRange::Localhost
-                                                                                   : DiscoveryRange::Subnet;
+                                                                                  : DiscoveryRange::Subnet;
   } else if (r == "LOCALHOST") {
     out.range = DiscoveryRange::Localhost;
   } else if (r == "SUBNET") {
@@ -58,10 +58,14 @@ DiscoveryOptions discovery_options_from_env() {
 
 std::string discovery_range_name(DiscoveryRange range) {
   switch (range) {
-    case DiscoveryRange::Localhost: return "LOCALHOST";
-    case DiscoveryRange::Subnet: return "SUBNET";
-    case DiscoveryRange::Off: return "OFF";
-    case DiscoveryRange::SystemDefault: return "SYSTEM_DEFAULT";
+    case DiscoveryRange::Localhost:
+      return "LOCALHOST";
+    case DiscoveryRange::Subnet:
+      return "SUBNET";
+    case DiscoveryRange::Off:
+      return "OFF";
+    case DiscoveryRange::SystemDefault:
+      return "SYSTEM_DEFAULT";
   }
   return "SUBNET";
 }

@@ -1,10 +1,10 @@
 #include "alphanav/runtime/graph.hpp"
 
+#include <fastdds/rtps/common/Guid.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/rtps/common/Guid.h>
 
 #include <cstdio>
 

@@ -56,17 +56,26 @@ std::optional<LogLevel> parse_log_level(std::string_view text) {
 
 std::string_view log_level_name(LogLevel level) {
   switch (level) {
-    case LogLevel::Debug: return "DEBUG";
-    case LogLevel::Info: return "INFO";
-    case LogLevel::Warn: return "WARN";
-    case LogLevel::Error: return "ERROR";
-    case LogLevel::Fatal: return "FATAL";
+    case LogLevel::Debug:
+      return "DEBUG";
+    case LogLevel::Info:
+      return "INFO";
+    case LogLevel::Warn:
+      return "WARN";
+    case LogLevel::Error:
+      return "ERROR";
+    case LogLevel::Fatal:
+      return "FATAL";
   }
   return "INFO";
 }
 
-void set_log_level(LogLevel level) { level_ref().store(level); }
-LogLevel log_level() { return level_ref().load(); }
+void set_log_level(LogLevel level) {
+  level_ref().store(level);
+}
+LogLevel log_level() {
+  return level_ref().load();
+}
 
 int add_log_sink(LogSink sink) {
   std::lock_guard<std::mutex> lock(sinks().mutex);
@@ -102,8 +111,7 @@ void log_message(LogLevel level, std::string_view logger, std::string_view messa
   in_sink = false;
 }
 
-void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& key,
-                       std::string_view message) {
+void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& key, std::string_view message) {
   const auto now = std::chrono::steady_clock::now();
   unsigned suppressed = 0;
   {
@@ -119,8 +127,7 @@ void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& 
   if (suppressed == 0) {
     logger.log(level, message);
   } else {
-    logger.log(level, std::string(message) + " (" + std::to_string(suppressed) +
-                          " similar messages suppressed)");
+    logger.log(level, std::string(message) + " (" + std::to_string(suppressed) + " similar messages suppressed)");
   }
 }
 

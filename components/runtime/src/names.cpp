@@ -10,7 +10,9 @@ namespace {
 bool is_alpha_or_underscore(char c) {
   return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_';
 }
-bool is_name_char(char c) { return is_alpha_or_underscore(c) || std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool is_name_char(char c) {
+  return is_alpha_or_underscore(c) || std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 [[noreturn]] void fail(std::string_view what, std::string_view name, const std::string& why) {
   throw InvalidName("invalid " + std::string(what) + " '" + std::string(name) + "': " + why);
@@ -28,8 +30,7 @@ void check_tokens(std::string_view what, std::string_view full, std::string_view
     if (std::isdigit(static_cast<unsigned char>(token.front())) != 0)
       fail(what, full, "token '" + std::string(token) + "' starts with a digit");
     for (char c : token) {
-      if (!is_name_char(c))
-        fail(what, full, std::string("character '") + c + "' is not allowed (use [A-Za-z0-9_/])");
+      if (!is_name_char(c)) fail(what, full, std::string("character '") + c + "' is not allowed (use [A-Za-z0-9_/])");
     }
     if (end == std::string_view::npos) break;
     start = end + 1;
@@ -98,8 +99,7 @@ std::string node_fqn(std::string_view ns, std::string_view node_name) {
   return ns == "/" ? "/" + std::string(node_name) : std::string(ns) + "/" + std::string(node_name);
 }
 
-std::string expand_topic_name(std::string_view name, std::string_view node_name,
-                              std::string_view node_namespace) {
+std::string expand_topic_name(std::string_view name, std::string_view node_name, std::string_view node_namespace) {
   validate_topic_name(name);
   std::string out;
   if (name.front() == '~') {
@@ -123,9 +123,15 @@ std::string expand_topic_name(std::string_view name, std::string_view node_name,
   return out;
 }
 
-std::string dds_topic_name(std::string_view fqn) { return "rt" + std::string(fqn); }
-std::string dds_request_topic(std::string_view fqn) { return "rq" + std::string(fqn) + "Request"; }
-std::string dds_reply_topic(std::string_view fqn) { return "rr" + std::string(fqn) + "Reply"; }
+std::string dds_topic_name(std::string_view fqn) {
+  return "rt" + std::string(fqn);
+}
+std::string dds_request_topic(std::string_view fqn) {
+  return "rq" + std::string(fqn) + "Request";
+}
+std::string dds_reply_topic(std::string_view fqn) {
+  return "rr" + std::string(fqn) + "Reply";
+}
 
 std::string dds_type_name(std::string_view ros_type) {
   const size_t last = ros_type.rfind('/');
@@ -137,8 +143,7 @@ std::string dds_type_name(std::string_view ros_type) {
 
 std::string ros_type_name(std::string_view dds_type) {
   const size_t marker = dds_type.find("::dds_::");
-  if (marker == std::string_view::npos || dds_type.empty() || dds_type.back() != '_')
-    return std::string(dds_type);
+  if (marker == std::string_view::npos || dds_type.empty() || dds_type.back() != '_') return std::string(dds_type);
   std::string ns(dds_type.substr(0, marker));
   for (size_t pos = ns.find("::"); pos != std::string::npos; pos = ns.find("::")) ns.replace(pos, 2, "/");
   const std::string_view tail = dds_type.substr(marker + 8);

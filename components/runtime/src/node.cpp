@@ -84,7 +84,9 @@ Node::~Node() {
   context_->graph().remove_node(ns_, name_);
 }
 
-std::string Node::fqn() const { return node_fqn(ns_, name_); }
+std::string Node::fqn() const {
+  return node_fqn(ns_, name_);
+}
 
 std::string Node::resolve_name(const std::string& name) const {
   const std::string expanded = expand_topic_name(name, name_, ns_);

@@ -34,7 +34,7 @@ std::string join(const std::vector<bool>& items) {
 }  // namespace
 
 std::string parameter_type_name(const ParameterValue& value) {
-  static const char* names[] = {"bool", "integer", "double", "string",
+  static const char* names[] = {"bool",       "integer",       "double",       "string",
                                 "bool array", "integer array", "double array", "string array"};
   return names[value.index()];
 }
@@ -58,8 +58,7 @@ ParameterStore::ParameterStore(std::string node_fqn, ParameterOverrides override
 
 ParameterValue ParameterStore::declare_value(const std::string& name, ParameterValue default_value,
                                              const ParameterDescriptor& desc) {
-  if (values_.count(name) != 0)
-    throw ParameterError("node " + node_fqn_ + ": parameter '" + name + "' declared twice");
+  if (values_.count(name) != 0) throw ParameterError("node " + node_fqn_ + ": parameter '" + name + "' declared twice");
   ParameterValue value = default_value;
   std::string where = "default";
   auto it = overrides_.find(name);

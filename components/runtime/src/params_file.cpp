@@ -81,15 +81,18 @@ ParameterValue sequence_value(const YAML::Node& node, const std::string& source,
     return out;
   };
   switch (kind) {
-    case 0: return collect(bool{});
-    case 1: return collect(std::int64_t{});
-    case 2: return collect(double{});
-    default: return collect(std::string{});
+    case 0:
+      return collect(bool{});
+    case 1:
+      return collect(std::int64_t{});
+    case 2:
+      return collect(double{});
+    default:
+      return collect(std::string{});
   }
 }
 
-void flatten(const YAML::Node& map, const std::string& prefix, const std::string& source,
-             ParameterOverrides& out) {
+void flatten(const YAML::Node& map, const std::string& prefix, const std::string& source, ParameterOverrides& out) {
   for (const auto& kv : map) {
     const std::string name = kv.first.as<std::string>();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
@@ -168,8 +171,7 @@ std::vector<ParamsFileEntry> parse_params_yaml(const std::string& text, const st
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap())
-    throw ConfigError(source + ": a params file must be a map of node names to 'ros__parameters'");
+  if (!root.IsMap()) throw ConfigError(source + ": a params file must be a map of node names to 'ros__parameters'");
   std::vector<ParamsFileEntry> out;
   collect_entries(root, "", source, out);
   if (out.empty()) throw ConfigError(source + ": no 'ros__parameters' block found");

@@ -13,8 +13,8 @@ template <class Q>
 void apply_common(const QoS& qos, Q& out) {
   out.reliability().kind =
       qos.reliability == Reliability::Reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
-  out.durability().kind = qos.durability == Durability::TransientLocal ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
-                                                                        : dds::VOLATILE_DURABILITY_QOS;
+  out.durability().kind =
+      qos.durability == Durability::TransientLocal ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   out.history().kind = qos.history == History::KeepLast ? dds::KEEP_LAST_HISTORY_QOS : dds::KEEP_ALL_HISTORY_QOS;
   out.history().depth = static_cast<int32_t>(qos.depth == 0 ? 1 : qos.depth);
   // As rmw_fastrtps: let histories grow instead of preallocating for the
@@ -28,7 +28,9 @@ void apply_qos(const QoS& qos, dds::DataWriterQos& out) {
   out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
 }
 
-void apply_qos(const QoS& qos, dds::DataReaderQos& out) { apply_common(qos, out); }
+void apply_qos(const QoS& qos, dds::DataReaderQos& out) {
+  apply_common(qos, out);
+}
 
 Reliability QoS::parse_reliability(const std::string& text, const std::string& what) {
   if (text == "reliable") return Reliability::Reliable;

@@ -1,5 +1,7 @@
 #include "alphanav/runtime/service.hpp"
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/common/WriteParams.h>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -7,8 +9,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
-#include <fastdds/rtps/common/WriteParams.h>
 #include <thread>
 
 #include "alphanav/runtime/context.hpp"
@@ -28,10 +28,9 @@ std::int64_t sequence_to_int(const rtps::SequenceNumber_t& sn) {
 
 // ------------------------------------------------------------ endpoints
 
-ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& service_fqn,
-                                   const std::string& writer_topic, dds::TypeSupport writer_type,
-                                   const std::string& reader_topic, dds::TypeSupport reader_type,
-                                   dds::DataReaderListener* reader_listener,
+ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& service_fqn, const std::string& writer_topic,
+                                   dds::TypeSupport writer_type, const std::string& reader_topic,
+                                   dds::TypeSupport reader_type, dds::DataReaderListener* reader_listener,
                                    dds::DataWriterListener* writer_listener)
     : owner_(std::move(owner)) {
   Context& ctx = *owner_.context;
@@ -44,8 +43,8 @@ ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& servi
   writer_ = ctx.publisher()->create_datawriter(
       writer_topic_, wqos, writer_listener,
       writer_listener ? dds::StatusMask::publication_matched() : dds::StatusMask::none());
-  reader_ = ctx.subscriber()->create_datareader(reader_topic_, rqos, reader_listener,
-                                                dds::StatusMask::data_available());
+  reader_ =
+      ctx.subscriber()->create_datareader(reader_topic_, rqos, reader_listener, dds::StatusMask::data_available());
   if (writer_ == nullptr || reader_ == nullptr) {
     if (writer_) ctx.publisher()->delete_datawriter(writer_);
     if (reader_) ctx.subscriber()->delete_datareader(reader_);
@@ -91,16 +90,19 @@ ServiceBase::ServiceBase(EndpointOwner owner, std::string service_fqn, dds::Type
       response_type_(std::move(response_type)) {}
 
 void ServiceBase::init() {
-  endpoints_ = std::make_unique<ServiceEndpoints>(owner_, name_, dds_reply_topic(name_), response_type_,
-                                                  dds_request_topic(name_), request_type_,
-                                                  static_cast<dds::DataReaderListener*>(this),
-                                                  static_cast<dds::DataWriterListener*>(this));
+  endpoints_ = std::make_unique<ServiceEndpoints>(
+      owner_, name_, dds_reply_topic(name_), response_type_, dds_request_topic(name_), request_type_,
+      static_cast<dds::DataReaderListener*>(this), static_cast<dds::DataWriterListener*>(this));
   if (endpoints_->reader()->get_unread_count() > 0) on_data_available(endpoints_->reader());
 }
 
-ServiceBase::~ServiceBase() { endpoints_.reset(); }
+ServiceBase::~ServiceBase() {
+  endpoints_.reset();
+}
 
-std::size_t ServiceBase::clients_matched() const { return endpoints_ ? endpoints_->reader_matched() : 0; }
+std::size_t ServiceBase::clients_matched() const {
+  return endpoints_ ? endpoints_->reader_matched() : 0;
+}
 
 void ServiceBase::on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) {
   rtps::GUID_t guid;
@@ -162,14 +164,16 @@ ClientBase::ClientBase(EndpointOwner owner, std::string service_fqn, dds::TypeSu
       response_type_(std::move(response_type)) {}
 
 void ClientBase::init() {
-  endpoints_ = std::make_unique<ServiceEndpoints>(owner_, name_, dds_request_topic(name_), request_type_,
-                                                  dds_reply_topic(name_), response_type_,
-                                                  static_cast<dds::DataReaderListener*>(this), nullptr);
+  endpoints_ =
+      std::make_unique<ServiceEndpoints>(owner_, name_, dds_request_topic(name_), request_type_, dds_reply_topic(name_),
+                                         response_type_, static_cast<dds::DataReaderListener*>(this), nullptr);
   reader_guid_ = endpoints_->reader()->guid();
   writer_guid_ = endpoints_->writer()->guid();
 }
 
-ClientBase::~ClientBase() { endpoints_.reset(); }
+ClientBase::~ClientBase() {
+  endpoints_.reset();
+}
 
 bool ClientBase::service_is_ready() const {
   return endpoints_->writer_matched() > 0 && endpoints_->reader_matched() > 0;
@@ -189,13 +193,12 @@ void ClientBase::call_raw(void* request, std::chrono::milliseconds timeout,
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + timeout;
   if (!wait_for_service(timeout))
-    throw ServiceUnavailable("service " + name_ + ": no server available (waited " +
-                             std::to_string(timeout.count()) + " ms)");
+    throw ServiceUnavailable("service " + name_ + ": no server available (waited " + std::to_string(timeout.count()) +
+                             " ms)");
   std::unique_lock<std::mutex> lock(mutex_);  // held across write: the reply cannot overtake the bookkeeping
   rtps::WriteParams params;
   params.related_sample_identity().writer_guid(reader_guid_);
-  if (!endpoints_->writer()->write(request, params))
-    throw DdsError("service " + name_ + ": DDS refused the request");
+  if (!endpoints_->writer()->write(request, params)) throw DdsError("service " + name_ + ": DDS refused the request");
   const std::int64_t seq = sequence_to_int(params.sample_identity().sequence_number());
   pending_[seq];
   const bool done = cv_.wait_until(lock, deadline, [&] { return pending_[seq].done; });

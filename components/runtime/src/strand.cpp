@@ -6,7 +6,9 @@ namespace alphanav::runtime {
 
 Strand::Strand(std::string name, ErrorHandler on_error) : name_(std::move(name)), on_error_(std::move(on_error)) {}
 
-Strand::~Strand() { stop(); }
+Strand::~Strand() {
+  stop();
+}
 
 void Strand::post(std::function<void()> task) {
   {
@@ -88,7 +90,7 @@ void Strand::run() {
     Timer& t = due->second;
     t.next += t.period;
     if (t.next < now) t.next = now + t.period;  // missed whole periods: skip them
-    auto callback = t.callback;  // copy: the timer may be cancelled from inside
+    auto callback = t.callback;                 // copy: the timer may be cancelled from inside
     lock.unlock();
     invoke(callback);
     lock.lock();

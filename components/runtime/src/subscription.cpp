@@ -26,8 +26,7 @@ void SubscriptionBase::init() {
   dds_topic_ = owner_.context->acquire_topic(dds_topic_name(topic_), type_);
   dds::DataReaderQos rqos = owner_.context->subscriber()->get_default_datareader_qos();
   apply_qos(qos_, rqos);
-  reader_ = owner_.context->subscriber()->create_datareader(dds_topic_, rqos, this,
-                                                            dds::StatusMask::data_available());
+  reader_ = owner_.context->subscriber()->create_datareader(dds_topic_, rqos, this, dds::StatusMask::data_available());
   if (reader_ == nullptr) {
     owner_.context->release_topic(dds_topic_);
     dds_topic_ = nullptr;
@@ -62,7 +61,9 @@ bool SubscriptionBase::wait_for_matched(std::size_t n, std::chrono::milliseconds
   return true;
 }
 
-void SubscriptionBase::on_data_available(dds::DataReader* /*reader*/) { schedule(); }
+void SubscriptionBase::on_data_available(dds::DataReader* /*reader*/) {
+  schedule();
+}
 
 void SubscriptionBase::schedule() {
   if (pending_.exchange(true)) return;  // a task is already queued

@@ -50,10 +50,10 @@ struct ComponentRegistrar {
 
 #define ALPHANAV_COMPONENT_CONCAT_(a, b) a##b
 #define ALPHANAV_COMPONENT_CONCAT(a, b) ALPHANAV_COMPONENT_CONCAT_(a, b)
-#define ALPHANAV_REGISTER_COMPONENT(Class, name)                                                       \
-  namespace {                                                                                          \
-  const ::alphanav::runtime::ComponentRegistrar ALPHANAV_COMPONENT_CONCAT(alphanav_registrar_, __LINE__)( \
+#define ALPHANAV_REGISTER_COMPONENT(Class, name)                                                                 \
+  namespace {                                                                                                    \
+  const ::alphanav::runtime::ComponentRegistrar ALPHANAV_COMPONENT_CONCAT(alphanav_registrar_, __LINE__)(        \
       name, #Class, [](::alphanav::runtime::NodeOptions options) -> std::unique_ptr<::alphanav::runtime::Node> { \
-        return std::make_unique<Class>(std::move(options));                                            \
-      });                                                                                              \
+        return std::make_unique<Class>(std::move(options));                                                      \
+      });                                                                                                        \
   }

@@ -6,8 +6,8 @@
 
 #include <atomic>
 #include <memory>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "alphanav/runtime/launch.hpp"

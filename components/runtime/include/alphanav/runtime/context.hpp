@@ -15,6 +15,7 @@
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
+class DomainParticipantFactory;
 class Publisher;
 class Subscriber;
 class Topic;
@@ -49,12 +50,12 @@ class Context {
 
   /// Registers `type` (once per name) and returns the shared Topic for `dds_name`,
   /// creating it on first use. Balanced by release_topic. Throws DdsError.
-  eprosima::fastdds::dds::Topic* acquire_topic(const std::string& dds_name,
-                                               eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* acquire_topic(const std::string& dds_name, eprosima::fastdds::dds::TypeSupport type);
   void release_topic(eprosima::fastdds::dds::Topic* topic);
 
  private:
   ContextOptions options_;
+  std::shared_ptr<eprosima::fastdds::dds::DomainParticipantFactory> factory_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -26,8 +26,7 @@ std::string node_fqn(std::string_view ns, std::string_view node_name);
 /// Expands a topic/service name against a node as rcl does: "~" -> node FQN,
 /// relative -> namespace-prefixed, {node} and {ns} substitutions. The result is
 /// validated and absolute.
-std::string expand_topic_name(std::string_view name, std::string_view node_name,
-                              std::string_view node_namespace);
+std::string expand_topic_name(std::string_view name, std::string_view node_name, std::string_view node_namespace);
 
 /// DDS topic of ROS topic `fqn` (absolute): "rt" + fqn.
 std::string dds_topic_name(std::string_view fqn);

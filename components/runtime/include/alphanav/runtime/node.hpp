@@ -91,8 +91,7 @@ class Node {
   }
 
   template <class S>
-  std::shared_ptr<Service<S>> create_service(const std::string& name,
-                                             typename Service<S>::Handler handler) {
+  std::shared_ptr<Service<S>> create_service(const std::string& name, typename Service<S>::Handler handler) {
     auto srv = std::make_shared<Service<S>>(owner(), resolve_name(name), std::move(handler));
     srv->init();
     return srv;

@@ -5,18 +5,17 @@
 
 #include <cstdint>
 #include <limits>
-#include <type_traits>
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
 namespace alphanav::runtime {
 
-using ParameterValue =
-    std::variant<bool, std::int64_t, double, std::string, std::vector<bool>, std::vector<std::int64_t>,
-                 std::vector<double>, std::vector<std::string>>;
+using ParameterValue = std::variant<bool, std::int64_t, double, std::string, std::vector<bool>,
+                                    std::vector<std::int64_t>, std::vector<double>, std::vector<std::string>>;
 
 /// "bool", "integer", "double", "string", "bool array", ...
 std::string parameter_type_name(const ParameterValue& value);
@@ -33,8 +32,8 @@ using ParameterOverrides = std::map<std::string, ParameterOverride>;
 /// Constraints checked when a parameter is declared.
 struct ParameterDescriptor {
   std::string description;
-  std::optional<double> min;  ///< numeric lower bound (inclusive)
-  std::optional<double> max;  ///< numeric upper bound (inclusive)
+  std::optional<double> min;         ///< numeric lower bound (inclusive)
+  std::optional<double> max;         ///< numeric upper bound (inclusive)
   std::vector<std::string> allowed;  ///< for strings: the accepted values (empty = any)
 };
 
@@ -59,8 +58,7 @@ class ParameterStore {
   void check_all_overrides_declared() const;
 
  private:
-  ParameterValue declare_value(const std::string& name, ParameterValue default_value,
-                               const ParameterDescriptor& desc);
+  ParameterValue declare_value(const std::string& name, ParameterValue default_value, const ParameterDescriptor& desc);
   std::string node_fqn_;
   ParameterOverrides overrides_;
   std::map<std::string, ParameterValue> values_;

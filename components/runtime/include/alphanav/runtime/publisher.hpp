@@ -20,8 +20,7 @@ namespace alphanav::runtime {
 
 class PublisherBase {
  public:
-  PublisherBase(EndpointOwner owner, std::string topic_fqn, eprosima::fastdds::dds::TypeSupport type,
-                const QoS& qos);
+  PublisherBase(EndpointOwner owner, std::string topic_fqn, eprosima::fastdds::dds::TypeSupport type, const QoS& qos);
   virtual ~PublisherBase();
   PublisherBase(const PublisherBase&) = delete;
   PublisherBase& operator=(const PublisherBase&) = delete;

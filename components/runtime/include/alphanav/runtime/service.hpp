@@ -19,13 +19,13 @@
 #include <set>
 #include <string>
 
+#include <fastdds/rtps/common/Guid.h>
+#include <fastdds/rtps/common/SampleIdentity.h>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/common/Guid.h>
-#include <fastdds/rtps/common/SampleIdentity.h>
 
 #include "alphanav/msgs/type_support.hpp"
 #include "alphanav/runtime/endpoint_owner.hpp"
@@ -134,8 +134,7 @@ class Service : public ServiceBase {
 
 // ---------------------------------------------------------------- client
 
-class ClientBase : public std::enable_shared_from_this<ClientBase>,
-                   private eprosima::fastdds::dds::DataReaderListener {
+class ClientBase : public std::enable_shared_from_this<ClientBase>, private eprosima::fastdds::dds::DataReaderListener {
  public:
   ClientBase(EndpointOwner owner, std::string service_fqn, eprosima::fastdds::dds::TypeSupport request_type,
              eprosima::fastdds::dds::TypeSupport response_type);

@@ -24,8 +24,7 @@ namespace alphanav::runtime {
 class SubscriptionBase : public std::enable_shared_from_this<SubscriptionBase>,
                          private eprosima::fastdds::dds::DataReaderListener {
  public:
-  SubscriptionBase(EndpointOwner owner, std::string topic_fqn, eprosima::fastdds::dds::TypeSupport type,
-                   QoS qos);
+  SubscriptionBase(EndpointOwner owner, std::string topic_fqn, eprosima::fastdds::dds::TypeSupport type, QoS qos);
   ~SubscriptionBase() override;
   SubscriptionBase(const SubscriptionBase&) = delete;
   SubscriptionBase& operator=(const SubscriptionBase&) = delete;

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian package alphanav's build, tests and demo need.
+# Idempotent: does nothing when all are present. Runs as root or through sudo.
+# Debian 12 (bookworm) and Ubuntu 22.04+.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ccache pkg-config
+  libfastrtps-dev libfastcdr-dev fastddsgen   # Fast DDS 2.9 + code generator
+  libeigen3-dev libyaml-cpp-dev libpng-dev     # planner core, params, PGM/PNG I/O
+  libgpiod-dev                                 # AlphaBot2 motor driver (v1.6 C++ API)
+  catch2                                       # unit tests (v2)
+  cyclonedds-dev cyclonedds-tools              # interop tests: an independent DDS vendor
+  iproute2 util-linux                          # hermetic tests: unshare -n + ip link set lo up
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  sudo_cmd=()
+elif command -v sudo >/dev/null 2>&1; then
+  sudo_cmd=(sudo)
+else
+  echo "install-deps: missing packages (${missing[*]}) and not root, no sudo: install them as root" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,46 @@
+# Wire compatibility with an independent DDS vendor: Cyclone DDS is what a ROS 2
+# node on rmw_cyclonedds runs. Its types come from Cyclone's own idlc, fed the
+# same IDL files, so nothing of Fast DDS' generated code is shared.
+find_package(CycloneDDS QUIET)
+find_program(CYCLONE_IDLC idlc)
+if(NOT CycloneDDS_FOUND OR NOT CYCLONE_IDLC)
+  message(WARNING "Cyclone DDS or idlc not found: the interop test is not built (apt-get install cyclonedds-dev cyclonedds-tools)")
+  return()
+endif()
+
+set(cyclone_types
+  builtin_interfaces/msg/Time std_msgs/msg/Header std_msgs/msg/String
+  geometry_msgs/msg/Point geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
+  nav_msgs/msg/MapMetaData nav_msgs/msg/OccupancyGrid)
+set(gen "${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen")
+# IDL identifiers may not collide with a keyword case-insensitively, so idlc
+# rejects rosidl's `struct String`; the IDL 4 escape `_String` names the same
+# type. Fast DDS' generator accepts the original, which stays untouched.
+set(cyclone_idl "${CMAKE_CURRENT_BINARY_DIR}/cyclone_idl")
+foreach(t IN LISTS cyclone_types)
+  file(READ "${ALPHANAV_IDL_DIR}/${t}.idl" text)
+  string(REPLACE "struct String " "struct _String " text "${text}")
+  file(CONFIGURE OUTPUT "${cyclone_idl}/${t}.idl" CONTENT "${text}" @ONLY)
+endforeach()
+set(cyclone_sources "")
+foreach(t IN LISTS cyclone_types)
+  get_filename_component(dir "${t}" DIRECTORY)
+  add_custom_command(
+    OUTPUT "${gen}/${t}.c" "${gen}/${t}.h"
+    COMMAND ${CMAKE_COMMAND} -E make_directory "${gen}/${dir}"
+    COMMAND ${CYCLONE_IDLC} -x final -t -I "${cyclone_idl}" -o "${gen}/${dir}" "${cyclone_idl}/${t}.idl"
+    DEPENDS "${cyclone_idl}/${t}.idl"
+    COMMENT "idlc (Cyclone) ${t}.idl")
+  list(APPEND cyclone_sources "${gen}/${t}.c")
+endforeach()
+
+add_executable(cyclone_peer cyclone_peer.c ${cyclone_sources})
+target_include_directories(cyclone_peer PRIVATE "${gen}")
+target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
+
+add_executable(alphanav_peer alphanav_peer.cpp)
+target_link_libraries(alphanav_peer PRIVATE alphanav_runtime alphanav_warnings)
+
+add_test(NAME interop_cyclone
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh $<TARGET_FILE:alphanav_peer> $<TARGET_FILE:cyclone_peer>)
+set_tests_properties(interop_cyclone PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 90)

@@ -1,0 +1,52 @@
+#include <catch2/catch.hpp>
+
+#include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/launch.hpp"
+
+using namespace alphanav::runtime;
+
+TEST_CASE("launch files list components with params and remappings") {
+  const auto d = parse_launch_yaml(R"(
+description: two nodes
+components:
+  - type: talker
+    name: t1
+    namespace: robot1
+    parameters:
+      - {period: 0.5, message: hi}
+    remappings:
+      chatter: /other
+  - type: listener
+    remappings:
+      - {from: chatter, to: /other}
+)",
+                                   "test_launch.yaml");
+  REQUIRE(d.components.size() == 2);
+  CHECK(d.components[0].type == "talker");
+  CHECK(d.components[0].name == "t1");
+  CHECK(d.components[0].ns == "/robot1");
+  auto o = overrides_for(d.components[0], {});
+  CHECK(std::get<double>(o.at("period").value) == 0.5);
+  CHECK(std::get<std::string>(o.at("message").value) == "hi");
+  REQUIRE(d.components[0].remaps.size() == 1);
+  CHECK(d.components[0].remaps[0].to == "/other");
+  CHECK(d.components[1].name == "listener");
+  REQUIRE(d.components[1].remaps.size() == 1);
+}
+
+TEST_CASE("bad launch files are clear errors naming file and key") {
+  CHECK_THROWS_WITH(parse_launch_yaml("components: []\n", "l.yaml"),
+                    Catch::Contains("l.yaml") && Catch::Contains("components"));
+  CHECK_THROWS_WITH(parse_launch_yaml("componets:\n  - type: talker\n", "l.yaml"), Catch::Contains("componets"));
+  CHECK_THROWS_WITH(parse_launch_yaml("components:\n  - name: x\n", "l.yaml"), Catch::Contains("'type'"));
+  CHECK_THROWS_WITH(parse_launch_yaml("components:\n  - type: talker\n    paramters: []\n", "l.yaml"),
+                    Catch::Contains("paramters"));
+  CHECK_THROWS_WITH(parse_launch_yaml("components:\n  - type: talker\n    name: 'bad name'\n", "l.yaml"),
+                    Catch::Contains("bad name"));
+  CHECK_THROWS_WITH(parse_launch_yaml("components:\n  - type: talker\n  - type: talker\n", "l.yaml"),
+                    Catch::Contains("/talker") && Catch::Contains("unique"));
+  CHECK_THROWS_WITH(parse_launch_yaml("components:\n  - type: talker\n    parameters: [missing.yaml]\n", "/tmp/l.yaml"),
+                    Catch::Contains("missing.yaml"));
+  CHECK_THROWS_WITH(parse_launch_yaml("components: [\n", "l.yaml"), Catch::Contains("l.yaml"));
+  CHECK_THROWS_WITH(load_launch_file("/nonexistent/launch.yaml"), Catch::Contains("/nonexistent/launch.yaml"));
+}
