@@ -37,6 +37,7 @@ target_compile_options(alphanav_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 add_subdirectory(idl)
+add_subdirectory(planner_core)
 add_subdirectory(components)
 
 if(ALPHANAV_BUILD_TESTS)

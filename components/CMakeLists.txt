@@ -1,4 +1,5 @@
 add_subdirectory(runtime)
+add_subdirectory(map_io)
 
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
 # An OBJECT library, so every registration is linked into each executable.

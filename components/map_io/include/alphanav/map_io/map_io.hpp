@@ -1,0 +1,73 @@
+// Map files: nav2_map_server's YAML + PGM (trinary, scale and raw modes, negate,
+// thresholds, origin) and Moving AI `.map` / `.scen`. Every error names the
+// file and, where there is one, the key or line.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "alphanav/planner_core/costmap.hpp"
+
+namespace alphanav::map_io {
+
+class MapFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An 8-bit grey image, row 0 = top.
+struct GreyImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+/// Reads binary (P5) or ASCII (P2) PGM; 16-bit images are scaled to 8 bits.
+GreyImage read_pgm(const std::string& path);
+void write_pgm(const std::string& path, const GreyImage& image);
+
+enum class MapMode { kTrinary, kScale, kRaw };
+
+struct MapMetadata {
+  std::string image;  ///< resolved path of the image
+  double resolution = 0.0;  ///< [m/cell]
+  double origin[3] = {0, 0, 0};  ///< [m, m, rad] of the lower-left pixel's corner
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  MapMode mode = MapMode::kTrinary;
+};
+
+/// Parses a map_server YAML (relative `image` resolved against its folder).
+MapMetadata load_map_yaml(const std::string& path);
+
+/// A map as nav_msgs/OccupancyGrid data (values −1, 0..100), row 0 = bottom
+/// (the ROS convention: my = H − 1 − image row).
+struct OccupancyMap {
+  MapMetadata meta;
+  int width = 0, height = 0;
+  std::vector<std::int8_t> data;
+};
+/// Loads YAML + image exactly as nav2_map_server's loadMapFromYaml does.
+OccupancyMap load_occupancy_map(const std::string& yaml_path);
+
+/// The static layer's costmap of an occupancy map (−1 → 255, 100 → 254,
+/// else round(v·254/100); in trinary mode just 0/254/255).
+planner_core::Costmap to_costmap(const OccupancyMap& map);
+
+/// A Moving AI map: '.', 'G' and 'S' free (0), everything else lethal (254).
+/// Cell (x, y) is column x, row y from the top (the .scen convention), so
+/// here the costmap's row y is the file's line y. Accepts LF and CRLF.
+planner_core::Costmap load_movingai_map(const std::string& path);
+
+struct MovingAiScenario {
+  int bucket = 0;
+  planner_core::Cell start, goal;
+  double optimal = 0.0;  ///< [cells]
+};
+std::vector<MovingAiScenario> load_movingai_scen(const std::string& path);
+
+/// Loads either a map_server `.yaml` or a Moving AI `.map` as a costmap.
+planner_core::Costmap load_any_map(const std::string& path);
+
+}  // namespace alphanav::map_io

@@ -1,0 +1,14 @@
+# The planner core: pure C++17 (STL only; Eigen is not needed yet), no DDS, no
+# OpenCV. Everything hard and fast lives here and is tested without DDS.
+add_library(alphanav_planner_core STATIC
+  src/costmap.cpp
+  src/inflation.cpp
+  src/planner.cpp
+  src/astar.cpp
+  src/dstar_lite.cpp
+  src/replanning_policy.cpp
+)
+target_include_directories(alphanav_planner_core PUBLIC include)
+target_compile_features(alphanav_planner_core PUBLIC cxx_std_17)
+set_target_properties(alphanav_planner_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(alphanav_planner_core PRIVATE alphanav_warnings)

@@ -1,0 +1,35 @@
+// A* (octile heuristic × neutral_cost) and Dijkstra (no heuristic) from start
+// to goal. State is stamped per search, so a request costs O(cells touched).
+#pragma once
+
+#include <vector>
+
+#include "alphanav/planner_core/indexed_heap.hpp"
+#include "alphanav/planner_core/planner.hpp"
+
+namespace alphanav::planner_core {
+
+class AStarPlanner : public Planner {
+ public:
+  /// use_heuristic = false gives Dijkstra.
+  explicit AStarPlanner(CostModel model = {}, bool use_heuristic = true);
+  Algorithm algorithm() const override { return use_heuristic_ ? Algorithm::kAStar : Algorithm::kDijkstra; }
+  GridPath plan(const Costmap& map, Cell start, Cell goal) override;
+
+ private:
+  void prepare(std::size_t cells);
+  bool use_heuristic_;
+  std::vector<double> g_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::int32_t> pos_;
+  std::vector<std::uint8_t> closed_;
+  std::uint32_t search_id_ = 0;
+  IndexedHeap open_{pos_};
+};
+
+/// Backward Dijkstra from `goal` over the whole map: cost-to-goal of every
+/// cell (infinity where unreachable). The reference the tests compare against.
+std::vector<double> cost_to_goal(const Costmap& map, const CostModel& model, Cell goal);
+
+}  // namespace alphanav::planner_core

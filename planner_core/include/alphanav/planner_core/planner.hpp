@@ -1,0 +1,67 @@
+// One interface for every grid planner. A planner is exact: the returned
+// path's cost is the optimum of the CostModel on the map it was given.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "alphanav/planner_core/cost_model.hpp"
+#include "alphanav/planner_core/costmap.hpp"
+#include "alphanav/planner_core/errors.hpp"
+
+namespace alphanav::planner_core {
+
+struct GridPath {
+  std::vector<Cell> cells;  ///< start first, goal last
+  double cost = 0.0;        ///< in CostModel units (neutral_cost per free cell length)
+  /// Length [cells] (1 per cardinal, √2 per diagonal step).
+  double length_cells() const;
+};
+
+struct SearchStats {
+  std::size_t expanded = 0;  ///< vertices popped and expanded
+  std::size_t updated = 0;   ///< vertex (key/value) updates
+};
+
+struct SearchLimits {
+  std::size_t max_expansions = 0;  ///< 0: no cap
+  double max_seconds = 0.0;        ///< [s] 0: no deadline
+};
+
+enum class Algorithm { kDStarLite, kAStar, kDijkstra };
+const char* algorithm_name(Algorithm a);
+/// Parses "dstar_lite" | "astar" | "dijkstra"; throws std::invalid_argument naming the value.
+Algorithm parse_algorithm(const std::string& text);
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual Algorithm algorithm() const = 0;
+  /// Plans from scratch on `map`. Throws StartOutsideMap, GoalOutsideMap,
+  /// GoalOccupied (goal cell not traversable), NoPath, Timeout.
+  virtual GridPath plan(const Costmap& map, Cell start, Cell goal) = 0;
+  const SearchStats& stats() const { return stats_; }
+  void set_limits(SearchLimits limits) { limits_ = limits; }
+  const CostModel& model() const { return model_; }
+
+ protected:
+  explicit Planner(CostModel model) : model_(model), weights_(model.weights()) {}
+  /// Common argument checks; the start may be in an obstacle (it can be left).
+  void check_request(const Costmap& map, Cell start, Cell goal) const;
+  CostModel model_;
+  std::array<double, 256> weights_;
+  SearchStats stats_;
+  SearchLimits limits_;
+};
+
+/// Sum of step costs of `path` on `map` (infinity if a step is illegal:
+/// not a neighbour, into a blocked cell, or cutting a corner).
+double path_cost(const Costmap& map, const CostModel& model, const std::vector<Cell>& path);
+
+/// Nearest traversable cell to `goal` within `tolerance_cells` (Euclidean,
+/// centre to centre), preferring `goal` itself; throws GoalOccupied if none.
+Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double tolerance_cells);
+
+}  // namespace alphanav::planner_core

@@ -1,0 +1,87 @@
+// The seed paper's Algorithm 1 as a pure class: on each request decide whether
+// to plan from scratch, repair with only the changed cells, or reuse the rest
+// of the previous path.
+//
+//   goal changed / map geometry changed / first request / policy "always"
+//       → plan from scratch                                  (reason kInitial)
+//   cells with |new − used| > diff_threshold
+//       → D* Lite: feed exactly those cells, move start, repair (kReplan)
+//         A*/Dijkstra: plan from scratch on the updated costs (kReplan)
+//   nothing changed, robot within path_deviation_tolerance of the path
+//       → the previous path from the waypoint closest to the robot (kReuse)
+//   nothing changed, robot off the path → plan from the new start (kDeviation)
+//
+// "used" is what the planner last planned on, not the previous message: a
+// slow drift below the threshold accumulates until it shows.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "alphanav/planner_core/dstar_lite.hpp"
+#include "alphanav/planner_core/planner.hpp"
+
+namespace alphanav::planner_core {
+
+enum class Reason { kInitial, kReplan, kReuse, kDeviation, kError };
+const char* reason_name(Reason r);
+
+struct PolicyConfig {
+  Algorithm algorithm = Algorithm::kDStarLite;
+  bool always_plan = false;               ///< policy "always": from scratch on every request
+  int diff_threshold = 0;                 ///< [cost units] a cell changed when |new − used| > this
+  double path_deviation_tolerance = 0.5;  ///< [m]
+  CostModel model;
+  SearchLimits limits;
+};
+
+struct PolicyStats {
+  Reason reason = Reason::kInitial;
+  ErrorCode error = ErrorCode::kNone;
+  std::string error_message;
+  std::size_t changed_cells = 0;
+  std::size_t expanded = 0;
+  std::size_t updated = 0;
+  double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< [µs]
+  double path_cost = 0.0;     ///< CostModel units; 0 on error
+  double path_length = 0.0;   ///< [m]
+  double total_us() const { return diff_us + update_us + search_us + extract_us; }
+};
+
+struct PolicyResult {
+  GridPath path;  ///< empty on error
+  PolicyStats stats;
+};
+
+class ReplanningPolicy {
+ public:
+  explicit ReplanningPolicy(PolicyConfig config);
+  /// One planning request on a costmap snapshot. `goal_tolerance` [m] as
+  /// GetPlan's tolerance. Never throws PlannerError: errors come back in
+  /// stats (reason kError) with an empty path, and the next request starts over.
+  PolicyResult request(const Costmap& map, Cell start, Cell goal, double goal_tolerance = 0.0);
+  /// Forgets the previous request (next one plans from scratch).
+  void reset();
+  const PolicyConfig& config() const { return config_; }
+  /// The costs the last plan used (empty before the first).
+  const Costmap& used() const { return used_; }
+
+ private:
+  PolicyResult plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason, PolicyStats stats);
+  PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats);
+  void diff(const Costmap& map, std::vector<CellChange>& out) const;
+  void finish(PolicyResult& result, double resolution);
+
+  PolicyConfig config_;
+  std::unique_ptr<Planner> planner_;
+  DStarLite* dstar_ = nullptr;  // planner_ when the algorithm is D* Lite
+  bool has_previous_ = false;
+  Costmap used_;
+  Cell goal_{};
+  GridPath previous_;
+  std::size_t progress_ = 0;  // index in previous_ the robot was last matched to
+  std::vector<CellChange> changes_;
+};
+
+}  // namespace alphanav::planner_core

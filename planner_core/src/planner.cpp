@@ -1,0 +1,105 @@
+#include "alphanav/planner_core/planner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace alphanav::planner_core {
+
+const char* error_code_name(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kNone: return "none";
+    case ErrorCode::kStartOutsideMap: return "start_outside_map";
+    case ErrorCode::kGoalOutsideMap: return "goal_outside_map";
+    case ErrorCode::kStartOccupied: return "start_occupied";
+    case ErrorCode::kGoalOccupied: return "goal_occupied";
+    case ErrorCode::kNoPath: return "no_path";
+    case ErrorCode::kTimeout: return "timeout";
+    case ErrorCode::kInvalidMap: return "invalid_map";
+  }
+  return "unknown";
+}
+
+const char* algorithm_name(Algorithm a) {
+  switch (a) {
+    case Algorithm::kDStarLite: return "dstar_lite";
+    case Algorithm::kAStar: return "astar";
+    case Algorithm::kDijkstra: return "dijkstra";
+  }
+  return "unknown";
+}
+
+Algorithm parse_algorithm(const std::string& text) {
+  if (text == "dstar_lite") return Algorithm::kDStarLite;
+  if (text == "astar") return Algorithm::kAStar;
+  if (text == "dijkstra") return Algorithm::kDijkstra;
+  throw std::invalid_argument("unknown algorithm '" + text + "' (expected dstar_lite, astar or dijkstra)");
+}
+
+double GridPath::length_cells() const {
+  double len = 0.0;
+  for (std::size_t i = 1; i < cells.size(); ++i)
+    len += (cells[i].x != cells[i - 1].x && cells[i].y != cells[i - 1].y) ? kSqrt2 : 1.0;
+  return len;
+}
+
+namespace {
+std::string cell_text(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+}  // namespace
+
+void Planner::check_request(const Costmap& map, Cell start, Cell goal) const {
+  if (map.width <= 0 || map.height <= 0 || map.size() != static_cast<std::size_t>(map.width) * map.height)
+    throw InvalidMap("costmap is empty or its data does not match " + std::to_string(map.width) + "x" +
+                     std::to_string(map.height));
+  if (map.size() >= (std::size_t{1} << 31)) throw InvalidMap("costmap too large (more than 2^31 cells)");
+  if (!map.contains(start))
+    throw StartOutsideMap("start cell " + cell_text(start) + " is outside the " + std::to_string(map.width) + "x" +
+                          std::to_string(map.height) + " map");
+  if (!map.contains(goal))
+    throw GoalOutsideMap("goal cell " + cell_text(goal) + " is outside the " + std::to_string(map.width) + "x" +
+                         std::to_string(map.height) + " map");
+  if (weights_[map.at(goal)] == INFINITY)
+    throw GoalOccupied("goal cell " + cell_text(goal) + " has cost " + std::to_string(map.at(goal)) +
+                       " (not traversable)");
+}
+
+double path_cost(const Costmap& map, const CostModel& model, const std::vector<Cell>& path) {
+  const auto w = model.weights();
+  double total = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Cell a = path[i - 1], b = path[i];
+    const int dx = b.x - a.x, dy = b.y - a.y;
+    if (!map.contains(a) || !map.contains(b) || std::abs(dx) > 1 || std::abs(dy) > 1 || (dx == 0 && dy == 0))
+      return INFINITY;
+    const double wb = w[map.at(b)];
+    if (wb == INFINITY) return INFINITY;
+    if (dx != 0 && dy != 0) {
+      if (w[map.at({a.x + dx, a.y})] == INFINITY || w[map.at({a.x, a.y + dy})] == INFINITY) return INFINITY;
+      total += kSqrt2 * wb;
+    } else {
+      total += wb;
+    }
+  }
+  return total;
+}
+
+Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double tolerance_cells) {
+  const auto w = model.weights();
+  if (map.contains(goal) && w[map.at(goal)] != INFINITY) return goal;
+  const int r = static_cast<int>(std::floor(tolerance_cells));
+  double best = INFINITY;
+  Cell found = goal;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell c{goal.x + dx, goal.y + dy};
+      const double d = std::hypot(dx, dy);
+      if (d > tolerance_cells || d >= best || !map.contains(c) || w[map.at(c)] == INFINITY) continue;
+      best = d;
+      found = c;
+    }
+  if (best == INFINITY)
+    throw GoalOccupied("goal cell " + cell_text(goal) + " is not traversable and no free cell lies within " +
+                       std::to_string(tolerance_cells) + " cells of it");
+  return found;
+}
+
+}  // namespace alphanav::planner_core

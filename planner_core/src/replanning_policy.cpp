@@ -1,0 +1,192 @@
+#include "alphanav/planner_core/replanning_policy.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "alphanav/planner_core/astar.hpp"
+
+namespace alphanav::planner_core {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+const char* reason_name(Reason r) {
+  switch (r) {
+    case Reason::kInitial: return "initial";
+    case Reason::kReplan: return "replan";
+    case Reason::kReuse: return "reuse";
+    case Reason::kDeviation: return "deviation";
+    case Reason::kError: return "error";
+  }
+  return "unknown";
+}
+
+ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
+  if (config_.algorithm == Algorithm::kDStarLite) {
+    auto d = std::make_unique<DStarLite>(config_.model);
+    dstar_ = d.get();
+    planner_ = std::move(d);
+  } else {
+    planner_ = std::make_unique<AStarPlanner>(config_.model, config_.algorithm == Algorithm::kAStar);
+  }
+  planner_->set_limits(config_.limits);
+}
+
+void ReplanningPolicy::reset() {
+  has_previous_ = false;
+  previous_ = {};
+  progress_ = 0;
+}
+
+void ReplanningPolicy::diff(const Costmap& map, std::vector<CellChange>& out) const {
+  out.clear();
+  const std::uint8_t* a = map.cells.data();
+  const std::uint8_t* b = used_.cells.data();
+  const std::size_t n = map.size();
+  const int thr = config_.diff_threshold;
+  constexpr std::size_t kBlock = 64;
+  // Whole blocks compare with memcmp (vectorised); only differing blocks are
+  // looked at cell by cell.
+  for (std::size_t base = 0; base < n; base += kBlock) {
+    const std::size_t len = std::min(kBlock, n - base);
+    if (std::memcmp(a + base, b + base, len) == 0) continue;
+    for (std::size_t i = base; i < base + len; ++i)
+      if (std::abs(int{a[i]} - int{b[i]}) > thr) out.push_back({static_cast<std::uint32_t>(i), a[i]});
+  }
+}
+
+void ReplanningPolicy::finish(PolicyResult& result, double resolution) {
+  result.stats.path_cost = result.path.cost;
+  result.stats.path_length = result.path.length_cells() * resolution;
+}
+
+PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason,
+                                                 PolicyStats stats) {
+  PolicyResult result;
+  auto t0 = Clock::now();
+  used_ = map;
+  stats.update_us = us_since(t0);
+  t0 = Clock::now();
+  if (dstar_ != nullptr) {
+    // plan() searches and extracts; time the extraction on its own.
+    dstar_->plan(used_, start, goal);
+    const auto t1 = Clock::now();
+    stats.search_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    result.path = dstar_->path();
+    stats.extract_us = us_since(t1);
+  } else {
+    result.path = planner_->plan(used_, start, goal);
+    stats.search_us = us_since(t0);
+  }
+  stats.reason = reason;
+  stats.expanded = planner_->stats().expanded;
+  stats.updated = planner_->stats().updated;
+  result.stats = stats;
+  has_previous_ = true;
+  goal_ = goal;
+  previous_ = result.path;
+  progress_ = 0;
+  finish(result, map.resolution);
+  return result;
+}
+
+PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vector<CellChange>& changes,
+                                      PolicyStats stats) {
+  PolicyResult result;
+  if (dstar_ != nullptr) {
+    auto t0 = Clock::now();
+    dstar_->apply(changes, start);
+    stats.update_us = us_since(t0);
+    t0 = Clock::now();
+    dstar_->repair();
+    stats.search_us = us_since(t0);
+    t0 = Clock::now();
+    result.path = dstar_->path();
+    stats.extract_us = us_since(t0);
+  } else {
+    auto t0 = Clock::now();
+    for (const auto& c : changes) used_.cells[c.index] = c.cost;
+    stats.update_us = us_since(t0);
+    t0 = Clock::now();
+    result.path = planner_->plan(used_, start, goal_);
+    stats.search_us = us_since(t0);
+  }
+  stats.reason = reason;
+  stats.expanded = planner_->stats().expanded;
+  stats.updated = planner_->stats().updated;
+  if (dstar_ != nullptr)
+    for (const auto& c : changes) used_.cells[c.index] = c.cost;
+  result.stats = stats;
+  previous_ = result.path;
+  progress_ = 0;
+  finish(result, used_.resolution);
+  return result;
+}
+
+PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal_in, double goal_tolerance) {
+  PolicyStats stats;
+  try {
+    if (!map.contains(start))
+      throw StartOutsideMap("start cell (" + std::to_string(start.x) + ", " + std::to_string(start.y) +
+                            ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) +
+                            " map");
+    if (!map.contains(goal_in))
+      throw GoalOutsideMap("goal cell (" + std::to_string(goal_in.x) + ", " + std::to_string(goal_in.y) +
+                           ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) +
+                           " map");
+    const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution);
+
+    if (config_.always_plan || !has_previous_ || goal != goal_ || !map.same_geometry(used_))
+      return plan_from_scratch(map, start, goal, Reason::kInitial, stats);
+
+    const auto t0 = Clock::now();
+    diff(map, changes_);
+    stats.diff_us = us_since(t0);
+    stats.changed_cells = changes_.size();
+    if (!changes_.empty()) return replan(start, Reason::kReplan, changes_, stats);
+
+    // Unchanged costs: the rest of the previous path, if the robot is on it.
+    // Walk forward from where the robot was last matched to the first waypoint
+    // within tolerance, then on while it gets closer (the local minimum), so a
+    // path that doubles back near itself is not short-cut.
+    const auto t1 = Clock::now();
+    const double tol_cells = config_.path_deviation_tolerance / map.resolution;
+    auto dist = [&](std::size_t i) {
+      return std::hypot(previous_.cells[i].x - start.x, previous_.cells[i].y - start.y);
+    };
+    std::size_t i = progress_;
+    while (i < previous_.cells.size() && dist(i) > tol_cells) ++i;
+    if (i == previous_.cells.size()) {
+      stats.extract_us = us_since(t1);
+      return replan(start, Reason::kDeviation, {}, stats);
+    }
+    while (i + 1 < previous_.cells.size() && dist(i + 1) <= dist(i)) ++i;
+    PolicyResult result;
+    result.path.cells.assign(previous_.cells.begin() + static_cast<std::ptrdiff_t>(i), previous_.cells.end());
+    result.path.cost = path_cost(used_, config_.model, result.path.cells);
+    progress_ = i;
+    stats.reason = Reason::kReuse;
+    stats.extract_us = us_since(t1);
+    result.stats = stats;
+    finish(result, map.resolution);
+    return result;
+  } catch (const PlannerError& e) {
+    reset();
+    PolicyResult result;
+    stats.reason = Reason::kError;
+    stats.error = e.code();
+    stats.error_message = e.what();
+    stats.path_cost = 0.0;
+    result.stats = stats;
+    return result;
+  }
+}
+
+}  // namespace alphanav::planner_core
