@@ -32,3 +32,12 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TAR
 set_tests_properties(cli PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 180)
 
 add_subdirectory(interop)
+
+# --- planner core ---------------------------------------------------------------
+alphanav_add_catch_test(test_planner_core
+  SOURCES planner_core/test_costmap.cpp planner_core/test_errors.cpp planner_core/test_policy.cpp
+          planner_core/test_dstar_properties.cpp
+  LIBS alphanav_planner_core)
+alphanav_add_catch_test(test_planner_data
+  SOURCES planner_core/test_inflation.cpp planner_core/test_movingai.cpp planner_core/test_nav2_events.cpp
+  LIBS alphanav_map_io)

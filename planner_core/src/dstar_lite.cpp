@@ -46,7 +46,19 @@ void DStarLite::compute_shortest_path() {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                               std::chrono::duration<double>(limits_.max_seconds));
   const std::size_t first = stats_.expanded;
-  while (!open_.empty() && (open_.top_key() < key(s_start_) || rhs(s_start_) > g(s_start_))) {
+  // Keys are sums of irrational step costs, so a vertex on an optimal path
+  // can round to a first key a few ulps above the start's. Processing every
+  // vertex up to key(start) + a relative slack (and until the start itself is
+  // consistent, not only "not overconsistent") keeps all of them exact, so
+  // the argmin(c + g) walk of path() only ever meets consistent vertices.
+  auto must_continue = [&] {
+    if (open_.empty()) return false;
+    if (rhs(s_start_) != g(s_start_)) return true;
+    const Key ks = key(s_start_);
+    const double slack = 1e-9 * std::max(1.0, std::abs(ks.k1));
+    return open_.top_key().k1 <= ks.k1 + slack;
+  };
+  while (must_continue()) {
     const std::uint32_t u = open_.top();
     const Key k_old = open_.top_key();
     const Key k_new = key(u);

@@ -1,0 +1,121 @@
+// Randomised: after random cost changes and robot moves, D* Lite's repaired
+// path costs exactly what a from-scratch Dijkstra says, and is a legal path.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <random>
+
+#include "alphanav/planner_core/astar.hpp"
+#include "alphanav/planner_core/dstar_lite.hpp"
+
+using namespace alphanav::planner_core;
+
+namespace {
+
+Costmap random_map(std::mt19937& rng, int w, int h) {
+  Costmap m(w, h, 0.05);
+  std::uniform_int_distribution<int> kind(0, 99), cost(1, 252);
+  for (auto& c : m.cells) {
+    const int k = kind(rng);
+    c = k < 18 ? cost::kLethal : k < 21 ? cost::kInscribed : k < 24 ? cost::kUnknown : k < 55 ? cost(rng) : 0;
+  }
+  return m;
+}
+
+Cell random_free(std::mt19937& rng, const Costmap& m, const CostModel& model) {
+  const auto w = model.weights();
+  std::uniform_int_distribution<int> xd(0, m.width - 1), yd(0, m.height - 1);
+  for (;;) {
+    const Cell c{xd(rng), yd(rng)};
+    if (w[m.at(c)] != INFINITY) return c;
+  }
+}
+
+void check_against_dijkstra(const Costmap& m, const CostModel& model, Cell start, Cell goal, DStarLite& d,
+                            const std::function<GridPath()>& run) {
+  const auto ref = cost_to_goal(m, model, goal);
+  const double expected = ref[m.index(start)];
+  if (expected == INFINITY) {
+    CHECK_THROWS_AS(run(), NoPath);
+    return;
+  }
+  const GridPath p = run();
+  CHECK(p.cost == Approx(expected).epsilon(1e-9));
+  CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-9));
+  CHECK(p.cells.front() == start);
+  CHECK(p.cells.back() == goal);
+  CHECK(d.costs().cells == m.cells);
+}
+
+}  // namespace
+
+// ALPHANAV_PROPERTY_SEEDS runs more seeds (and larger maps) than ctest's 60.
+TEST_CASE("D* Lite repairs equal from-scratch Dijkstra over random changes and moves") {
+  const char* env = std::getenv("ALPHANAV_PROPERTY_SEEDS");
+  const std::uint32_t seeds = env ? static_cast<std::uint32_t>(std::stoul(env)) : 60;
+  for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+    std::mt19937 rng(seed);
+    CostModel model;
+    model.allow_unknown = seed % 3 != 0;
+    const int w = 20 + static_cast<int>(seed % 4) * 10 + static_cast<int>(seed / 60) * 20;
+    const int h = 15 + static_cast<int>(seed % 5) * 7 + static_cast<int>(seed / 60) * 15;
+    Costmap m = random_map(rng, w, h);
+    Cell goal = random_free(rng, m, model);
+    Cell start = random_free(rng, m, model);
+    DStarLite d(model);
+    INFO("seed " << seed);
+    bool planned = true;
+    check_against_dijkstra(m, model, start, goal, d, [&] { return d.plan(m, start, goal); });
+    std::uniform_int_distribution<int> xd(0, w - 1), yd(0, h - 1), nchg(1, 40), cd(0, 255), step(-2, 2);
+    for (int round = 0; round < 15 && planned; ++round) {
+      std::vector<CellChange> changes;
+      const int n = nchg(rng);
+      for (int k = 0; k < n; ++k) {
+        const Cell c{xd(rng), yd(rng)};
+        if (c == goal) continue;
+        const auto v = static_cast<std::uint8_t>(cd(rng) < 128 ? cost::kLethal : cd(rng));
+        m.at(c) = v;
+        changes.push_back({static_cast<std::uint32_t>(m.index(c)), v});
+      }
+      // The robot moves a little (possibly into an obstacle: it may leave it).
+      const Cell moved{std::clamp(start.x + step(rng), 0, w - 1), std::clamp(start.y + step(rng), 0, h - 1)};
+      start = moved;
+      check_against_dijkstra(m, model, start, goal, d, [&] { return d.update(changes, start); });
+      if (round % 5 == 4) {  // sometimes a clear-up: obstacles vanish
+        std::vector<CellChange> clear;
+        for (std::size_t i = 0; i < m.size(); i += 7)
+          if (m.cells[i] == cost::kLethal) {
+            m.cells[i] = 0;
+            clear.push_back({static_cast<std::uint32_t>(i), 0});
+          }
+        check_against_dijkstra(m, model, start, goal, d, [&] { return d.update(clear, start); });
+      }
+    }
+  }
+}
+
+TEST_CASE("A* and Dijkstra equal the reference on random maps") {
+  for (std::uint32_t seed = 100; seed < 140; ++seed) {
+    std::mt19937 rng(seed);
+    CostModel model;
+    model.allow_unknown = seed % 2 == 0;
+    const Costmap m = random_map(rng, 40, 30);
+    const Cell goal = random_free(rng, m, model), start = random_free(rng, m, model);
+    const double expected = cost_to_goal(m, model, goal)[m.index(start)];
+    AStarPlanner astar(model), dijkstra(model, false);
+    INFO("seed " << seed);
+    if (expected == INFINITY) {
+      CHECK_THROWS_AS(astar.plan(m, start, goal), NoPath);
+      CHECK_THROWS_AS(dijkstra.plan(m, start, goal), NoPath);
+      continue;
+    }
+    const GridPath a = astar.plan(m, start, goal);
+    const GridPath k = dijkstra.plan(m, start, goal);
+    CHECK(a.cost == Approx(expected).epsilon(1e-9));
+    CHECK(k.cost == Approx(expected).epsilon(1e-9));
+    CHECK(path_cost(m, model, a.cells) == Approx(a.cost).epsilon(1e-9));
+  }
+}

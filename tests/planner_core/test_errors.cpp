@@ -1,0 +1,66 @@
+#include <catch2/catch.hpp>
+
+#include "alphanav/planner_core/astar.hpp"
+#include "alphanav/planner_core/dstar_lite.hpp"
+
+using namespace alphanav::planner_core;
+
+namespace {
+Costmap walled() {
+  // A wall across x = 5 with no gap: the right side is unreachable.
+  Costmap m(10, 6, 0.1);
+  for (int y = 0; y < 6; ++y) m.at({5, y}) = cost::kLethal;
+  return m;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("every planner reports typed errors", "", AStarPlanner, DStarLite) {
+  TestType planner;
+  Costmap m = walled();
+  CHECK_THROWS_AS(planner.plan(m, {-1, 0}, {1, 1}), StartOutsideMap);
+  CHECK_THROWS_AS(planner.plan(m, {0, 0}, {10, 1}), GoalOutsideMap);
+  CHECK_THROWS_AS(planner.plan(m, {0, 0}, {5, 1}), GoalOccupied);
+  CHECK_THROWS_AS(planner.plan(m, {0, 0}, {8, 1}), NoPath);
+  CHECK_THROWS_WITH(planner.plan(m, {0, 0}, {8, 1}), Catch::Contains("(8, 1)"));
+  // A start inside an obstacle can be left (as NavFn's clearRobotCell).
+  m.at({1, 1}) = cost::kLethal;
+  const GridPath p = planner.plan(m, {1, 1}, {3, 3});
+  CHECK(p.cells.front() == Cell{1, 1});
+  CHECK(p.cells.back() == Cell{3, 3});
+  // An iteration cap stops a long search with Timeout.
+  Costmap open(200, 200, 0.05);
+  planner.set_limits({10, 0.0});
+  CHECK_THROWS_AS(planner.plan(open, {0, 0}, {199, 199}), Timeout);
+}
+
+TEST_CASE("no corner cutting: a diagonal needs both side cells free") {
+  Costmap m(3, 3, 0.1);
+  m.at({1, 0}) = cost::kLethal;  // blocks the corner between (0,0) and (1,1)
+  AStarPlanner astar;
+  const GridPath p = astar.plan(m, {0, 0}, {1, 1});
+  CHECK(p.cells.size() == 3);  // up, then right
+  CHECK(p.cost == Approx(100.0));
+  m.at({0, 1}) = cost::kLethal;  // both sides blocked: (0,0) is sealed off
+  CHECK_THROWS_AS(astar.plan(m, {0, 0}, {1, 1}), NoPath);
+}
+
+TEST_CASE("unknown space is cost 253 when allowed, else blocked") {
+  Costmap m(5, 1, 0.1, 0, 0, cost::kUnknown);
+  m.at({0, 0}) = 0;
+  m.at({4, 0}) = 0;
+  AStarPlanner allow;
+  CHECK(allow.plan(m, {0, 0}, {4, 0}).cost == Approx(3 * (50 + 0.8 * 253) + 50));
+  CostModel strict;
+  strict.allow_unknown = false;
+  AStarPlanner deny(strict);
+  CHECK_THROWS_AS(deny.plan(m, {0, 0}, {4, 0}), NoPath);
+}
+
+TEST_CASE("a blocked goal resolves to the nearest free cell within the tolerance") {
+  Costmap m(10, 10, 0.1);
+  for (int y = 3; y <= 5; ++y)
+    for (int x = 3; x <= 5; ++x) m.at({x, y}) = cost::kLethal;
+  CHECK(resolve_goal(m, {}, {4, 4}, 2.0) == Cell{4, 2});  // first at distance 2 (scan order)
+  CHECK_THROWS_AS(resolve_goal(m, {}, {4, 4}, 1.5), GoalOccupied);
+  CHECK(resolve_goal(m, {}, {1, 1}, 0.0) == Cell{1, 1});
+}

@@ -1,0 +1,142 @@
+// The replanning policy's decisions (the paper's Algorithm 1).
+#include <catch2/catch.hpp>
+
+#include "alphanav/planner_core/astar.hpp"
+#include "alphanav/planner_core/replanning_policy.hpp"
+
+using namespace alphanav::planner_core;
+
+namespace {
+Costmap open_map() { return Costmap(60, 40, 0.05); }
+
+double optimum(const Costmap& m, Cell s, Cell g) { return cost_to_goal(m, {}, g)[m.index(s)]; }
+
+PolicyConfig config(Algorithm a, int threshold = 0) {
+  PolicyConfig c;
+  c.algorithm = a;
+  c.diff_threshold = threshold;
+  c.path_deviation_tolerance = 0.2;  // 4 cells
+  return c;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("policy decisions for each algorithm", "", ((Algorithm A), A), Algorithm::kDStarLite,
+                       Algorithm::kAStar, Algorithm::kDijkstra) {
+  ReplanningPolicy policy(config(A));
+  Costmap m = open_map();
+  const Cell goal{55, 30};
+  auto r = policy.request(m, {2, 2}, goal);
+  CHECK(r.stats.reason == Reason::kInitial);
+  CHECK(r.path.cost == Approx(optimum(m, {2, 2}, goal)));
+  CHECK(r.stats.expanded > 0);
+
+  // Nothing changed, robot on the path: the rest of the previous path.
+  const Cell along = r.path.cells[10];
+  auto reuse = policy.request(m, along, goal);
+  CHECK(reuse.stats.reason == Reason::kReuse);
+  CHECK(reuse.stats.expanded == 0);
+  CHECK(reuse.path.cells.front() == along);
+  CHECK(reuse.path.cells.back() == goal);
+  CHECK(reuse.path.cost == Approx(optimum(m, along, goal)));
+
+  // Cells changed: repair (D* Lite) or plan again (A*, Dijkstra) on the new costs.
+  for (int y = 0; y < 35; ++y) m.at({30, y}) = cost::kLethal;
+  auto replan = policy.request(m, along, goal);
+  CHECK(replan.stats.reason == Reason::kReplan);
+  CHECK(replan.stats.changed_cells == 35);
+  CHECK(replan.path.cost == Approx(optimum(m, along, goal)).epsilon(1e-9));
+  CHECK(path_cost(m, {}, replan.path.cells) == Approx(replan.path.cost).epsilon(1e-9));
+
+  // Robot far off the path: plan from where it is.
+  auto dev = policy.request(m, {5, 38}, goal);
+  CHECK(dev.stats.reason == Reason::kDeviation);
+  CHECK(dev.path.cells.front() == Cell{5, 38});
+  CHECK(dev.path.cost == Approx(optimum(m, {5, 38}, goal)).epsilon(1e-9));
+
+  // Goal changed: from scratch.
+  auto moved_goal = policy.request(m, {5, 38}, {50, 5});
+  CHECK(moved_goal.stats.reason == Reason::kInitial);
+  CHECK(moved_goal.path.cost == Approx(optimum(m, {5, 38}, {50, 5})).epsilon(1e-9));
+
+  // Map geometry changed: from scratch.
+  Costmap bigger(70, 40, 0.05);
+  auto resized = policy.request(bigger, {5, 38}, {50, 5});
+  CHECK(resized.stats.reason == Reason::kInitial);
+}
+
+TEST_CASE("the diff threshold ignores noise but catches drift against the used costs") {
+  ReplanningPolicy policy(config(Algorithm::kDStarLite, 10));
+  Costmap m = open_map();
+  const Cell goal{55, 30};
+  REQUIRE(policy.request(m, {2, 2}, goal).stats.reason == Reason::kInitial);
+  // +6 everywhere in a block: below the threshold, so no change.
+  for (int y = 10; y < 20; ++y)
+    for (int x = 10; x < 40; ++x) m.at({x, y}) = 6;
+  auto r = policy.request(m, {2, 2}, goal);
+  CHECK(r.stats.reason == Reason::kReuse);
+  CHECK(r.stats.changed_cells == 0);
+  // Another +6 (12 in all against what the planner used): now it shows.
+  for (int y = 10; y < 20; ++y)
+    for (int x = 10; x < 40; ++x) m.at({x, y}) = 12;
+  r = policy.request(m, {2, 2}, goal);
+  CHECK(r.stats.reason == Reason::kReplan);
+  CHECK(r.stats.changed_cells == 300);
+  CHECK(policy.used().at({15, 15}) == 12);
+  CHECK(r.path.cost == Approx(optimum(m, {2, 2}, goal)).epsilon(1e-9));
+}
+
+TEST_CASE("policy 'always' plans from scratch on every request") {
+  PolicyConfig c = config(Algorithm::kAStar);
+  c.always_plan = true;
+  ReplanningPolicy policy(c);
+  const Costmap m = open_map();
+  for (int i = 0; i < 3; ++i) {
+    auto r = policy.request(m, {2, 2}, {55, 30});
+    CHECK(r.stats.reason == Reason::kInitial);
+    CHECK(r.stats.expanded > 0);
+  }
+}
+
+TEST_CASE("errors come back typed in the stats, and the next request starts over") {
+  ReplanningPolicy policy(config(Algorithm::kDStarLite));
+  Costmap m = open_map();
+  auto r = policy.request(m, {2, 2}, {70, 3});
+  CHECK(r.stats.reason == Reason::kError);
+  CHECK(r.stats.error == ErrorCode::kGoalOutsideMap);
+  CHECK(r.path.cells.empty());
+  r = policy.request(m, {-3, 2}, {5, 3});
+  CHECK(r.stats.error == ErrorCode::kStartOutsideMap);
+  m.at({20, 20}) = cost::kLethal;
+  r = policy.request(m, {2, 2}, {20, 20});
+  CHECK(r.stats.error == ErrorCode::kGoalOccupied);
+  r = policy.request(m, {2, 2}, {20, 20}, 0.06);  // tolerance [m]: one cell away is free
+  CHECK(r.stats.reason == Reason::kInitial);
+  CHECK(r.path.cells.back() != Cell{20, 20});
+  for (int y = 0; y < 40; ++y) m.at({30, y}) = cost::kLethal;
+  r = policy.request(m, {2, 2}, {50, 20});
+  CHECK(r.stats.error == ErrorCode::kNoPath);
+  CHECK_THAT(r.stats.error_message, Catch::Contains("no path"));
+  for (int y = 0; y < 40; ++y) m.at({30, y}) = 0;
+  r = policy.request(m, {2, 2}, {50, 20});
+  CHECK(r.stats.reason == Reason::kInitial);
+}
+
+TEST_CASE("reuse follows the path forward and does not short-cut a U-turn") {
+  // A U-shaped corridor: the path goes up the left leg and down the right.
+  Costmap m(21, 30, 0.05, 0, 0, cost::kLethal);
+  for (int y = 1; y < 29; ++y) {
+    for (int x = 1; x < 4; ++x) m.at({x, y}) = 0;
+    for (int x = 6; x < 9; ++x) m.at({x, y}) = 0;
+  }
+  for (int y = 26; y < 29; ++y)
+    for (int x = 1; x < 9; ++x) m.at({x, y}) = 0;
+  PolicyConfig c = config(Algorithm::kDStarLite);
+  c.path_deviation_tolerance = 0.15;  // 3 cells: the legs are 3-5 cells apart
+  ReplanningPolicy policy(c);
+  const Cell goal{7, 1};
+  auto r = policy.request(m, {2, 1}, goal);
+  REQUIRE(r.stats.reason == Reason::kInitial);
+  auto again = policy.request(m, {2, 3}, goal);
+  CHECK(again.stats.reason == Reason::kReuse);
+  CHECK(again.path.cost == Approx(optimum(m, {2, 3}, goal)).epsilon(1e-9));
+}
