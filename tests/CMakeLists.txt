@@ -41,3 +41,7 @@ alphanav_add_catch_test(test_planner_core
 alphanav_add_catch_test(test_planner_data
   SOURCES planner_core/test_inflation.cpp planner_core/test_movingai.cpp planner_core/test_nav2_events.cpp
   LIBS alphanav_map_io)
+
+add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench_smoke.sh $<TARGET_FILE:alphanav>
+                                  ${ALPHANAV_SHARED_DIR})
+set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 300)

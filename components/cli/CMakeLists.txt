@@ -1,6 +1,13 @@
 add_executable(alphanav
   main.cpp
   run_command.cpp
+  options.cpp
+  plan_command.cpp
+  bench_movingai.cpp
+  bench_replan.cpp
+  bench_paper.cpp
+  replan_episode.cpp
 )
-target_link_libraries(alphanav PRIVATE alphanav_components alphanav_runtime alphanav_warnings)
+target_link_libraries(alphanav PRIVATE alphanav_components alphanav_runtime alphanav_map_io alphanav_warnings)
+target_compile_definitions(alphanav PRIVATE ALPHANAV_DEFAULT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 set_target_properties(alphanav PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -10,5 +10,9 @@ using Args = std::vector<std::string>;
 
 int run_command(const Args& args);         // alphanav run LAUNCH.yaml ...
 int components_command(const Args& args);  // alphanav components
+int plan_command(const Args& args);        // alphanav plan --map M --start X,Y --goal X,Y
+int bench_movingai(const Args& args);      // alphanav bench movingai ...
+int bench_replan(const Args& args);        // alphanav bench replan ...
+int bench_paper(const Args& args);         // alphanav bench paper
 
 }  // namespace alphanav::cli

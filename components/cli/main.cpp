@@ -5,6 +5,7 @@
 
 #include "alphanav/runtime/component.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 
 namespace {
 
@@ -17,6 +18,16 @@ commands:
                   compose the launch file's components in this process and run
                   them until SIGINT/SIGTERM (or a component finishes its job)
   components      list the registered component types
+  plan --map MAP --start X,Y --goal X,Y [--cells] [--algo A] [--tolerance M]
+       [--png F] [--json] [--no-inflation] [--robot-radius R] [--inflation-radius R]
+                  one plan; MAP is a map_server .yaml (X,Y in metres, inflated as
+                  Nav2) or a Moving AI .map (X,Y in cells); A = dstar_lite|astar|dijkstra
+  bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
+                  a planner against Moving AI optimal lengths (exit 3 on a mismatch)
+  bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--json]
+                  the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra
+  bench paper [--shared DIR] [--pairs N] [--json]
+                  the seed paper's Tables II and III on tb3_sandbox
   --help          this text
   --version       the version
 
@@ -55,6 +66,19 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return alphanav::cli::run_command(args);
     if (command == "components") return alphanav::cli::components_command(args);
+    if (command == "plan") return alphanav::cli::plan_command(args);
+    if (command == "bench") {
+      const std::string what = args.empty() ? "" : args[0];
+      const alphanav::cli::Args rest(args.begin() + (args.empty() ? 0 : 1), args.end());
+      if (what == "movingai") return alphanav::cli::bench_movingai(rest);
+      if (what == "replan") return alphanav::cli::bench_replan(rest);
+      if (what == "paper") return alphanav::cli::bench_paper(rest);
+      std::cerr << "alphanav bench: unknown benchmark '" << what << "' (movingai, replan, paper)\n";
+      return 2;
+    }
+  } catch (const alphanav::cli::UsageError& e) {
+    std::cerr << "alphanav " << command << ": " << e.what() << " (see alphanav --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "alphanav " << command << ": error: " << e.what() << "\n";
     return 1;

@@ -48,8 +48,9 @@ GridPath AStarPlanner::plan(const Costmap& map, Cell start, Cell goal) {
       closed_[i] = 0;
     }
   };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                              std::chrono::duration<double>(limits_.max_seconds));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(limits_.max_seconds));
   touch(s);
   g_[s] = 0.0;
   open_.push(s, {h(s), 0.0});

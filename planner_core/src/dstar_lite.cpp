@@ -43,8 +43,9 @@ double DStarLite::min_successor(std::uint32_t s) const {
 
 void DStarLite::compute_shortest_path() {
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                              std::chrono::duration<double>(limits_.max_seconds));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(limits_.max_seconds));
   const std::size_t first = stats_.expanded;
   // Keys are sums of irrational step costs, so a vertex on an optimal path
   // can round to a first key a few ulps above the start's. Processing every

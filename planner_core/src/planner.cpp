@@ -7,23 +7,34 @@ namespace alphanav::planner_core {
 
 const char* error_code_name(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kNone: return "none";
-    case ErrorCode::kStartOutsideMap: return "start_outside_map";
-    case ErrorCode::kGoalOutsideMap: return "goal_outside_map";
-    case ErrorCode::kStartOccupied: return "start_occupied";
-    case ErrorCode::kGoalOccupied: return "goal_occupied";
-    case ErrorCode::kNoPath: return "no_path";
-    case ErrorCode::kTimeout: return "timeout";
-    case ErrorCode::kInvalidMap: return "invalid_map";
+    case ErrorCode::kNone:
+      return "none";
+    case ErrorCode::kStartOutsideMap:
+      return "start_outside_map";
+    case ErrorCode::kGoalOutsideMap:
+      return "goal_outside_map";
+    case ErrorCode::kStartOccupied:
+      return "start_occupied";
+    case ErrorCode::kGoalOccupied:
+      return "goal_occupied";
+    case ErrorCode::kNoPath:
+      return "no_path";
+    case ErrorCode::kTimeout:
+      return "timeout";
+    case ErrorCode::kInvalidMap:
+      return "invalid_map";
   }
   return "unknown";
 }
 
 const char* algorithm_name(Algorithm a) {
   switch (a) {
-    case Algorithm::kDStarLite: return "dstar_lite";
-    case Algorithm::kAStar: return "astar";
-    case Algorithm::kDijkstra: return "dijkstra";
+    case Algorithm::kDStarLite:
+      return "dstar_lite";
+    case Algorithm::kAStar:
+      return "astar";
+    case Algorithm::kDijkstra:
+      return "dijkstra";
   }
   return "unknown";
 }
@@ -43,7 +54,9 @@ double GridPath::length_cells() const {
 }
 
 namespace {
-std::string cell_text(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+std::string cell_text(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
 }  // namespace
 
 void Planner::check_request(const Costmap& map, Cell start, Cell goal) const {

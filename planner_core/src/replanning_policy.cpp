@@ -19,11 +19,16 @@ double us_since(Clock::time_point t0) {
 
 const char* reason_name(Reason r) {
   switch (r) {
-    case Reason::kInitial: return "initial";
-    case Reason::kReplan: return "replan";
-    case Reason::kReuse: return "reuse";
-    case Reason::kDeviation: return "deviation";
-    case Reason::kError: return "error";
+    case Reason::kInitial:
+      return "initial";
+    case Reason::kReplan:
+      return "replan";
+    case Reason::kReuse:
+      return "reuse";
+    case Reason::kDeviation:
+      return "deviation";
+    case Reason::kError:
+      return "error";
   }
   return "unknown";
 }
@@ -45,12 +50,11 @@ void ReplanningPolicy::reset() {
   progress_ = 0;
 }
 
-void ReplanningPolicy::diff(const Costmap& map, std::vector<CellChange>& out) const {
+void ReplanningPolicy::diff(const Costmap& map, int thr, std::vector<CellChange>& out) const {
   out.clear();
   const std::uint8_t* a = map.cells.data();
   const std::uint8_t* b = used_.cells.data();
   const std::size_t n = map.size();
-  const int thr = config_.diff_threshold;
   constexpr std::size_t kBlock = 64;
   // Whole blocks compare with memcmp (vectorised); only differing blocks are
   // looked at cell by cell.
@@ -139,18 +143,19 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
                             " map");
     if (!map.contains(goal_in))
       throw GoalOutsideMap("goal cell (" + std::to_string(goal_in.x) + ", " + std::to_string(goal_in.y) +
-                           ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) +
-                           " map");
+                           ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) + " map");
     const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution);
 
     if (config_.always_plan || !has_previous_ || goal != goal_ || !map.same_geometry(used_))
       return plan_from_scratch(map, start, goal, Reason::kInitial, stats);
 
     const auto t0 = Clock::now();
-    diff(map, changes_);
-    stats.diff_us = us_since(t0);
+    diff(map, config_.diff_threshold, changes_);
     stats.changed_cells = changes_.size();
-    if (!changes_.empty()) return replan(start, Reason::kReplan, changes_, stats);
+    if (!changes_.empty() && config_.catch_up_below_threshold && config_.diff_threshold > 0) diff(map, 0, changes_);
+    stats.fed_cells = changes_.size();
+    stats.diff_us = us_since(t0);
+    if (stats.changed_cells > 0) return replan(start, Reason::kReplan, changes_, stats);
 
     // Unchanged costs: the rest of the previous path, if the robot is on it.
     // Walk forward from where the robot was last matched to the first waypoint

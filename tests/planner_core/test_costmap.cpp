@@ -24,9 +24,9 @@ TEST_CASE("OccupancyGrid values convert to costs as Nav2 does") {
   CHECK(occupancy_to_cost(0) == 0);
   CHECK(occupancy_to_cost(100) == 254);
   CHECK(occupancy_to_cost(50) == 127);
-  CHECK(occupancy_to_cost(99) == 251);  // round(251.46)
-  CHECK(occupancy_to_cost(1) == 3);     // round(2.54)
-  CHECK(occupancy_to_cost(101) == 255); // invalid values are unknown
+  CHECK(occupancy_to_cost(99) == 251);   // round(251.46)
+  CHECK(occupancy_to_cost(1) == 3);      // round(2.54)
+  CHECK(occupancy_to_cost(101) == 255);  // invalid values are unknown
 }
 
 TEST_CASE("world and cell coordinates agree, with bounds checks") {

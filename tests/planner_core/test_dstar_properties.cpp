@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
-#include <string>
 #include <random>
+#include <string>
 
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/planner_core/dstar_lite.hpp"

@@ -15,8 +15,8 @@ std::vector<std::uint8_t> as_image_rows(const Costmap& m) {
   std::vector<std::uint8_t> out(m.size());
   for (int y = 0; y < m.height; ++y)
     for (int x = 0; x < m.width; ++x)
-      out[static_cast<std::size_t>(m.height - 1 - y) * static_cast<std::size_t>(m.width) + static_cast<std::size_t>(x)] =
-          m.at({x, y});
+      out[static_cast<std::size_t>(m.height - 1 - y) * static_cast<std::size_t>(m.width) +
+          static_cast<std::size_t>(x)] = m.at({x, y});
   return out;
 }
 }  // namespace
@@ -25,7 +25,8 @@ TEST_CASE("inflation reproduces the reference Nav2 costmaps byte for byte") {
   for (const char* name : {"tb3_sandbox", "depot", "warehouse", "100by100_20"}) {
     DYNAMIC_SECTION(name) {
       REQUIRE_SHARED(std::string("benchmarks/nav2_maps/costmaps/") + name + ".costmap.pgm");
-      const Costmap source = io::to_costmap(io::load_occupancy_map(shared_path(std::string("benchmarks/nav2_maps/") + name + ".yaml")));
+      const Costmap source =
+          io::to_costmap(io::load_occupancy_map(shared_path(std::string("benchmarks/nav2_maps/") + name + ".yaml")));
       Inflator inflator({0.22, 0.7, 3.0}, source.resolution);
       Costmap out;
       inflator.inflate(source, out);

@@ -13,8 +13,8 @@ using namespace alphanav::planner_core;
 namespace io = alphanav::map_io;
 
 TEST_CASE("planners match Moving AI optimal lengths") {
-  const char* maps[] = {"dao/arena2.map", "maze/maze512-1-0.map", "random/random512-10-0.map", "room/8room_000.map",
-                        "street/Berlin_0_512.map", "street/Berlin_0_1024.map"};
+  const char* maps[] = {"dao/arena2.map",     "maze/maze512-1-0.map",    "random/random512-10-0.map",
+                        "room/8room_000.map", "street/Berlin_0_512.map", "street/Berlin_0_1024.map"};
   for (const char* rel : maps) {
     DYNAMIC_SECTION(rel) {
       REQUIRE_SHARED(std::string("benchmarks/movingai/") + rel);

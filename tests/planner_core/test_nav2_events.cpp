@@ -4,10 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "alphanav/map_io/map_io.hpp"
+#include "alphanav/map_io/scenarios.hpp"
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/planner_core/inflation.hpp"
 #include "alphanav/planner_core/replanning_policy.hpp"
@@ -17,33 +16,9 @@ using namespace alphanav::planner_core;
 namespace io = alphanav::map_io;
 
 namespace {
-struct Event {
-  int id, ev;
-  Cell start, goal, robot;
-  int ox0, oy0, ox1, oy1;  // image rows
-  std::size_t changed;
-  double before, after;
-};
-
-std::vector<Event> load_events(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<Event> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    Event e{};
-    double gd, gf, ae;
-    ss >> e.id >> e.start.x >> e.start.y >> e.goal.x >> e.goal.y >> e.ev >> e.robot.x >> e.robot.y >> e.ox0 >> e.oy0 >>
-        e.ox1 >> e.oy1 >> e.changed >> e.before >> e.after >> gd >> gf >> ae;
-    out.push_back(e);
-  }
-  return out;
+bool close(double got, double want) {
+  return std::abs(got - want) <= std::max(0.051, 1e-5 * want);
 }
-
-Cell flip(Cell image_cell, int height) { return {image_cell.x, height - 1 - image_cell.y}; }
-
-bool close(double got, double want) { return std::abs(got - want) <= std::max(0.051, 1e-5 * want); }
 }  // namespace
 
 TEST_CASE("D* Lite reproduces the optimal costs of the shared replanning events") {
@@ -52,7 +27,8 @@ TEST_CASE("D* Lite reproduces the optimal costs of the shared replanning events"
       REQUIRE_SHARED(std::string("benchmarks/nav2_maps/scenarios/") + name + "_events.tsv");
       const Costmap base =
           io::to_costmap(io::load_occupancy_map(shared_path(std::string("benchmarks/nav2_maps/") + name + ".yaml")));
-      const auto events = load_events(shared_path(std::string("benchmarks/nav2_maps/scenarios/") + name + "_events.tsv"));
+      const auto events = io::load_replan_events(
+          shared_path(std::string("benchmarks/nav2_maps/scenarios/") + name + "_events.tsv"), base.height);
       REQUIRE(events.size() >= 2);
       Inflator inflator({0.22, 0.7, 3.0}, base.resolution);
       const int pairs_to_check = std::string(name) == "tb3_sandbox" ? 20 : 6;
@@ -65,28 +41,28 @@ TEST_CASE("D* Lite reproduces the optimal costs of the shared replanning events"
         inflator.inflate(source, costmap);
         PolicyConfig cfg;
         ReplanningPolicy policy(cfg);
-        const Cell goal = flip(events[i].goal, base.height);
+        const Cell goal = events[i].goal;
         for (int k = 0; k < 2; ++k) {
-          const Event& e = events[i + static_cast<std::size_t>(k)];
-          const Cell robot = flip(e.robot, base.height);
+          const io::ReplanEvent& e = events[i + static_cast<std::size_t>(k)];
+          const Cell robot = e.robot;
           if (k == 0) {
             auto initial = policy.request(costmap, robot, goal);
             REQUIRE(initial.stats.reason == Reason::kInitial);
-            CHECK(close(initial.path.cost, e.before));
+            CHECK(close(initial.path.cost, e.opt_cost_before));
           }
-          const CellBox box{e.ox0, base.height - 1 - e.oy1, e.ox1, base.height - 1 - e.oy0};
+          const CellBox box = e.obstacle;
           for (int y = box.y0; y <= box.y1; ++y)
             for (int x = box.x0; x <= box.x1; ++x) source.at({x, y}) = cost::kLethal;
           const Costmap previous = costmap;
           inflator.reinflate(source, box, costmap);
           std::size_t changed = 0;
           for (std::size_t c = 0; c < costmap.size(); ++c) changed += costmap.cells[c] != previous.cells[c];
-          CHECK(changed == e.changed);
+          CHECK(changed == e.changed_cells);
           auto r = policy.request(costmap, robot, goal);
           CHECK(r.stats.reason == Reason::kReplan);
           INFO(r.stats.error_message);
-          CHECK(r.stats.changed_cells == e.changed);
-          CHECK(close(r.path.cost, e.after));
+          CHECK(r.stats.changed_cells == e.changed_cells);
+          CHECK(close(r.path.cost, e.opt_cost_after));
           CHECK(path_cost(costmap, {}, r.path.cells) == Approx(r.path.cost).epsilon(1e-9));
         }
       }

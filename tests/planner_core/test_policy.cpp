@@ -7,9 +7,13 @@
 using namespace alphanav::planner_core;
 
 namespace {
-Costmap open_map() { return Costmap(60, 40, 0.05); }
+Costmap open_map() {
+  return Costmap(60, 40, 0.05);
+}
 
-double optimum(const Costmap& m, Cell s, Cell g) { return cost_to_goal(m, {}, g)[m.index(s)]; }
+double optimum(const Costmap& m, Cell s, Cell g) {
+  return cost_to_goal(m, {}, g)[m.index(s)];
+}
 
 PolicyConfig config(Algorithm a, int threshold = 0) {
   PolicyConfig c;
@@ -139,4 +143,23 @@ TEST_CASE("reuse follows the path forward and does not short-cut a U-turn") {
   auto again = policy.request(m, {2, 3}, goal);
   CHECK(again.stats.reason == Reason::kReuse);
   CHECK(again.path.cost == Approx(optimum(m, {2, 3}, goal)).epsilon(1e-9));
+}
+
+TEST_CASE("a real change also feeds the accumulated sub-threshold noise, unless told not to") {
+  for (const bool catch_up : {true, false}) {
+    PolicyConfig c = config(Algorithm::kDStarLite, 10);
+    c.catch_up_below_threshold = catch_up;
+    ReplanningPolicy policy(c);
+    Costmap m = open_map();
+    const Cell goal{55, 30};
+    REQUIRE(policy.request(m, {2, 2}, goal).stats.reason == Reason::kInitial);
+    for (int x = 10; x < 40; ++x) m.at({x, 5}) = 8;  // noise: below the threshold
+    m.at({20, 20}) = cost::kLethal;                  // a real change
+    auto r = policy.request(m, {2, 2}, goal);
+    CHECK(r.stats.reason == Reason::kReplan);
+    CHECK(r.stats.changed_cells == 1);
+    CHECK(r.stats.fed_cells == (catch_up ? 31u : 1u));
+    CHECK(policy.used().at({15, 5}) == (catch_up ? 8 : 0));
+    CHECK(path_cost(policy.used(), {}, r.path.cells) == Approx(r.path.cost).epsilon(1e-9));
+  }
 }

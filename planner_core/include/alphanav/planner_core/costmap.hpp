@@ -30,11 +30,11 @@ struct Cell {
 };
 
 struct Costmap {
-  int width = 0;            ///< [cells]
-  int height = 0;           ///< [cells]
-  double resolution = 0.05; ///< [m/cell]
-  double origin_x = 0.0;    ///< [m] corner of cell (0,0) in `map`
-  double origin_y = 0.0;    ///< [m]
+  int width = 0;                    ///< [cells]
+  int height = 0;                   ///< [cells]
+  double resolution = 0.05;         ///< [m/cell]
+  double origin_x = 0.0;            ///< [m] corner of cell (0,0) in `map`
+  double origin_y = 0.0;            ///< [m]
   std::vector<std::uint8_t> cells;  ///< row-major, width * height
 
   Costmap() = default;

@@ -30,9 +30,9 @@ class PlannerError : public std::runtime_error {
   ErrorCode code_;
 };
 
-#define ALPHANAV_PLANNER_ERROR(Name, Code) \
-  class Name : public PlannerError {       \
-   public:                                 \
+#define ALPHANAV_PLANNER_ERROR(Name, Code)                                          \
+  class Name : public PlannerError {                                                \
+   public:                                                                          \
     explicit Name(const std::string& what) : PlannerError(ErrorCode::Code, what) {} \
   }
 ALPHANAV_PLANNER_ERROR(StartOutsideMap, kStartOutsideMap);

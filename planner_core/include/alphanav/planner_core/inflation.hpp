@@ -14,9 +14,9 @@
 namespace alphanav::planner_core {
 
 struct InflationParams {
-  double inscribed_radius = 0.22;   ///< [m] robot_radius
-  double inflation_radius = 0.7;    ///< [m]
-  double cost_scaling_factor = 3.0; ///< [1/m]
+  double inscribed_radius = 0.22;    ///< [m] robot_radius
+  double inflation_radius = 0.7;     ///< [m]
+  double cost_scaling_factor = 3.0;  ///< [1/m]
 };
 
 /// An inclusive cell box [x0..x1] × [y0..y1].
@@ -43,7 +43,7 @@ class Inflator {
   InflationParams params_;
   double resolution_;
   int radius_cells_;
-  std::vector<std::uint8_t> table_;  // cost by squared distance, d2 ≤ radius²
+  std::vector<std::uint8_t> table_;            // cost by squared distance, d2 ≤ radius²
   std::vector<std::int64_t> col_, f_, out1d_;  // EDT scratch
   std::vector<int> v_;
   std::vector<double> z_;

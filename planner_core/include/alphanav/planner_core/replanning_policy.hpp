@@ -32,6 +32,12 @@ struct PolicyConfig {
   bool always_plan = false;               ///< policy "always": from scratch on every request
   int diff_threshold = 0;                 ///< [cost units] a cell changed when |new − used| > this
   double path_deviation_tolerance = 0.5;  ///< [m]
+  /// Once a change above the threshold triggers a replan, also feed the cells
+  /// that differ by less (accumulated noise): the repair costs a little more
+  /// and the path is then exactly optimal on the current costmap. false feeds
+  /// only the cells above the threshold (the paper's rule, planning on a
+  /// slightly stale picture of the noise).
+  bool catch_up_below_threshold = true;
   CostModel model;
   SearchLimits limits;
 };
@@ -40,12 +46,13 @@ struct PolicyStats {
   Reason reason = Reason::kInitial;
   ErrorCode error = ErrorCode::kNone;
   std::string error_message;
-  std::size_t changed_cells = 0;
+  std::size_t changed_cells = 0;  ///< cells with |new − used| > diff_threshold
+  std::size_t fed_cells = 0;      ///< cells given to the planner (≥ changed_cells with catch-up)
   std::size_t expanded = 0;
   std::size_t updated = 0;
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< [µs]
-  double path_cost = 0.0;     ///< CostModel units; 0 on error
-  double path_length = 0.0;   ///< [m]
+  double path_cost = 0.0;                                            ///< CostModel units; 0 on error
+  double path_length = 0.0;                                          ///< [m]
   double total_us() const { return diff_us + update_us + search_us + extract_us; }
 };
 
@@ -70,7 +77,8 @@ class ReplanningPolicy {
  private:
   PolicyResult plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason, PolicyStats stats);
   PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats);
-  void diff(const Costmap& map, std::vector<CellChange>& out) const;
+  /// Cells differing by more than `threshold` from the used costs.
+  void diff(const Costmap& map, int threshold, std::vector<CellChange>& out) const;
   void finish(PolicyResult& result, double resolution);
 
   PolicyConfig config_;

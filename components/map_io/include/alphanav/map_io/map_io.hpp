@@ -29,8 +29,8 @@ void write_pgm(const std::string& path, const GreyImage& image);
 enum class MapMode { kTrinary, kScale, kRaw };
 
 struct MapMetadata {
-  std::string image;  ///< resolved path of the image
-  double resolution = 0.0;  ///< [m/cell]
+  std::string image;             ///< resolved path of the image
+  double resolution = 0.0;       ///< [m/cell]
   double origin[3] = {0, 0, 0};  ///< [m, m, rad] of the lower-left pixel's corner
   bool negate = false;
   double occupied_thresh = 0.65;
@@ -69,5 +69,20 @@ std::vector<MovingAiScenario> load_movingai_scen(const std::string& path);
 
 /// Loads either a map_server `.yaml` or a Moving AI `.map` as a costmap.
 planner_core::Costmap load_any_map(const std::string& path);
+
+}  // namespace alphanav::map_io
+
+namespace alphanav::map_io {
+
+/// An 8-bit RGB image, row 0 = top.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  ///< 3 bytes per pixel
+};
+void write_png(const std::string& path, const RgbImage& image);
+
+/// Draws a costmap (free white → cost grey → lethal black, unknown blue-grey)
+/// with the map frame's y up, and `path` in red over it.
+RgbImage render_costmap(const planner_core::Costmap& map, const std::vector<planner_core::Cell>& path);
 
 }  // namespace alphanav::map_io

@@ -1,0 +1,171 @@
+// alphanav bench replan: the shared "two obstacles" events as 2 Hz episodes,
+// for D* Lite with the diff policy and the static planners with and without it.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <random>
+
+#include "alphanav/map_io/scenarios.hpp"
+#include "alphanav/planner_core/replanning_policy.hpp"
+#include "bench_support.hpp"
+#include "commands.hpp"
+#include "json_writer.hpp"
+#include "replan_episode.hpp"
+
+namespace alphanav::cli {
+
+using namespace planner_core;
+
+int bench_replan(const Args& args) {
+  const Options o(args,
+                  {"--map", "--events", "--pairs", "--threshold", "--runs", "--robot-radius", "--inflation-radius",
+                   "--cost-scaling-factor"},
+                  {"--json"});
+  const std::string map_path = o.require("--map");
+  const std::string events_path = o.require("--events");
+  EpisodeOptions eo;
+  eo.diff_threshold = static_cast<int>(o.integer("--threshold", 5));
+  const long long max_pairs = o.integer("--pairs", 0);
+  const auto params = inflation_from(o);
+  const Costmap source = map_io::to_costmap(map_io::load_occupancy_map(map_path));
+  const auto events = map_io::load_replan_events(events_path, source.height);
+
+  std::vector<std::string> runs = {"dstar_lite", "astar_diff", "astar_always", "dijkstra_diff", "dijkstra_always"};
+  if (o.has("--runs")) {
+    runs.clear();
+    std::string list = o.get("--runs", "");
+    for (std::size_t p = 0; p <= list.size();) {
+      const std::size_t q = std::min(list.find(',', p), list.size());
+      runs.push_back(list.substr(p, q - p));
+      p = q + 1;
+    }
+  }
+  std::map<std::string, std::vector<EpisodeRequest>> results;
+  for (const auto& run : runs) {
+    ReplanningPolicy policy(policy_for_run(run, eo));
+    results[run] = run_episodes(policy, source, params, events, eo, static_cast<int>(max_pairs));
+  }
+
+  const char* kinds[] = {"initial", "reuse", "noise", "event1", "event2", "goal_change"};
+  auto select = [&](const std::string& run, const std::string& kind) {
+    std::vector<double> us;
+    std::vector<double> exp;
+    std::size_t mismatches = 0;
+    for (const auto& r : results[run])
+      if (r.kind == kind) {
+        us.push_back(r.us);
+        exp.push_back(static_cast<double>(r.expanded));
+        if (!std::isnan(r.opt_cost) && !(std::abs(r.cost - r.opt_cost) <= std::max(0.051, 1e-5 * r.opt_cost)))
+          ++mismatches;
+        if (!r.error.empty()) ++mismatches;
+      }
+    return std::make_tuple(us, exp, mismatches);
+  };
+  auto episode_totals = [&](const std::string& run) {
+    std::map<int, double> per_pair;
+    for (const auto& r : results[run]) per_pair[r.pair] += r.us;
+    std::vector<double> v;
+    for (const auto& [p, us] : per_pair) v.push_back(us);
+    return v;
+  };
+
+  std::size_t all_mismatches = 0;
+  JsonWriter j(std::cout);
+  if (o.has("--json")) {
+    j.begin_object().field("map", map_path).field("events", events_path).field("diff_threshold", eo.diff_threshold);
+    j.key("runs").begin_object();
+    for (const auto& run : runs) {
+      j.key(run).begin_array();
+      for (const auto& r : results[run]) {
+        j.begin_object()
+            .field("pair", r.pair)
+            .field("kind", r.kind)
+            .field("reason", r.reason)
+            .field("us", r.us)
+            .field("expanded", r.expanded)
+            .field("changed_cells", r.changed_cells)
+            .field("cost", r.cost);
+        if (std::isnan(r.opt_cost))
+          j.key("opt_cost").null();
+        else
+          j.field("opt_cost", r.opt_cost);
+        if (!r.error.empty()) j.field("error", r.error);
+        j.end_object();
+      }
+      j.end_array();
+    }
+    j.end_object();
+    j.key("summary").begin_object();
+  } else {
+    std::printf("%s: %zu events; times in us (p50 / p95 / max), expansions p50, mismatches vs optimal\n",
+                map_path.c_str(), events.size());
+  }
+  for (const auto& run : runs) {
+    if (o.has("--json")) j.key(run).begin_object();
+    if (!o.has("--json")) std::printf("%s\n", run.c_str());
+    for (const char* kind : kinds) {
+      auto [us, exp, mm] = select(run, kind);
+      all_mismatches += mm;
+      if (o.has("--json")) {
+        j.key(kind)
+            .begin_object()
+            .field("count", us.size())
+            .field("p50_us", quantile(us, 0.5))
+            .field("p90_us", quantile(us, 0.9))
+            .field("p95_us", quantile(us, 0.95))
+            .field("max_us", quantile(us, 1.0))
+            .field("p50_expanded", quantile(exp, 0.5))
+            .field("mismatches", mm)
+            .end_object();
+      } else {
+        std::printf("  %-12s n=%-3zu %10.1f / %10.1f / %10.1f   exp %9.0f   mismatches %zu\n", kind, us.size(),
+                    quantile(us, 0.5), quantile(us, 0.95), quantile(us, 1.0), quantile(exp, 0.5), mm);
+      }
+    }
+    const auto totals = episode_totals(run);
+    if (o.has("--json"))
+      j.field("episode_p50_us", quantile(totals, 0.5)).field("episode_max_us", quantile(totals, 1.0)).end_object();
+    else
+      std::printf("  episode total p50 %.1f us, max %.1f us\n", quantile(totals, 0.5), quantile(totals, 1.0));
+  }
+  // Speed-ups of D* Lite's repair over A* from scratch on the same events.
+  if (results.count("dstar_lite") && results.count("astar_always")) {
+    std::vector<double> ratios;
+    std::map<std::pair<int, std::string>, double> astar;
+    for (const auto& r : results["astar_always"]) astar[{r.pair, r.kind}] = r.us;
+    std::vector<double> d_ev, a_ev;
+    for (const auto& r : results["dstar_lite"])
+      if (r.kind == "event1" || r.kind == "event2") {
+        const double a = astar[{r.pair, r.kind}];
+        ratios.push_back(a / std::max(r.us, 1e-3));
+        d_ev.push_back(r.us);
+        a_ev.push_back(a);
+      }
+    const double r50 = quantile(a_ev, 0.5) / std::max(quantile(d_ev, 0.5), 1e-3);
+    const double r90 = quantile(a_ev, 0.9) / std::max(quantile(d_ev, 0.9), 1e-3);
+    if (o.has("--json")) {
+      j.key("event_speedup_vs_astar")
+          .begin_object()
+          .field("p50_time_ratio", r50)
+          .field("p90_time_ratio", r90)
+          .field("per_event_ratio_p10", quantile(ratios, 0.1))
+          .field("per_event_ratio_p50", quantile(ratios, 0.5))
+          .field("per_event_ratio_p90", quantile(ratios, 0.9))
+          .end_object();
+    } else {
+      std::printf(
+          "event replans, A* from scratch / D* Lite: p50 %.1fx, p90 %.1fx (per event p10/p50/p90 %.1f/%.1f/%.1fx)\n",
+          r50, r90, quantile(ratios, 0.1), quantile(ratios, 0.5), quantile(ratios, 0.9));
+    }
+  }
+  if (o.has("--json")) {
+    j.field("mismatches", all_mismatches).end_object().end_object();
+    std::cout << "\n";
+  } else {
+    std::printf("mismatches: %zu\n", all_mismatches);
+  }
+  return all_mismatches == 0 ? 0 : 3;
+}
+
+}  // namespace alphanav::cli

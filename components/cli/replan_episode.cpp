@@ -1,0 +1,93 @@
+#include "replan_episode.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "bench_support.hpp"
+
+namespace alphanav::cli {
+
+using namespace planner_core;
+
+PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
+  PolicyConfig c;
+  c.diff_threshold = o.diff_threshold;
+  if (run == "dstar_lite") {
+    c.algorithm = Algorithm::kDStarLite;
+  } else if (run == "astar_diff" || run == "astar_always") {
+    c.algorithm = Algorithm::kAStar;
+    c.always_plan = run == "astar_always";
+  } else if (run == "dijkstra_diff" || run == "dijkstra_always") {
+    c.algorithm = Algorithm::kDijkstra;
+    c.always_plan = run == "dijkstra_always";
+  } else {
+    throw UsageError("unknown run '" + run +
+                     "' (expected dstar_lite, astar_diff, astar_always, dijkstra_diff, dijkstra_always)");
+  }
+  return c;
+}
+
+std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap& source, const InflationParams& params,
+                                         const std::vector<map_io::ReplanEvent>& events, const EpisodeOptions& o,
+                                         int max_pairs) {
+  std::vector<EpisodeRequest> out;
+  Inflator inflator(params, source.resolution);
+  Costmap base;
+  inflator.inflate(source, base);
+  std::mt19937 rng(42);
+  const int step = std::max(1, static_cast<int>(std::lround(o.advance_per_request / source.resolution)));
+  int pairs = 0;
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) {
+    const auto& e1 = events[i];
+    const auto& e2 = events[i + 1];
+    if (e1.ev != 1 || e2.ev != 2 || e1.id != e2.id) continue;
+    if (max_pairs > 0 && pairs >= max_pairs) break;
+    ++pairs;
+    policy.reset();
+    auto request = [&](const Costmap& map, Cell robot, Cell goal, const char* kind, double opt) {
+      const auto t0 = BenchClock::now();
+      const PolicyResult r = policy.request(map, robot, goal);
+      EpisodeRequest q;
+      q.us = micros(t0, BenchClock::now());
+      q.pair = e1.id;
+      q.kind = kind;
+      q.reason = reason_name(r.stats.reason);
+      q.expanded = r.stats.expanded;
+      q.changed_cells = r.stats.changed_cells;
+      q.cost = r.path.cost;
+      q.opt_cost = opt;
+      q.error = r.stats.error_message;
+      out.push_back(q);
+      return r;
+    };
+    // The episode starts where event 1's robot stands (its path is what the
+    // obstacles are dropped onto).
+    const PolicyResult first = request(base, e1.robot, e1.goal, "initial", e1.opt_cost_before);
+    Cell robot = e1.robot;
+    for (int k = 1; k <= o.reuse_requests && !first.path.cells.empty(); ++k) {
+      const std::size_t at = std::min(first.path.cells.size() - 1, static_cast<std::size_t>(k * step));
+      robot = first.path.cells[at];
+      request(base, robot, e1.goal, "reuse", NAN);
+    }
+    Costmap noisy = base;
+    std::uniform_int_distribution<std::size_t> cell(0, noisy.size() - 1);
+    std::uniform_int_distribution<int> delta(-o.diff_threshold, o.diff_threshold);
+    for (std::size_t n = 0; n < noisy.size() / 100; ++n) {
+      auto& c = noisy.cells[cell(rng)];
+      if (c < 240) c = static_cast<std::uint8_t>(std::clamp(int{c} + delta(rng), 0, 240));
+    }
+    request(noisy, robot, e1.goal, "noise", NAN);
+    Costmap src = source, costmap = base;
+    for (const auto* e : {&e1, &e2}) {
+      for (int y = e->obstacle.y0; y <= e->obstacle.y1; ++y)
+        for (int x = e->obstacle.x0; x <= e->obstacle.x1; ++x) src.at({x, y}) = cost::kLethal;
+      inflator.reinflate(src, e->obstacle, costmap);
+      request(costmap, e->robot, e->goal, e == &e1 ? "event1" : "event2", e->opt_cost_after);
+    }
+    request(costmap, e2.robot, e1.start, "goal_change", NAN);
+  }
+  return out;
+}
+
+}  // namespace alphanav::cli

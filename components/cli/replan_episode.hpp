@@ -1,0 +1,40 @@
+// One "two obstacles dropped onto the path" episode per event pair, at 2 Hz:
+// initial plan, unchanged requests while the robot advances 0.1 m per request
+// (0.2 m/s), a below-threshold noise request, event 1, event 2, goal change.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "alphanav/map_io/scenarios.hpp"
+#include "alphanav/planner_core/inflation.hpp"
+#include "alphanav/planner_core/replanning_policy.hpp"
+
+namespace alphanav::cli {
+
+struct EpisodeOptions {
+  int diff_threshold = 5;            ///< [cost units]
+  int reuse_requests = 4;            ///< unchanged requests before the noise one
+  double advance_per_request = 0.1;  ///< [m] 0.2 m/s at 2 Hz
+};
+
+struct EpisodeRequest {
+  int pair = 0;
+  std::string kind;    ///< initial | reuse | noise | event1 | event2 | goal_change
+  std::string reason;  ///< what the policy decided
+  double us = 0;       ///< wall time of the request [µs]
+  std::size_t expanded = 0, changed_cells = 0;
+  double cost = 0;
+  double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests
+  std::string error;
+};
+
+/// "dstar_lite" | "astar_diff" | "astar_always" | "dijkstra_diff" | "dijkstra_always".
+planner_core::PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o);
+
+std::vector<EpisodeRequest> run_episodes(planner_core::ReplanningPolicy& policy, const planner_core::Costmap& source,
+                                         const planner_core::InflationParams& params,
+                                         const std::vector<map_io::ReplanEvent>& events, const EpisodeOptions& o,
+                                         int max_pairs);
+
+}  // namespace alphanav::cli

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The bench and plan commands end to end on small workloads: exact results
+# (a mismatch makes the bench exit 3), stable JSON keys, clear usage errors.
+# Timing is never asserted here; the benches themselves are the speed proof.
+set -u
+alphanav="$1"
+shared="$2"
+if [ ! -d "$shared/benchmarks" ]; then
+  echo "skipped: shared data $shared/benchmarks is absent"
+  exit 0
+fi
+m="$shared/benchmarks/movingai"
+n="$shared/benchmarks/nav2_maps"
+failures=0
+check() {  # name, command...
+  local name="$1"; shift
+  local out rc
+  out="$("$@" 2>&1)"; rc=$?
+  if [ $rc -eq 0 ]; then echo "ok: $name"; else echo "FAIL: $name (exit $rc): $out"; failures=$((failures + 1)); fi
+  LAST="$out"
+}
+has() {  # name, fixed string
+  if grep -qF -- "$2" <<<"$LAST"; then echo "ok: $1"; else echo "FAIL: $1: no '$2' in: $LAST"; failures=$((failures + 1)); fi
+}
+
+for algo in dstar_lite astar dijkstra; do
+  check "movingai arena2 $algo" "$alphanav" bench movingai --map "$m/dao/arena2.map" --algo $algo --every 60 --json
+  has "movingai json $algo" '"mismatches":0'
+  has "movingai json keys $algo" '"scenarios":[{"index":0,"start":['
+done
+check "replan tb3 (3 pairs)" "$alphanav" bench replan --map "$n/tb3_sandbox.yaml" \
+  --events "$n/scenarios/tb3_sandbox_events.tsv" --pairs 3 --json
+has "replan json" '"mismatches":0}'
+has "replan kinds" '"kind":"event2"'
+has "replan runs" '"dijkstra_always":['
+check "paper (2 pairs)" "$alphanav" bench paper --shared "$shared" --pairs 2
+has "paper table" "Table III"
+check "plan metres" "$alphanav" plan --map "$n/tb3_sandbox.yaml" --start=-1.5,-0.5 --goal 1.5,0.5 --json
+has "plan json" '"path":[['
+
+# Bad input: exit code 2 and a message naming what was wrong.
+bad() {  # name, expected text, command...
+  local name="$1" want="$2"; shift 2
+  local out rc
+  out="$("$@" 2>&1)"; rc=$?
+  if [ $rc -ne 0 ] && grep -qF -- "$want" <<<"$out"; then echo "ok: $name"; else
+    echo "FAIL: $name (exit $rc): $out"; failures=$((failures + 1)); fi
+}
+bad "unknown algo" "bfs" "$alphanav" plan --map "$n/tb3_sandbox.yaml" --start 0,0 --goal 1,1 --algo bfs
+bad "start outside" "--start" "$alphanav" plan --map "$n/tb3_sandbox.yaml" --start 50,0 --goal 1,1
+bad "bad pair" "'1;2'" "$alphanav" plan --map "$n/tb3_sandbox.yaml" --start '1;2' --goal 1,1
+bad "unknown option" "--frob" "$alphanav" bench movingai --map "$m/dao/arena2.map" --frob
+bad "missing map" "/nonexistent.map" "$alphanav" bench movingai --map /nonexistent.map
+bad "goal in a wall" "goal" "$alphanav" plan --map "$m/dao/arena2.map" --start 5,112 --goal 0,0
+
+[ $failures -eq 0 ] && echo "all bench smoke checks passed"
+[ $failures -eq 0 ]
