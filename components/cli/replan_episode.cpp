@@ -73,9 +73,12 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
     Costmap noisy = base;
     std::uniform_int_distribution<std::size_t> cell(0, noisy.size() - 1);
     std::uniform_int_distribution<int> delta(-o.diff_threshold, o.diff_threshold);
+    // Noise relative to the clean map (never accumulated), so no cell moves
+    // by more than the threshold.
     for (std::size_t n = 0; n < noisy.size() / 100; ++n) {
-      auto& c = noisy.cells[cell(rng)];
-      if (c < 240) c = static_cast<std::uint8_t>(std::clamp(int{c} + delta(rng), 0, 240));
+      const std::size_t k = cell(rng);
+      const int c = base.cells[k];
+      if (c < 240) noisy.cells[k] = static_cast<std::uint8_t>(std::clamp(c + delta(rng), 0, 240));
     }
     request(noisy, robot, e1.goal, "noise", NAN);
     Costmap src = source, costmap = base;

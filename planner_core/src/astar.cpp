@@ -17,6 +17,7 @@ void AStarPlanner::prepare(std::size_t cells) {
     parent_.assign(cells, 0);
     stamp_.assign(cells, 0);
     pos_.assign(cells, IndexedHeap::kNotInHeap);
+    open_.rebind({pos_.data(), 1});
     closed_.assign(cells, 0);
     search_id_ = 0;
   }
@@ -96,7 +97,7 @@ std::vector<double> cost_to_goal(const Costmap& map, const CostModel& model, Cel
   std::vector<double> g(map.size(), INFINITY);
   std::vector<std::int32_t> pos(map.size(), IndexedHeap::kNotInHeap);
   std::vector<std::uint8_t> done(map.size(), 0);
-  IndexedHeap heap(pos);
+  IndexedHeap heap({pos.data(), 1});
   const auto t = static_cast<std::uint32_t>(map.index(goal));
   g[t] = 0.0;
   heap.push(t, {0.0, 0.0});

@@ -8,36 +8,42 @@
 
 namespace alphanav::planner_core {
 
+namespace {
+std::string cell_text(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+}  // namespace
+
 DStarLite::DStarLite(CostModel model) : Planner(model) {}
 
-Key DStarLite::key(std::uint32_t s) const {
-  const double m = std::min(g(s), rhs(s));
-  const auto W = static_cast<std::uint32_t>(map_.width);
-  const Cell c{static_cast<int>(s % W), static_cast<int>(s / W)};
-  return {m + model_.heuristic(start_, c) + km_, m};
+Key DStarLite::key(const Node& n, int x, int y) const {
+  const double m = n.stamp == search_id_ ? std::min(n.g, n.rhs) : INFINITY;
+  return {m + model_.heuristic(start_, {x, y}) + km_, m};
 }
 
-void DStarLite::touch(std::uint32_t s) {
-  if (stamp_[s] != search_id_) {
-    stamp_[s] = search_id_;
-    g_[s] = INFINITY;
-    rhs_[s] = INFINITY;
+DStarLite::Node& DStarLite::touch(std::uint32_t s) {
+  Node& n = nodes_[s];
+  if (n.stamp != search_id_) {
+    n.stamp = search_id_;
+    n.g = INFINITY;
+    n.rhs = INFINITY;
   }
+  return n;
 }
 
-void DStarLite::update_vertex(std::uint32_t s) {
+void DStarLite::update_vertex(std::uint32_t s, const Node& n, int x, int y) {
   ++stats_.updated;
-  const bool inconsistent = g(s) != rhs(s);
-  if (inconsistent)
-    open_.push_or_update(s, key(s));
-  else if (open_.contains(s))
+  if (n.g != n.rhs)
+    open_.push_or_update(s, key(n, x, y));
+  else if (pos_[s] != IndexedHeap::kNotInHeap)
     open_.remove(s);
 }
 
-double DStarLite::min_successor(std::uint32_t s) const {
+double DStarLite::min_successor(std::uint32_t s, int x, int y) const {
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
   double best = INFINITY;
-  detail::for_each_successor(view, s, [&](std::uint32_t v, double c) { best = std::min(best, c + g(v)); });
+  detail::for_each_successor(view, s, x, y,
+                             [&](std::uint32_t v, double c, int, int) { best = std::min(best, c + g(v)); });
   return best;
 }
 
@@ -47,6 +53,7 @@ void DStarLite::compute_shortest_path() {
       std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                              std::chrono::duration<double>(limits_.max_seconds));
   const std::size_t first = stats_.expanded;
+  const auto W = static_cast<std::uint32_t>(map_.width);
   // Keys are sums of irrational step costs, so a vertex on an optimal path
   // can round to a first key a few ulps above the start's. Processing every
   // vertex up to key(start) + a relative slack (and until the start itself is
@@ -54,15 +61,18 @@ void DStarLite::compute_shortest_path() {
   // the argmin(c + g) walk of path() only ever meets consistent vertices.
   auto must_continue = [&] {
     if (open_.empty()) return false;
+    const Node& s = nodes_[s_start_];
     if (rhs(s_start_) != g(s_start_)) return true;
-    const Key ks = key(s_start_);
+    const Key ks = key(s, start_.x, start_.y);
     const double slack = 1e-9 * std::max(1.0, std::abs(ks.k1));
     return open_.top_key().k1 <= ks.k1 + slack;
   };
   while (must_continue()) {
     const std::uint32_t u = open_.top();
+    const int ux = static_cast<int>(u % W), uy = static_cast<int>(u / W);
+    Node& nu = nodes_[u];
     const Key k_old = open_.top_key();
-    const Key k_new = key(u);
+    const Key k_new = key(nu, ux, uy);
     if (k_old < k_new) {
       open_.update(u, k_new);
       continue;
@@ -72,30 +82,32 @@ void DStarLite::compute_shortest_path() {
       throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
     if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
       throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
-    if (g(u) > rhs(u)) {
-      g_[u] = rhs_[u];
+    if (nu.g > nu.rhs) {  // overconsistent: settle it, as Dijkstra would
+      nu.g = nu.rhs;
       open_.remove(u);
-      const double gu = g_[u];
-      detail::for_each_predecessor(view, u, [&](std::uint32_t p, double c) {
+      const double gu = nu.g;
+      detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double c, int px, int py) {
         if (p == s_goal_) return;
-        touch(p);
+        Node& np = touch(p);
         const double via = c + gu;
-        if (via < rhs_[p]) {
-          rhs_[p] = via;
-          update_vertex(p);
+        if (via < np.rhs) {
+          np.rhs = via;
+          update_vertex(p, np, px, py);
         }
       });
-    } else {
-      const double g_old = g_[u];
-      g_[u] = INFINITY;
-      detail::for_each_predecessor(view, u, [&](std::uint32_t p, double c) {
+    } else {  // underconsistent: its cost went up; re-derive what leaned on it
+      const double g_old = nu.g;
+      nu.g = INFINITY;
+      detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double c, int px, int py) {
         if (p == s_goal_) return;
-        touch(p);
-        if (rhs_[p] == c + g_old) rhs_[p] = min_successor(p);
-        update_vertex(p);
+        Node& np = touch(p);
+        if (np.rhs == c + g_old) {
+          np.rhs = min_successor(p, px, py);
+          update_vertex(p, np, px, py);
+        }
       });
-      if (u != s_goal_) rhs_[u] = min_successor(u);
-      update_vertex(u);
+      if (u != s_goal_) nu.rhs = min_successor(u, ux, uy);
+      update_vertex(u, nu, ux, uy);
     }
   }
 }
@@ -103,12 +115,11 @@ void DStarLite::compute_shortest_path() {
 GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   check_request(map, start, goal);
   stats_ = {};
-  if (map_.size() != map.size()) {
+  if (nodes_.size() != map.size()) {
     open_.clear();
-    g_.assign(map.size(), INFINITY);
-    rhs_.assign(map.size(), INFINITY);
-    stamp_.assign(map.size(), 0);
+    nodes_.assign(map.size(), Node{INFINITY, INFINITY, 0});
     pos_.assign(map.size(), IndexedHeap::kNotInHeap);
+    open_.rebind({pos_.data(), 1});
     mark_.assign(map.size(), 0);
     search_id_ = 0;
     mark_id_ = 0;
@@ -116,7 +127,7 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   open_.clear();
   map_ = map;
   if (++search_id_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (auto& n : nodes_) n.stamp = 0;
     search_id_ = 1;
   }
   start_ = last_ = start;
@@ -125,9 +136,9 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   s_goal_ = static_cast<std::uint32_t>(map_.index(goal));
   km_ = 0.0;
   planned_ = true;
-  touch(s_goal_);
-  rhs_[s_goal_] = 0.0;
-  open_.push(s_goal_, key(s_goal_));
+  Node& ng = touch(s_goal_);
+  ng.rhs = 0.0;
+  open_.push(s_goal_, key(ng, goal.x, goal.y));
   compute_shortest_path();
   return path();
 }
@@ -140,9 +151,7 @@ GridPath DStarLite::update(const std::vector<CellChange>& changes, Cell new_star
 
 void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   if (!planned_) throw NoPath("D* Lite update() before plan()");
-  if (!map_.contains(new_start))
-    throw StartOutsideMap("start cell (" + std::to_string(new_start.x) + ", " + std::to_string(new_start.y) +
-                          ") is outside the map");
+  if (!map_.contains(new_start)) throw StartOutsideMap("start cell " + cell_text(new_start) + " is outside the map");
   stats_ = {};
   km_ += model_.heuristic(last_, new_start);
   last_ = new_start;
@@ -164,43 +173,47 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
         affected_.push_back(n);
       }
     });
+  const auto W = static_cast<std::uint32_t>(map_.width);
   for (const std::uint32_t u : affected_) {
     if (u == s_goal_) continue;
-    touch(u);
-    rhs_[u] = min_successor(u);
-    update_vertex(u);
+    const int ux = static_cast<int>(u % W), uy = static_cast<int>(u / W);
+    Node& n = touch(u);
+    n.rhs = min_successor(u, ux, uy);
+    update_vertex(u, n, ux, uy);
   }
   if (weights_[map_.cells[s_goal_]] == INFINITY)
     throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(map_.cells[s_goal_]) + ")");
 }
 
 GridPath DStarLite::path() const {
-  if (g(s_start_) == INFINITY && rhs(s_start_) == INFINITY)
-    throw NoPath("no path from (" + std::to_string(start_.x) + ", " + std::to_string(start_.y) + ") to (" +
-                 std::to_string(goal_.x) + ", " + std::to_string(goal_.y) + ")");
+  if (g(s_start_) == INFINITY) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
   GridPath out;
   std::uint32_t s = s_start_;
+  int x = start_.x, y = start_.y;
   out.cells.push_back(start_);
   const std::size_t max_steps = map_.size();
   for (std::size_t step = 0; s != s_goal_; ++step) {
     if (step >= max_steps) throw NoPath("path extraction did not reach the goal (inconsistent search)");
     double best = INFINITY, best_c = 0.0;
     std::uint32_t next = s;
-    detail::for_each_successor(view, s, [&](std::uint32_t v, double c) {
+    int nx = x, ny = y;
+    detail::for_each_successor(view, s, x, y, [&](std::uint32_t v, double c, int vx, int vy) {
       const double total = c + g(v);
       if (total < best) {
         best = total;
         best_c = c;
         next = v;
+        nx = vx;
+        ny = vy;
       }
     });
-    if (best == INFINITY)
-      throw NoPath("no path from (" + std::to_string(start_.x) + ", " + std::to_string(start_.y) + ") to (" +
-                   std::to_string(goal_.x) + ", " + std::to_string(goal_.y) + ")");
+    if (best == INFINITY) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
     out.cost += best_c;
     s = next;
-    out.cells.push_back(map_.cell_of(s));
+    x = nx;
+    y = ny;
+    out.cells.push_back({x, y});
   }
   return out;
 }

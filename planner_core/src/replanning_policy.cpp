@@ -75,23 +75,24 @@ PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start,
                                                  PolicyStats stats) {
   PolicyResult result;
   auto t0 = Clock::now();
-  used_ = map;
-  stats.update_us = us_since(t0);
+  if (&map != &used_) used_ = map;
+  stats.update_us += us_since(t0);
   t0 = Clock::now();
   if (dstar_ != nullptr) {
     // plan() searches and extracts; time the extraction on its own.
     dstar_->plan(used_, start, goal);
     const auto t1 = Clock::now();
-    stats.search_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    stats.search_us += std::chrono::duration<double, std::micro>(t1 - t0).count();
     result.path = dstar_->path();
-    stats.extract_us = us_since(t1);
+    stats.extract_us += us_since(t1);
   } else {
     result.path = planner_->plan(used_, start, goal);
-    stats.search_us = us_since(t0);
+    stats.search_us += us_since(t0);
   }
   stats.reason = reason;
-  stats.expanded = planner_->stats().expanded;
-  stats.updated = planner_->stats().updated;
+  stats.expanded += planner_->stats().expanded;
+  stats.updated += planner_->stats().updated;
+  scratch_expansions_ = planner_->stats().expanded;
   result.stats = stats;
   has_previous_ = true;
   goal_ = goal;
@@ -109,7 +110,27 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     dstar_->apply(changes, start);
     stats.update_us = us_since(t0);
     t0 = Clock::now();
-    dstar_->repair();
+    const auto budget = static_cast<std::size_t>(config_.repair_budget *
+                                                 static_cast<double>(std::max<std::size_t>(scratch_expansions_, 1000)));
+    SearchLimits limits = config_.limits;
+    const bool budgeted = config_.repair_budget > 0 && (limits.max_expansions == 0 || budget < limits.max_expansions);
+    if (budgeted) limits.max_expansions = budget;
+    dstar_->set_limits(limits);
+    try {
+      dstar_->repair();
+      dstar_->set_limits(config_.limits);
+    } catch (const Timeout&) {
+      dstar_->set_limits(config_.limits);
+      if (!budgeted) throw;
+      // Over budget: a new search is cheaper than finishing the repair.
+      for (const auto& c : changes) used_.cells[c.index] = c.cost;
+      stats.fallback = true;
+      stats.expanded = dstar_->stats().expanded;
+      stats.updated = dstar_->stats().updated;
+      stats.search_us = us_since(t0);
+      const Cell goal = goal_;
+      return plan_from_scratch(used_, start, goal, reason, stats);
+    }
     stats.search_us = us_since(t0);
     t0 = Clock::now();
     result.path = dstar_->path();

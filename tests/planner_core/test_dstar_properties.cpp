@@ -20,7 +20,11 @@ Costmap random_map(std::mt19937& rng, int w, int h) {
   std::uniform_int_distribution<int> kind(0, 99), cost(1, 252);
   for (auto& c : m.cells) {
     const int k = kind(rng);
-    c = k < 18 ? cost::kLethal : k < 21 ? cost::kInscribed : k < 24 ? cost::kUnknown : k < 55 ? cost(rng) : 0;
+    c = static_cast<std::uint8_t>(k < 18   ? cost::kLethal
+                                  : k < 21 ? cost::kInscribed
+                                  : k < 24 ? cost::kUnknown
+                                  : k < 55 ? cost(rng)
+                                           : 0);
   }
   return m;
 }

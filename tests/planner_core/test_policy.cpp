@@ -163,3 +163,25 @@ TEST_CASE("a real change also feeds the accumulated sub-threshold noise, unless 
     CHECK(path_cost(policy.used(), {}, r.path.cells) == Approx(r.path.cost).epsilon(1e-9));
   }
 }
+
+TEST_CASE("a D* Lite repair over its budget falls back to a new plan, still optimal") {
+  PolicyConfig c = config(Algorithm::kDStarLite);
+  c.repair_budget = 0.01;  // any real repair is over budget
+  ReplanningPolicy policy(c);
+  Costmap m(200, 150, 0.05);
+  const Cell goal{190, 140};
+  REQUIRE(policy.request(m, {2, 2}, goal).stats.reason == Reason::kInitial);
+  for (int y = 0; y < 140; ++y) m.at({100, y}) = cost::kLethal;
+  auto r = policy.request(m, {2, 2}, goal);
+  CHECK(r.stats.reason == Reason::kReplan);
+  CHECK(r.stats.fallback);
+  CHECK(r.path.cost == Approx(optimum(m, {2, 2}, goal)).epsilon(1e-9));
+  // Within budget (the default) the same change is repaired in place.
+  ReplanningPolicy normal(config(Algorithm::kDStarLite));
+  Costmap m2(200, 150, 0.05);
+  REQUIRE(normal.request(m2, {2, 2}, goal).stats.reason == Reason::kInitial);
+  m2.at({150, 120}) = cost::kLethal;
+  auto r2 = normal.request(m2, {2, 2}, goal);
+  CHECK_FALSE(r2.stats.fallback);
+  CHECK(r2.path.cost == Approx(optimum(m2, {2, 2}, goal)).epsilon(1e-9));
+}

@@ -25,7 +25,7 @@ class AStarPlanner : public Planner {
   std::vector<std::int32_t> pos_;
   std::vector<std::uint8_t> closed_;
   std::uint32_t search_id_ = 0;
-  IndexedHeap open_{pos_};
+  IndexedHeap open_;
 };
 
 /// Backward Dijkstra from `goal` over the whole map: cost-to-goal of every

@@ -48,13 +48,24 @@ class DStarLite : public Planner {
   const Costmap& costs() const { return map_; }
 
  private:
-  Key key(std::uint32_t s) const;
-  void touch(std::uint32_t s);
-  void update_vertex(std::uint32_t s);
-  double min_successor(std::uint32_t s) const;
+  // One record per cell: what an expansion reads and writes sits together.
+  struct Node {
+    double g;
+    double rhs;
+    std::uint32_t stamp;  // == search_id_: g/rhs valid, else both infinity
+  };
+  static_assert(sizeof(Node) == 24, "Node must pack to 24 bytes");
+  // Heap positions live apart from the nodes: every sift step writes some,
+  // and a compact array keeps those writes in cache.
+  std::vector<std::int32_t> pos_;
+
+  Key key(const Node& n, int x, int y) const;
+  Node& touch(std::uint32_t s);
+  void update_vertex(std::uint32_t s, const Node& n, int x, int y);
+  double min_successor(std::uint32_t s, int x, int y) const;
   void compute_shortest_path();
-  double g(std::uint32_t s) const { return stamp_[s] == search_id_ ? g_[s] : INFINITY; }
-  double rhs(std::uint32_t s) const { return stamp_[s] == search_id_ ? rhs_[s] : INFINITY; }
+  double g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : INFINITY; }
+  double rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : INFINITY; }
 
   Costmap map_;
   Cell start_, goal_;
@@ -62,12 +73,10 @@ class DStarLite : public Planner {
   Cell last_;
   double km_ = 0.0;
   bool planned_ = false;
-  std::vector<double> g_, rhs_;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::int32_t> pos_;
+  std::vector<Node> nodes_;
   std::vector<std::uint32_t> mark_;  // dedup of affected vertices per update
   std::uint32_t search_id_ = 0, mark_id_ = 0;
-  IndexedHeap open_{pos_};
+  IndexedHeap open_;
   std::vector<std::uint32_t> affected_;
 };
 

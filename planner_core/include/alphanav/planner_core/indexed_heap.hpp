@@ -14,13 +14,25 @@ struct Key {
   friend bool operator<(const Key& a, const Key& b) { return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2); }
 };
 
+/// Where the heap keeps each cell's position: an int32 per cell, possibly a
+/// member of a larger per-cell record (stride in int32 units), so the search
+/// state of a cell shares one cache line.
+struct PositionArray {
+  std::int32_t* base = nullptr;
+  std::size_t stride = 1;
+  std::int32_t& operator[](std::uint32_t cell) const { return base[static_cast<std::size_t>(cell) * stride]; }
+};
+
 class IndexedHeap {
  public:
   static constexpr std::int32_t kNotInHeap = -1;
 
   /// `pos[i]` is where cell i sits in the heap, or kNotInHeap; the caller
   /// resets entries of cells it (re)initialises.
-  explicit IndexedHeap(std::vector<std::int32_t>& pos) : pos_(pos) {}
+  IndexedHeap() = default;
+  explicit IndexedHeap(PositionArray pos) : pos_(pos) {}
+  /// Re-points the heap at a (re)allocated position array; the heap must be empty.
+  void rebind(PositionArray pos) { pos_ = pos; }
 
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
@@ -107,7 +119,7 @@ class IndexedHeap {
     pos_[e.cell] = static_cast<std::int32_t>(i);
   }
   std::vector<Entry> heap_;
-  std::vector<std::int32_t>& pos_;
+  PositionArray pos_;
 };
 
 }  // namespace alphanav::planner_core

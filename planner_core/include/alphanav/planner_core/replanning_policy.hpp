@@ -38,6 +38,11 @@ struct PolicyConfig {
   /// only the cells above the threshold (the paper's rule, planning on a
   /// slightly stale picture of the noise).
   bool catch_up_below_threshold = true;
+  /// D* Lite repairs are usually far cheaper than a new search, but a change
+  /// near the goal can cascade through most of the search tree. A repair that
+  /// expands more than this many times the vertices of the last from-scratch
+  /// plan is abandoned for a new plan (0: never), bounding the worst case.
+  double repair_budget = 1.0;
   CostModel model;
   SearchLimits limits;
 };
@@ -48,6 +53,7 @@ struct PolicyStats {
   std::string error_message;
   std::size_t changed_cells = 0;  ///< cells with |new − used| > diff_threshold
   std::size_t fed_cells = 0;      ///< cells given to the planner (≥ changed_cells with catch-up)
+  bool fallback = false;          ///< the repair exceeded repair_budget and was replaced by a new plan
   std::size_t expanded = 0;
   std::size_t updated = 0;
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< [µs]
@@ -88,7 +94,8 @@ class ReplanningPolicy {
   Costmap used_;
   Cell goal_{};
   GridPath previous_;
-  std::size_t progress_ = 0;  // index in previous_ the robot was last matched to
+  std::size_t progress_ = 0;            // index in previous_ the robot was last matched to
+  std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
 };
 
