@@ -41,7 +41,7 @@ TEST_CASE("ros_discovery_info lists our nodes with their writer and reader GIDs"
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
+  qos.history().depth = 100;  // unkeyed: depth spans every participant publishing it
   fdds::DataReader* reader = observer->subscriber()->create_datareader(topic, qos);
   REQUIRE(reader != nullptr);
 
