@@ -70,6 +70,18 @@ void Planner::check_request(const Costmap& map, Cell start, Cell goal) const {
   if (!map.contains(goal))
     throw GoalOutsideMap("goal cell " + cell_text(goal) + " is outside the " + std::to_string(map.width) + "x" +
                          std::to_string(map.height) + " map");
+  if (weights_[map.at(start)] == INFINITY) {
+    // A robot in an obstacle may drive out of it, but only into a free cell.
+    bool can_leave = false;
+    for (int dy = -1; dy <= 1 && !can_leave; ++dy)
+      for (int dx = -1; dx <= 1 && !can_leave; ++dx) {
+        const Cell n{start.x + dx, start.y + dy};
+        can_leave = (dx != 0 || dy != 0) && map.contains(n) && weights_[map.at(n)] != INFINITY;
+      }
+    if (!can_leave)
+      throw StartOccupied("start cell " + cell_text(start) + " has cost " + std::to_string(map.at(start)) +
+                          " and no traversable neighbour to leave it by");
+  }
   if (weights_[map.at(goal)] == INFINITY)
     throw GoalOccupied("goal cell " + cell_text(goal) + " has cost " + std::to_string(map.at(goal)) +
                        " (not traversable)");

@@ -27,6 +27,10 @@ TEMPLATE_TEST_CASE("every planner reports typed errors", "", AStarPlanner, DStar
   const GridPath p = planner.plan(m, {1, 1}, {3, 3});
   CHECK(p.cells.front() == Cell{1, 1});
   CHECK(p.cells.back() == Cell{3, 3});
+  // Deep inside an obstacle (no free neighbour): StartOccupied.
+  for (int y = 0; y <= 2; ++y)
+    for (int x = 0; x <= 2; ++x) m.at({x, y}) = cost::kLethal;
+  CHECK_THROWS_AS(planner.plan(m, {1, 1}, {3, 3}), StartOccupied);
   // An iteration cap stops a long search with Timeout.
   Costmap open(200, 200, 0.05);
   planner.set_limits({10, 0.0});

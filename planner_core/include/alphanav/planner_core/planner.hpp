@@ -40,6 +40,7 @@ class Planner {
   virtual ~Planner() = default;
   virtual Algorithm algorithm() const = 0;
   /// Plans from scratch on `map`. Throws StartOutsideMap, GoalOutsideMap,
+  /// StartOccupied (start in an obstacle with no free neighbour to leave by),
   /// GoalOccupied (goal cell not traversable), NoPath, Timeout.
   virtual GridPath plan(const Costmap& map, Cell start, Cell goal) = 0;
   const SearchStats& stats() const { return stats_; }
