@@ -72,9 +72,7 @@ int bench_paper(const Args& args) {
     std::map<std::string, std::vector<double>> by_kind;
     for (const auto& r : reqs) {
       by_kind[r.kind].push_back(r.us * 1e-6);
-      if (!r.error.empty() ||
-          (!std::isnan(r.opt_cost) && !(std::abs(r.cost - r.opt_cost) <= std::max(0.051, 1e-5 * r.opt_cost))))
-        ++mismatches;
+      if (!meets_optimum(r)) ++mismatches;
     }
     row.ours[0] = quantile(by_kind["initial"], 0.5);
     row.ours[1] = quantile(by_kind["event1"], 0.5);

@@ -56,9 +56,7 @@ int bench_replan(const Args& args) {
       if (r.kind == kind) {
         us.push_back(r.us);
         exp.push_back(static_cast<double>(r.expanded));
-        if (!std::isnan(r.opt_cost) && !(std::abs(r.cost - r.opt_cost) <= std::max(0.051, 1e-5 * r.opt_cost)))
-          ++mismatches;
-        if (!r.error.empty()) ++mismatches;
+        if (!meets_optimum(r)) ++mismatches;
       }
     return std::make_tuple(us, exp, mismatches);
   };

@@ -3,6 +3,8 @@
 // (0.2 m/s), a below-threshold noise request, event 1, event 2, goal change.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,13 @@ struct EpisodeRequest {
   double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests
   std::string error;
 };
+
+/// False when the request failed, or its cost misses the events file's
+/// optimum (printed with one decimal: 0.051 absolute, or 1e-5 relative).
+inline bool meets_optimum(const EpisodeRequest& r) {
+  if (!r.error.empty()) return false;
+  return std::isnan(r.opt_cost) || std::abs(r.cost - r.opt_cost) <= std::max(0.051, 1e-5 * r.opt_cost);
+}
 
 /// "dstar_lite" | "astar_diff" | "astar_always" | "dijkstra_diff" | "dijkstra_always".
 planner_core::PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o);
