@@ -45,3 +45,7 @@ alphanav_add_catch_test(test_planner_data
 add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench_smoke.sh $<TARGET_FILE:alphanav>
                                   ${ALPHANAV_SHARED_DIR})
 set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 300)
+
+# --- costmap: maps ---------------------------------------------------------------
+alphanav_add_catch_test(test_map_io SOURCES map_server/test_map_io.cpp LIBS alphanav_map_io)
+alphanav_add_catch_test(test_map_server SOURCES map_server/test_map_server.cpp LIBS alphanav_components)

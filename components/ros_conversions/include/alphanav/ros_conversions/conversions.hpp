@@ -1,0 +1,47 @@
+// Conversions between ROS 2 messages and alphanav's cores: time stamps,
+// planar poses, and costmaps ↔ nav_msgs/OccupancyGrid with Nav2's value
+// mapping. Messages that cannot be converted throw ConversionError naming the
+// field and value.
+#pragma once
+
+#include <builtin_interfaces/msg/Time.h>
+#include <geometry_msgs/msg/Quaternion.h>
+#include <nav_msgs/msg/OccupancyGrid.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "alphanav/map_io/map_io.hpp"
+#include "alphanav/planner_core/costmap.hpp"
+
+namespace alphanav::ros_conversions {
+
+class ConversionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Wall-clock time as builtin_interfaces/Time (ROS time without sim time).
+builtin_interfaces::msg::Time now();
+builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t);
+/// Seconds since the epoch.
+double to_seconds(const builtin_interfaces::msg::Time& t);
+
+/// A rotation about z by `yaw` [rad].
+geometry_msgs::msg::Quaternion quaternion_from_yaw(double yaw);
+/// The yaw [rad] of a quaternion (its rotation about z, REP-103).
+double yaw_from_quaternion(const geometry_msgs::msg::Quaternion& q);
+
+/// A map_server map as the OccupancyGrid nav2_map_server publishes.
+nav_msgs::msg::OccupancyGrid to_occupancy_grid(const map_io::OccupancyMap& map, const std::string& frame_id,
+                                               const builtin_interfaces::msg::Time& stamp);
+/// A costmap as Nav2 publishes it (cost → occupancy value conversion).
+nav_msgs::msg::OccupancyGrid to_occupancy_grid(const planner_core::Costmap& map, const std::string& frame_id,
+                                               const builtin_interfaces::msg::Time& stamp);
+/// An OccupancyGrid as costs (−1 → 255, 100 → 254, else round(v·254/100)).
+/// Throws ConversionError for an empty or inconsistent grid, a non-positive
+/// or non-finite resolution, a rotated origin, or values outside −1..100.
+planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid);
+
+}  // namespace alphanav::ros_conversions

@@ -1,0 +1,98 @@
+#include "alphanav/ros_conversions/conversions.hpp"
+
+#include <cmath>
+
+namespace alphanav::ros_conversions {
+
+builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+  builtin_interfaces::msg::Time out;
+  out.sec(static_cast<std::int32_t>(ns / 1000000000));
+  out.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
+  return out;
+}
+
+builtin_interfaces::msg::Time now() {
+  return to_time(std::chrono::system_clock::now());
+}
+
+double to_seconds(const builtin_interfaces::msg::Time& t) {
+  return t.sec() + t.nanosec() * 1e-9;
+}
+
+geometry_msgs::msg::Quaternion quaternion_from_yaw(double yaw) {
+  geometry_msgs::msg::Quaternion q;
+  q.x(0.0);
+  q.y(0.0);
+  q.z(std::sin(yaw / 2));
+  q.w(std::cos(yaw / 2));
+  return q;
+}
+
+double yaw_from_quaternion(const geometry_msgs::msg::Quaternion& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+namespace {
+void fill_info(nav_msgs::msg::OccupancyGrid& g, int w, int h, double res, double ox, double oy, double yaw,
+               const std::string& frame, const builtin_interfaces::msg::Time& stamp) {
+  g.header().frame_id(frame);
+  g.header().stamp(stamp);
+  g.info().map_load_time(stamp);
+  g.info().resolution(static_cast<float>(res));
+  g.info().width(static_cast<std::uint32_t>(w));
+  g.info().height(static_cast<std::uint32_t>(h));
+  g.info().origin().position().x(ox);
+  g.info().origin().position().y(oy);
+  g.info().origin().position().z(0.0);
+  g.info().origin().orientation(quaternion_from_yaw(yaw));
+}
+}  // namespace
+
+nav_msgs::msg::OccupancyGrid to_occupancy_grid(const map_io::OccupancyMap& map, const std::string& frame_id,
+                                               const builtin_interfaces::msg::Time& stamp) {
+  nav_msgs::msg::OccupancyGrid g;
+  fill_info(g, map.width, map.height, map.meta.resolution, map.meta.origin[0], map.meta.origin[1], map.meta.origin[2],
+            frame_id, stamp);
+  g.data(map.data);
+  return g;
+}
+
+nav_msgs::msg::OccupancyGrid to_occupancy_grid(const planner_core::Costmap& map, const std::string& frame_id,
+                                               const builtin_interfaces::msg::Time& stamp) {
+  nav_msgs::msg::OccupancyGrid g;
+  fill_info(g, map.width, map.height, map.resolution, map.origin_x, map.origin_y, 0.0, frame_id, stamp);
+  std::vector<std::int8_t> data(map.size());
+  for (std::size_t i = 0; i < map.size(); ++i) data[i] = planner_core::cost_to_occupancy(map.cells[i]);
+  g.data(std::move(data));
+  return g;
+}
+
+planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid) {
+  const auto w = grid.info().width(), h = grid.info().height();
+  const double res = grid.info().resolution();
+  if (w == 0 || h == 0) throw ConversionError("OccupancyGrid info.width/height is 0 (empty map)");
+  if (static_cast<std::uint64_t>(w) * h != grid.data().size())
+    throw ConversionError("OccupancyGrid data has " + std::to_string(grid.data().size()) + " cells, info says " +
+                          std::to_string(w) + " x " + std::to_string(h));
+  if (!(res > 0.0) || !std::isfinite(res))
+    throw ConversionError("OccupancyGrid info.resolution " + std::to_string(res) + " is not > 0");
+  const auto& o = grid.info().origin();
+  if (!std::isfinite(o.position().x()) || !std::isfinite(o.position().y()))
+    throw ConversionError("OccupancyGrid info.origin.position is not finite");
+  const double yaw = yaw_from_quaternion(o.orientation());
+  if (std::abs(yaw) > 1e-6)
+    throw ConversionError("OccupancyGrid info.origin is rotated (yaw " + std::to_string(yaw) +
+                          " rad); only axis-aligned grids are supported");
+  planner_core::Costmap c(static_cast<int>(w), static_cast<int>(h), res, o.position().x(), o.position().y());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const std::int8_t v = grid.data()[i];
+    if (v < -1 || v > 100)
+      throw ConversionError("OccupancyGrid data[" + std::to_string(i) + "] = " + std::to_string(v) +
+                            " is outside -1..100");
+    c.cells[i] = v == 100 ? planner_core::cost::kLethal : planner_core::occupancy_to_cost(v);
+  }
+  return c;
+}
+
+}  // namespace alphanav::ros_conversions
