@@ -1,5 +1,4 @@
-# The planner core: pure C++17 (STL only; Eigen is not needed yet), no DDS, no
-# OpenCV. Everything hard and fast lives here and is tested without DDS.
+# The planner core: pure C++17 (STL + Eigen), no DDS, no OpenCV. Everything hard and fast lives here and is tested without DDS.
 add_library(alphanav_planner_core STATIC
   src/costmap.cpp
   src/inflation.cpp
@@ -7,8 +6,13 @@ add_library(alphanav_planner_core STATIC
   src/astar.cpp
   src/dstar_lite.cpp
   src/replanning_policy.cpp
+  src/depth_image.cpp
+  src/obstacle_layer.cpp
+  src/costmap_layers.cpp
 )
+find_package(Eigen3 REQUIRED NO_MODULE)
 target_include_directories(alphanav_planner_core PUBLIC include)
+target_link_libraries(alphanav_planner_core PUBLIC Eigen3::Eigen)
 target_compile_features(alphanav_planner_core PUBLIC cxx_std_17)
 set_target_properties(alphanav_planner_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(alphanav_planner_core PRIVATE alphanav_warnings)
