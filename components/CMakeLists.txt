@@ -1,6 +1,7 @@
 add_subdirectory(runtime)
 add_subdirectory(map_io)
 add_subdirectory(ros_conversions)
+add_subdirectory(tf_buffer)
 
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
 # An OBJECT library, so every registration is linked into each executable.
@@ -8,13 +9,14 @@ set(ALPHANAV_COMPONENTS
   talker
   listener
   map_server
+  costmap_builder
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)
   list(APPEND component_sources ${c}/${c}.cpp)
 endforeach()
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

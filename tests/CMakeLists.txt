@@ -50,3 +50,4 @@ set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" T
 alphanav_add_catch_test(test_map_io SOURCES map_server/test_map_io.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_map_server SOURCES map_server/test_map_server.cpp LIBS alphanav_components)
 alphanav_add_catch_test(test_obstacle_layer SOURCES costmap/test_obstacle_layer.cpp LIBS alphanav_planner_core)
+alphanav_add_catch_test(test_costmap_builder SOURCES costmap/test_costmap_builder.cpp LIBS alphanav_components)

@@ -31,6 +31,10 @@ using ParameterOverrides = std::map<std::string, ParameterOverride>;
 
 /// Constraints checked when a parameter is declared.
 struct ParameterDescriptor {
+  // Not an aggregate, so a description alone ({"text"}) is a full initializer.
+  ParameterDescriptor(std::string text = {}, std::optional<double> lo = {}, std::optional<double> hi = {},
+                      std::vector<std::string> choices = {})
+      : description(std::move(text)), min(lo), max(hi), allowed(std::move(choices)) {}
   std::string description;
   std::optional<double> min;         ///< numeric lower bound (inclusive)
   std::optional<double> max;         ///< numeric upper bound (inclusive)

@@ -1,0 +1,180 @@
+// The costmap_builder component over DDS, fed like realsense-ros feeds it.
+#include <catch2/catch.hpp>
+
+#include <geometry_msgs/msg/TransformStamped.h>
+#include <nav_msgs/msg/OccupancyGrid.h>
+#include <sensor_msgs/msg/CameraInfo.h>
+#include <sensor_msgs/msg/Image.h>
+#include <tf2_msgs/msg/TFMessage.h>
+
+#include <condition_variable>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "alphanav/planner_core/costmap.hpp"
+#include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/logging.hpp"
+#include "synthetic_depth.hpp"
+
+using namespace alphanav;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct Feeder {
+  runtime::Node node{{"fake_camera", "/", {}, {}, std::make_shared<runtime::Context>()}};
+  std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> depth =
+      node.create_publisher<sensor_msgs::msg::Image>("/test_cb/depth", runtime::QoS::sensor_data());
+  std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info =
+      node.create_publisher<sensor_msgs::msg::CameraInfo>("/test_cb/camera_info", runtime::QoS::sensor_data());
+  std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf =
+      node.create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
+
+  void send_tf(const builtin_interfaces::msg::Time& stamp, double x) {
+    tf2_msgs::msg::TFMessage m;
+    geometry_msgs::msg::TransformStamped a, b;
+    a.header().frame_id("map");
+    a.header().stamp(stamp);
+    a.child_frame_id("odom");
+    a.transform().rotation().w(1.0);
+    b.header().frame_id("odom");
+    b.header().stamp(stamp);
+    b.child_frame_id("base_link");
+    b.transform().translation().x(x);
+    b.transform().rotation().w(1.0);
+    m.transforms({a, b});
+    tf->publish(m);
+  }
+  void send_frame(const std::vector<std::uint16_t>& mm, const builtin_interfaces::msg::Time& stamp,
+                  const std::string& encoding = "16UC1") {
+    const auto k = testing::d435();
+    sensor_msgs::msg::CameraInfo ci;
+    ci.header().stamp(stamp);
+    ci.header().frame_id("camera_depth_optical_frame");
+    ci.width(static_cast<std::uint32_t>(k.width));
+    ci.height(static_cast<std::uint32_t>(k.height));
+    ci.k({k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1});
+    info->publish(ci);
+    sensor_msgs::msg::Image im;
+    im.header() = ci.header();
+    im.width(ci.width());
+    im.height(ci.height());
+    im.encoding(encoding);
+    im.step(static_cast<std::uint32_t>(k.width * 2));
+    std::vector<std::uint8_t> bytes(mm.size() * 2);
+    std::memcpy(bytes.data(), mm.data(), bytes.size());
+    im.data(std::move(bytes));
+    depth->publish(im);
+  }
+};
+
+struct CostmapInbox {
+  runtime::Node node{{"costmap_listener", "/", {}, {}, std::make_shared<runtime::Context>()}};
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<nav_msgs::msg::OccupancyGrid> got;
+  int last_value = -3;
+  std::shared_ptr<runtime::Subscription<nav_msgs::msg::OccupancyGrid>> sub =
+      node.create_subscription<nav_msgs::msg::OccupancyGrid>("/test_cb/costmap", runtime::QoS::latched(),
+                                                             [this](const nav_msgs::msg::OccupancyGrid& g) {
+                                                               std::lock_guard<std::mutex> lock(m);
+                                                               got.push_back(g);
+                                                               cv.notify_all();
+                                                             });
+  CostmapInbox() { node.start(); }
+  ~CostmapInbox() { node.stop(); }
+  // Waits for a costmap whose cell at (x, y) [m] has `value`.
+  bool wait_for(double x, double y, std::int8_t value, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(m);
+    return cv.wait_for(lock, timeout, [&] {
+      if (got.empty()) return false;
+      // Read the published values themselves (the costmap round trip is lossy).
+      const auto& g = got.back();
+      const auto c = ros_conversions::to_costmap(g);
+      const auto cell = c.world_to_cell(x, y);
+      last_value = cell ? g.data()[c.index(*cell)] : -2;
+      return cell && last_value == value;
+    });
+  }
+};
+
+runtime::NodeOptions builder_options() {
+  runtime::NodeOptions o{"costmap_builder", "/", {}, {}, nullptr};
+  auto set = [&](const std::string& k, runtime::ParameterValue v) { o.parameters[k] = {std::move(v), "test"}; };
+  set("depth_topic", std::string("/test_cb/depth"));
+  set("camera_info_topic", std::string("/test_cb/camera_info"));
+  set("costmap_topic", std::string("/test_cb/costmap"));
+  set("use_static_map", false);
+  set("publish_frequency", 10.0);
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clears it when it leaves") {
+  std::vector<std::string> warnings;
+  std::mutex wm;
+  const int sink = runtime::add_log_sink([&](runtime::LogLevel level, const std::string&, const std::string& msg) {
+    if (level >= runtime::LogLevel::Warn) {
+      std::lock_guard<std::mutex> lock(wm);
+      warnings.push_back(msg);
+    }
+  });
+  auto builder = runtime::ComponentRegistry::instance().create("costmap_builder", builder_options());
+  builder->start();
+  Feeder feed;
+  CostmapInbox inbox;
+  const auto k = testing::d435();
+  const auto cam = testing::camera_pose(0, 0, 0);  // mount defaults: 0.1 m ahead, 0.1 m up
+  const auto with_box = testing::render(k, cam, {{{1.0, -0.1, 0.0}, {1.2, 0.1, 0.2}}});
+  bool marked = false;
+  for (int i = 0; i < 50 && !marked; ++i) {
+    const auto stamp = ros_conversions::now();
+    feed.send_tf(stamp, 0.0);
+    feed.send_frame(with_box, stamp);
+    marked = inbox.wait_for(1.02, 0.0, 100, 200ms);
+  }
+  CHECK(marked);
+  CHECK(inbox.wait_for(0.9, 0.0, 99, 2s));  // inscribed: 0.1 m from the face
+  CHECK(inbox.wait_for(1.6, 0.0, -1, 2s));  // behind the box: never seen
+  // The box goes away; the next frames see the floor there.
+  const auto empty = testing::render(k, cam, {});
+  bool cleared = false;
+  for (int i = 0; i < 50 && !cleared; ++i) {
+    const auto stamp = ros_conversions::now();
+    feed.send_tf(stamp, 0.0);
+    feed.send_frame(empty, stamp);
+    cleared = inbox.wait_for(1.02, 0.0, 0, 200ms);
+  }
+  CHECK(cleared);
+
+  // Bad input is dropped with a clear log line, and the last costmap stays.
+  feed.send_frame(with_box, ros_conversions::now(), "8UC1");
+  std::vector<std::uint16_t> short_frame(100, 1000);
+  sensor_msgs::msg::Image bad;
+  bad.width(640);
+  bad.height(480);
+  bad.encoding("16UC1");
+  bad.step(1280);
+  bad.data(std::vector<std::uint8_t>(200, 0));
+  feed.depth->publish(bad);
+  builtin_interfaces::msg::Time old = ros_conversions::now();
+  old.sec(old.sec() - 10);
+  feed.send_tf(old, 0.0);
+  feed.send_frame(with_box, ros_conversions::now());  // pose 10 s older than the image
+  std::this_thread::sleep_for(500ms);
+  CHECK(inbox.wait_for(1.02, 0.0, 0, 1s));  // still cleared: nothing bad was used
+  builder->stop();
+  runtime::remove_log_sink(sink);
+  std::lock_guard<std::mutex> lock(wm);
+  auto said = [&](const std::string& text) {
+    for (const auto& w : warnings)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  };
+  CHECK(said("encoding '8UC1'"));
+  CHECK(said("bytes"));
+  CHECK(said("s old"));
+}
