@@ -9,6 +9,7 @@
 
 #include <condition_variable>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -150,31 +151,36 @@ TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clear
   }
   CHECK(cleared);
 
-  // Bad input is dropped with a clear log line, and the last costmap stays.
-  feed.send_frame(with_box, ros_conversions::now(), "8UC1");
-  std::vector<std::uint16_t> short_frame(100, 1000);
+  // Bad input is dropped with a clear log line each, and the last costmap stays.
+  auto said = [&](const std::string& text) {
+    std::lock_guard<std::mutex> lock(wm);
+    for (const auto& w : warnings)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  };
+  // Images are best effort: send again until the drop shows in the log.
+  auto eventually_said = [&](const std::string& text, const std::function<void()>& send) {
+    for (int i = 0; i < 40 && !said(text); ++i) {
+      send();
+      std::this_thread::sleep_for(100ms);
+    }
+    return said(text);
+  };
+  CHECK(eventually_said("encoding '8UC1'", [&] {
+    feed.send_tf(ros_conversions::now(), 0.0);
+    feed.send_frame(with_box, ros_conversions::now(), "8UC1");
+  }));
   sensor_msgs::msg::Image bad;
   bad.width(640);
   bad.height(480);
   bad.encoding("16UC1");
   bad.step(1280);
   bad.data(std::vector<std::uint8_t>(200, 0));
-  feed.depth->publish(bad);
-  builtin_interfaces::msg::Time old = ros_conversions::now();
-  old.sec(old.sec() - 10);
-  feed.send_tf(old, 0.0);
-  feed.send_frame(with_box, ros_conversions::now());  // pose 10 s older than the image
-  std::this_thread::sleep_for(500ms);
+  CHECK(eventually_said("bytes", [&] { feed.depth->publish(bad); }));
+  std::this_thread::sleep_for(1200ms);  // no /tf for longer than transform_tolerance
+  // so the pose is too old for these images
+  CHECK(eventually_said("s old", [&] { feed.send_frame(with_box, ros_conversions::now()); }));
   CHECK(inbox.wait_for(1.02, 0.0, 0, 1s));  // still cleared: nothing bad was used
   builder->stop();
   runtime::remove_log_sink(sink);
-  std::lock_guard<std::mutex> lock(wm);
-  auto said = [&](const std::string& text) {
-    for (const auto& w : warnings)
-      if (w.find(text) != std::string::npos) return true;
-    return false;
-  };
-  CHECK(said("encoding '8UC1'"));
-  CHECK(said("bytes"));
-  CHECK(said("s old"));
 }

@@ -14,7 +14,10 @@ void TransformBuffer::set(const std::string& parent, const std::string& child, c
                           bool is_static) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto& link = links_[strip(child)];
-  if (!is_static && link.is_static && !link.parent.empty()) return;  // /tf does not override /tf_static
+  if (!link.parent.empty()) {
+    if (!is_static && link.is_static) return;                                      // /tf does not override /tf_static
+    if (!is_static && stamp < link.stamp && link.parent == strip(parent)) return;  // late, out of order
+  }
   link = {strip(parent), t, stamp, is_static};
 }
 

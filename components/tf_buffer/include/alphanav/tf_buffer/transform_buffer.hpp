@@ -21,7 +21,8 @@ class TransformError : public std::runtime_error {
 
 class TransformBuffer {
  public:
-  /// parent_T_child at `stamp` [s]. Static transforms never go stale.
+  /// parent_T_child at `stamp` [s]. Static transforms never go stale; an
+  /// older transform arriving after a newer one (out of order) is ignored.
   void set(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parent_T_child, double stamp,
            bool is_static);
   /// Every transform of a tf2_msgs/TFMessage; returns how many were rejected
