@@ -10,6 +10,7 @@ set(ALPHANAV_COMPONENTS
   listener
   map_server
   costmap_builder
+  depth_player
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)

@@ -8,6 +8,8 @@ add_library(alphanav_map_io STATIC
   src/movingai.cpp
   src/scenarios.cpp
   src/png_writer.cpp
+  src/png16.cpp
+  src/camera_info_yaml.cpp
 )
 target_include_directories(alphanav_map_io PUBLIC include)
 target_link_libraries(alphanav_map_io PUBLIC alphanav_planner_core PRIVATE yaml-cpp PNG::PNG alphanav_warnings)

@@ -50,3 +50,11 @@ TEST_CASE("bad launch files are clear errors naming file and key") {
   CHECK_THROWS_WITH(parse_launch_yaml("components: [\n", "l.yaml"), Catch::Contains("l.yaml"));
   CHECK_THROWS_WITH(load_launch_file("/nonexistent/launch.yaml"), Catch::Contains("/nonexistent/launch.yaml"));
 }
+
+TEST_CASE("$(dirname) in inline string parameters is the launch file's folder") {
+  const auto d = parse_launch_yaml(
+      "components:\n  - type: map_server\n    parameters:\n      - {yaml_filename: $(dirname)/worlds/room.yaml}\n",
+      "/opt/robot/params/launch.yaml");
+  const auto o = overrides_for(d.components[0], {});
+  CHECK(std::get<std::string>(o.at("yaml_filename").value) == "/opt/robot/params/worlds/room.yaml");
+}

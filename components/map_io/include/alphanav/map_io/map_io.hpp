@@ -86,3 +86,25 @@ void write_png(const std::string& path, const RgbImage& image);
 RgbImage render_costmap(const planner_core::Costmap& map, const std::vector<planner_core::Cell>& path);
 
 }  // namespace alphanav::map_io
+
+namespace alphanav::map_io {
+
+/// A 16-bit single-channel image (depth in sensor units), row 0 = top.
+struct Depth16Image {
+  int width = 0, height = 0;
+  std::vector<std::uint16_t> pixels;
+};
+/// Reads a 16-bit greyscale PNG (8-bit greyscale is widened); errors name the file.
+Depth16Image read_png16(const std::string& path);
+void write_png16(const std::string& path, const Depth16Image& image);
+
+/// A camera calibration in ROS's camera_info YAML format (camera_calibration_parsers).
+struct CameraCalibration {
+  std::string camera_name;
+  int width = 0, height = 0;
+  std::string distortion_model = "plumb_bob";
+  std::vector<double> k, d, r, p;  ///< 9, n, 9, 12
+};
+CameraCalibration load_camera_info_yaml(const std::string& path);
+
+}  // namespace alphanav::map_io

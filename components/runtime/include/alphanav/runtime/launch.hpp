@@ -6,7 +6,8 @@
 //       namespace: /              # default "/"
 //       parameters:               # applied in order, later wins:
 //         - talker.yaml           #   a ROS 2 params file, relative to this file
-//         - {period: 0.5}         #   inline parameters
+//         - {period: 0.5}         #   inline parameters; "$(dirname)" in a string
+//                                 #   value is this file's folder (as ROS 2 launch)
 //       remappings:               # from: to (or a list of {from:, to:})
 //         chatter: /chat
 //

@@ -1,0 +1,84 @@
+#include <png.h>
+
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "alphanav/map_io/map_io.hpp"
+
+namespace alphanav::map_io {
+
+Depth16Image read_png16(const std::string& path) {
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw MapFileError(path + ": cannot open PNG");
+  unsigned char sig[8];
+  if (std::fread(sig, 1, 8, file.get()) != 8 || png_sig_cmp(sig, 0, 8) != 0)
+    throw MapFileError(path + ": not a PNG file");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw MapFileError(path + ": libpng init failed");
+  }
+  Depth16Image img;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw MapFileError(path + ": corrupt PNG data");
+  }
+  png_init_io(png, file.get());
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  const auto color = png_get_color_type(png, info);
+  const int depth = png_get_bit_depth(png, info);
+  if (color != PNG_COLOR_TYPE_GRAY) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw MapFileError(path + ": PNG is not single-channel greyscale (a depth image must be)");
+  }
+  if (depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (depth == 16) png_set_swap(png);  // PNG stores big-endian; we want host order
+  png_read_update_info(png, info);
+  img.width = static_cast<int>(png_get_image_width(png, info));
+  img.height = static_cast<int>(png_get_image_height(png, info));
+  img.pixels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+  std::vector<png_byte> row(png_get_rowbytes(png, info));
+  for (int y = 0; y < img.height; ++y) {
+    png_read_row(png, row.data(), nullptr);
+    for (int x = 0; x < img.width; ++x) {
+      std::uint16_t v;
+      if (depth == 16)
+        std::memcpy(&v, &row[static_cast<std::size_t>(x) * 2], 2);
+      else
+        v = row[static_cast<std::size_t>(x)];
+      img.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)] = v;
+    }
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return img;
+}
+
+void write_png16(const std::string& path, const Depth16Image& image) {
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file) throw MapFileError(path + ": cannot write PNG");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, &info);
+    throw MapFileError(path + ": libpng init failed");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw MapFileError(path + ": PNG encoding failed");
+  }
+  png_init_io(png, file.get());
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 16,
+               PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_set_swap(png);
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, reinterpret_cast<png_const_bytep>(
+                           &image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width)]));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+}
+
+}  // namespace alphanav::map_io
