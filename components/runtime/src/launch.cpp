@@ -61,7 +61,7 @@ ComponentSpec parse_component(const YAML::Node& node, const std::string& path, s
         inline_entry.node_pattern = fqn;
         inline_entry.params = parameters_from_yaml(item, spec.source + " inline parameters");
         // ROS 2 launch's $(dirname): the launch file's folder, so files next to it are found from anywhere.
-        const std::string dir = fs::absolute(base).lexically_normal().string();
+        const std::string dir = fs::absolute(base.empty() ? fs::path(".") : base).lexically_normal().string();
         for (auto& [key, value] : inline_entry.params)
           if (auto* text = std::get_if<std::string>(&value.value))
             for (std::size_t at = text->find("$(dirname)"); at != std::string::npos; at = text->find("$(dirname)", at))
