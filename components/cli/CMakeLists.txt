@@ -6,6 +6,7 @@ add_executable(alphanav
   bench_movingai.cpp
   bench_replan.cpp
   bench_paper.cpp
+  bench_costmap.cpp
   replan_episode.cpp
 )
 target_link_libraries(alphanav PRIVATE alphanav_components alphanav_runtime alphanav_map_io alphanav_warnings)

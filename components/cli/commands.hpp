@@ -14,5 +14,6 @@ int plan_command(const Args& args);        // alphanav plan --map M --start X,Y 
 int bench_movingai(const Args& args);      // alphanav bench movingai ...
 int bench_replan(const Args& args);        // alphanav bench replan ...
 int bench_paper(const Args& args);         // alphanav bench paper
+int bench_costmap(const Args& args);       // alphanav bench costmap
 
 }  // namespace alphanav::cli

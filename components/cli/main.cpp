@@ -28,6 +28,8 @@ commands:
                   the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra
   bench paper [--shared DIR] [--pairs N] [--json]
                   the seed paper's Tables II and III on tb3_sandbox
+  bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]
+                  per-frame costmap update time (640x480, 848x480, recorded frames)
   --help          this text
   --version       the version
 
@@ -73,7 +75,8 @@ int main(int argc, char** argv) {
       if (what == "movingai") return alphanav::cli::bench_movingai(rest);
       if (what == "replan") return alphanav::cli::bench_replan(rest);
       if (what == "paper") return alphanav::cli::bench_paper(rest);
-      std::cerr << "alphanav bench: unknown benchmark '" << what << "' (movingai, replan, paper)\n";
+      if (what == "costmap") return alphanav::cli::bench_costmap(rest);
+      std::cerr << "alphanav bench: unknown benchmark '" << what << "' (movingai, replan, paper, costmap)\n";
       return 2;
     }
   } catch (const alphanav::cli::UsageError& e) {
