@@ -56,3 +56,4 @@ target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_warnings
 alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp LIBS alphanav_components)
 target_compile_definitions(test_costmap_demo PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_add_catch_test(test_real_depth SOURCES costmap/test_real_depth.cpp LIBS alphanav_map_io)
+alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
