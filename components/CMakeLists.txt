@@ -11,6 +11,7 @@ set(ALPHANAV_COMPONENTS
   map_server
   costmap_builder
   depth_player
+  planner_server
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)

@@ -57,3 +57,12 @@ alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp 
 target_compile_definitions(test_costmap_demo PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_add_catch_test(test_real_depth SOURCES costmap/test_real_depth.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
+
+# --- planner service ----------------------------------------------------------------
+alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp LIBS alphanav_components)
+add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
+target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
+add_test(NAME planner_two_process
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh $<TARGET_FILE:alphanav>
+          $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml)
+set_tests_properties(planner_two_process PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 120)

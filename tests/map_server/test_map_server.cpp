@@ -92,6 +92,8 @@ TEST_CASE("OccupancyGrid to costmap conversion rejects inconsistent grids") {
   g.data({0, 100, -1, 50});
   const auto c = ros_conversions::to_costmap(g);
   CHECK(c.cells == std::vector<std::uint8_t>{0, 254, 255, 127});
+  CHECK(c.resolution == 0.05);  // the float32 0.05f read back as the decimal it stands for
+  CHECK(*c.world_to_cell(-0.0, 0.05) == planner_core::Cell{0, 1});
   g.info().origin().orientation(ros_conversions::quaternion_from_yaw(0.5));
   CHECK_THROWS_WITH(ros_conversions::to_costmap(g), Catch::Contains("rotated"));
   // And back: Nav2's cost → occupancy mapping.

@@ -1,5 +1,6 @@
 #include "alphanav/ros_conversions/conversions.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace alphanav::ros_conversions {
@@ -68,9 +69,32 @@ nav_msgs::msg::OccupancyGrid to_occupancy_grid(const planner_core::Costmap& map,
   return g;
 }
 
-planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid) {
+namespace {
+// For each occupancy value 1..98 the smallest cost in 1..252 Nav2 publishes
+// as it: the round trip never raises a cost into the blocked range.
+std::array<std::uint8_t, 101> nav2_inverse() {
+  std::array<std::uint8_t, 101> t{};
+  t.fill(0);
+  for (int c = 252; c >= 1; --c)
+    t[static_cast<std::size_t>(planner_core::cost_to_occupancy(static_cast<std::uint8_t>(c)))] =
+        static_cast<std::uint8_t>(c);
+  t[0] = 0;
+  t[99] = planner_core::cost::kInscribed;
+  t[100] = planner_core::cost::kLethal;
+  return t;
+}
+}  // namespace
+
+planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid, OccupancyEncoding encoding) {
+  static const std::array<std::uint8_t, 101> inverse = nav2_inverse();
   const auto w = grid.info().width(), h = grid.info().height();
-  const double res = grid.info().resolution();
+  // The message carries float32: 0.05f is 0.0500000007, which would put a
+  // point at exactly 1.0 m into cell 19 instead of 20. Take the shortest
+  // decimal that is the same float (0.05) when there is one.
+  const float res_f = grid.info().resolution();
+  double res = res_f;
+  const double snapped = std::round(static_cast<double>(res_f) * 1e7) / 1e7;
+  if (static_cast<float>(snapped) == res_f) res = snapped;
   if (w == 0 || h == 0) throw ConversionError("OccupancyGrid info.width/height is 0 (empty map)");
   if (static_cast<std::uint64_t>(w) * h != grid.data().size())
     throw ConversionError("OccupancyGrid data has " + std::to_string(grid.data().size()) + " cells, info says " +
@@ -90,7 +114,10 @@ planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid) {
     if (v < -1 || v > 100)
       throw ConversionError("OccupancyGrid data[" + std::to_string(i) + "] = " + std::to_string(v) +
                             " is outside -1..100");
-    c.cells[i] = v == 100 ? planner_core::cost::kLethal : planner_core::occupancy_to_cost(v);
+    if (encoding == OccupancyEncoding::kNav2Costmap)
+      c.cells[i] = v < 0 ? planner_core::cost::kUnknown : inverse[static_cast<std::size_t>(v)];
+    else
+      c.cells[i] = v == 100 ? planner_core::cost::kLethal : planner_core::occupancy_to_cost(v);
   }
   return c;
 }

@@ -39,9 +39,20 @@ nav_msgs::msg::OccupancyGrid to_occupancy_grid(const map_io::OccupancyMap& map, 
 /// A costmap as Nav2 publishes it (cost → occupancy value conversion).
 nav_msgs::msg::OccupancyGrid to_occupancy_grid(const planner_core::Costmap& map, const std::string& frame_id,
                                                const builtin_interfaces::msg::Time& stamp);
-/// An OccupancyGrid as costs (−1 → 255, 100 → 254, else round(v·254/100)).
-/// Throws ConversionError for an empty or inconsistent grid, a non-positive
-/// or non-finite resolution, a rotated origin, or values outside −1..100.
-planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid);
+/// How occupancy values map back to costs.
+enum class OccupancyEncoding {
+  /// A map (nav2 static layer): −1 → 255, 100 → 254, else round(v·254/100).
+  kMap,
+  /// A costmap published with Nav2's cost → occupancy table, inverted so
+  /// that nothing lethal or inscribed becomes traversable: 0 → 0, 99 → 253,
+  /// 100 → 254, −1 → 255, 1..98 → the smallest cost publishing as v.
+  kNav2Costmap,
+};
+
+/// An OccupancyGrid as costs. Throws ConversionError for an empty or
+/// inconsistent grid, a non-positive or non-finite resolution, a rotated
+/// origin, or values outside −1..100.
+planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid,
+                                 OccupancyEncoding encoding = OccupancyEncoding::kMap);
 
 }  // namespace alphanav::ros_conversions

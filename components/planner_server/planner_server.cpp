@@ -1,0 +1,245 @@
+// planner_server: the paper's planning service. Serves `plan` as
+// nav_msgs/srv/GetPlan on the latest `costmap` (latched OccupancyGrid) with
+// planner_core's ReplanningPolicy (D* Lite repair / reuse / new plan), and
+// publishes the path on `plan` (nav_msgs/Path) and one
+// alphanav_msgs/PlannerStats per request on `planner/stats`.
+//
+// GetPlan has no error field: an error returns an empty path, the stats
+// message carries the typed error, and the log says it once per cause.
+// Requests and costmaps are handled one at a time on the node's strand, so a
+// costmap arriving mid-plan waits and the plan runs on a consistent snapshot.
+#include <alphanav_msgs/msg/PlannerStats.h>
+#include <nav_msgs/msg/OccupancyGrid.h>
+#include <nav_msgs/msg/Path.h>
+#include <nav_msgs/srv/GetPlan.h>
+
+#include <cmath>
+#include <optional>
+#include <set>
+
+#include "alphanav/planner_core/replanning_policy.hpp"
+#include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/errors.hpp"
+
+namespace alphanav::components {
+
+using namespace planner_core;
+
+namespace {
+// Error codes beyond planner_core's, for requests that never reach a planner.
+constexpr std::uint8_t kNoCostmap = 20;
+constexpr std::uint8_t kStaleCostmap = 21;
+constexpr std::uint8_t kBadRequest = 22;
+constexpr std::uint8_t kMapTooLarge = 23;
+
+struct RequestError {
+  std::uint8_t code;
+  std::string cause;  // for "log once per cause"
+  std::string message;
+};
+}  // namespace
+
+class PlannerServer : public runtime::Node {
+ public:
+  explicit PlannerServer(runtime::NodeOptions options) : Node(std::move(options)) {
+    PolicyConfig c;
+    c.algorithm = parse_algorithm(declare_parameter<std::string>(
+        "algorithm", "dstar_lite", {"planner", {}, {}, {"dstar_lite", "astar", "dijkstra"}}));
+    c.always_plan =
+        declare_parameter<std::string>(
+            "policy", "diff", {"diff: the paper's method; always: plan every request", {}, {}, {"diff", "always"}}) ==
+        "always";
+    c.diff_threshold = static_cast<int>(
+        declare_parameter<std::int64_t>("diff_threshold", 0, {"cost change that counts [cost units]", 0.0, 253.0, {}}));
+    c.path_deviation_tolerance =
+        declare_parameter("path_deviation_tolerance", 0.5, {"robot farther from the path replans [m]", 0.0, 100.0, {}});
+    c.model.neutral_cost = declare_parameter("neutral_cost", 50.0, {"cost per free cell length", 1e-3, 1e6, {}});
+    c.model.cost_factor = declare_parameter("cost_factor", 0.8, {"extra cost per cost unit", 0.0, 1e4, {}});
+    c.model.allow_unknown = declare_parameter("allow_unknown", true, {"plan through unknown space (as cost 253)"});
+    c.limits.max_seconds = declare_parameter("max_planning_time", 1.0, {"per request [s] (0: none)", 0.0, 600.0, {}});
+    max_cells_ = static_cast<std::size_t>(
+        declare_parameter<std::int64_t>("max_map_cells", 25000000, {"refuse bigger costmaps [cells]", 1.0, 4e9, {}}));
+    costmap_timeout_ =
+        declare_parameter("costmap_timeout", 5.0, {"older costmaps are stale [s] (0: never)", 0.0, 1e6, {}});
+    const auto encoding =
+        declare_parameter<std::string>("costmap_encoding", "nav2_costmap",
+                                       {"how occupancy values map back to costs", {}, {}, {"nav2_costmap", "map"}});
+    encoding_ =
+        encoding == "map" ? ros_conversions::OccupancyEncoding::kMap : ros_conversions::OccupancyEncoding::kNav2Costmap;
+    const auto costmap_topic = declare_parameter<std::string>("costmap_topic", "costmap");
+    const auto service_name = declare_parameter<std::string>("service_name", "plan");
+    const auto path_topic = declare_parameter<std::string>("path_topic", "plan");
+    const auto stats_topic = declare_parameter<std::string>("stats_topic", "planner/stats");
+    algorithm_ = algorithm_name(c.algorithm);
+    policy_.emplace(c);
+
+    path_pub_ = create_publisher<nav_msgs::msg::Path>(path_topic, runtime::QoS::default_profile());
+    stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(stats_topic, runtime::QoS::default_profile());
+    costmap_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>(
+        costmap_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& g) { on_costmap(g); });
+    service_ = create_service<nav_msgs::srv::GetPlan>(
+        service_name,
+        [this](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) { serve(req, res); });
+    logger().info("serving " + service_->name() + " (" + algorithm_ + ", policy " +
+                  (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_sub_->topic());
+  }
+
+ private:
+  void on_costmap(const nav_msgs::msg::OccupancyGrid& g) {
+    if (static_cast<std::uint64_t>(g.info().width()) * g.info().height() > max_cells_) {
+      costmap_.reset();
+      costmap_error_ =
+          RequestError{kMapTooLarge, "map_too_large",
+                       "costmap " + std::to_string(g.info().width()) + " x " + std::to_string(g.info().height()) +
+                           " exceeds max_map_cells " + std::to_string(max_cells_)};
+      return;
+    }
+    try {
+      costmap_ = ros_conversions::to_costmap(g, encoding_);
+      frame_ = g.header().frame_id();
+      stamp_ = ros_conversions::to_seconds(g.header().stamp());
+      costmap_error_.reset();
+    } catch (const ros_conversions::ConversionError& e) {
+      costmap_.reset();
+      costmap_error_ = RequestError{kNoCostmap, "bad_costmap", std::string("unusable costmap: ") + e.what()};
+    }
+  }
+
+  std::optional<RequestError> check(const nav_msgs::srv::GetPlan::Request& req, Cell& start, Cell& goal) const {
+    if (!costmap_) {
+      if (costmap_error_) return costmap_error_;
+      return RequestError{kNoCostmap, "no_costmap", "no costmap received yet on " + costmap_sub_->topic()};
+    }
+    const double age = ros_conversions::to_seconds(ros_conversions::now()) - stamp_;
+    if (costmap_timeout_ > 0 && age > costmap_timeout_)
+      return RequestError{
+          kStaleCostmap, "stale_costmap",
+          "costmap is " + std::to_string(age) + " s old (costmap_timeout " + std::to_string(costmap_timeout_) + " s)"};
+    for (const auto* p : {&req.start(), &req.goal()}) {
+      const char* which = p == &req.start() ? "start" : "goal";
+      const auto& pos = p->pose().position();
+      if (!std::isfinite(pos.x()) || !std::isfinite(pos.y()))
+        return RequestError{kBadRequest, "bad_request", std::string(which) + " position is not finite"};
+      const auto& f = p->header().frame_id();
+      if (!f.empty() && f != frame_ && !(f[0] == '/' && f.substr(1) == frame_))
+        return RequestError{kBadRequest, "bad_frame",
+                            std::string(which) + " is in frame '" + f + "', the costmap in '" + frame_ + "'"};
+    }
+    if (!std::isfinite(req.tolerance()) || req.tolerance() < 0)
+      return RequestError{kBadRequest, "bad_request", "tolerance must be a finite number >= 0"};
+    const auto s = costmap_->world_to_cell(req.start().pose().position().x(), req.start().pose().position().y());
+    const auto g = costmap_->world_to_cell(req.goal().pose().position().x(), req.goal().pose().position().y());
+    if (!s)
+      return RequestError{static_cast<std::uint8_t>(ErrorCode::kStartOutsideMap), "start_outside_map",
+                          "start (" + std::to_string(req.start().pose().position().x()) + ", " +
+                              std::to_string(req.start().pose().position().y()) + ") is outside the costmap"};
+    if (!g)
+      return RequestError{static_cast<std::uint8_t>(ErrorCode::kGoalOutsideMap), "goal_outside_map",
+                          "goal (" + std::to_string(req.goal().pose().position().x()) + ", " +
+                              std::to_string(req.goal().pose().position().y()) + ") is outside the costmap"};
+    start = *s;
+    goal = *g;
+    return std::nullopt;
+  }
+
+  void serve(const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) {
+    alphanav_msgs::msg::PlannerStats stats;
+    stats.header().stamp(ros_conversions::now());
+    stats.header().frame_id(frame_);
+    stats.request_id(++requests_);
+    stats.algorithm(algorithm_);
+    res.plan().header().frame_id(frame_);
+    res.plan().header().stamp(stats.header().stamp());
+    Cell start, goal;
+    if (auto error = check(req, start, goal)) {
+      fail(stats, *error);
+    } else {
+      const PolicyResult r = policy_->request(*costmap_, start, goal, req.tolerance());
+      stats.reason(reason_name(r.stats.reason));
+      stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
+      stats.expanded(r.stats.expanded);
+      stats.updated(r.stats.updated);
+      stats.diff_us(r.stats.diff_us);
+      stats.update_us(r.stats.update_us);
+      stats.search_us(r.stats.search_us);
+      stats.extract_us(r.stats.extract_us);
+      if (r.stats.reason == Reason::kError) {
+        fail(stats, {static_cast<std::uint8_t>(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
+      } else {
+        fill_path(req, r.path, res.plan());
+        stats.path_cost(r.stats.path_cost);
+        stats.path_length(path_length(res.plan()));
+        logged_causes_.clear();  // a success: the next failure is news again
+      }
+    }
+    stats_pub_->publish(stats);
+    path_pub_->publish(res.plan());
+  }
+
+  void fail(alphanav_msgs::msg::PlannerStats& stats, const RequestError& e) {
+    stats.reason("error");
+    stats.error_code(e.code);
+    stats.error_message(e.message);
+    if (logged_causes_.insert(e.cause).second) logger().warn("plan request failed: " + e.message);
+  }
+
+  // Poses at cell centres between the exact start and goal, each facing the next.
+  void fill_path(const nav_msgs::srv::GetPlan::Request& req, const GridPath& path, nav_msgs::msg::Path& out) const {
+    std::vector<std::pair<double, double>> xy;
+    xy.reserve(path.cells.size());
+    for (const auto& c : path.cells) {
+      double wx, wy;
+      costmap_->cell_to_world(c, wx, wy);
+      xy.emplace_back(wx, wy);
+    }
+    xy.front() = {req.start().pose().position().x(), req.start().pose().position().y()};
+    if (path.cells.back() ==
+        *costmap_->world_to_cell(req.goal().pose().position().x(), req.goal().pose().position().y()))
+      xy.back() = {req.goal().pose().position().x(), req.goal().pose().position().y()};
+    auto& poses = out.poses();
+    poses.resize(xy.size());
+    for (std::size_t i = 0; i < xy.size(); ++i) {
+      auto& p = poses[i];
+      p.header() = out.header();
+      p.pose().position().x(xy[i].first);
+      p.pose().position().y(xy[i].second);
+      double yaw;
+      if (i + 1 < xy.size())
+        yaw = std::atan2(xy[i + 1].second - xy[i].second, xy[i + 1].first - xy[i].first);
+      else if (xy.size() > 1)
+        yaw = std::atan2(xy[i].second - xy[i - 1].second, xy[i].first - xy[i - 1].first);
+      else
+        yaw = ros_conversions::yaw_from_quaternion(req.goal().pose().orientation());
+      p.pose().orientation(ros_conversions::quaternion_from_yaw(yaw));
+    }
+  }
+
+  static double path_length(const nav_msgs::msg::Path& p) {
+    double len = 0;
+    for (std::size_t i = 1; i < p.poses().size(); ++i)
+      len += std::hypot(p.poses()[i].pose().position().x() - p.poses()[i - 1].pose().position().x(),
+                        p.poses()[i].pose().position().y() - p.poses()[i - 1].pose().position().y());
+    return len;
+  }
+
+  std::optional<ReplanningPolicy> policy_;
+  std::string algorithm_;
+  std::size_t max_cells_ = 0;
+  double costmap_timeout_ = 5.0;
+  ros_conversions::OccupancyEncoding encoding_ = ros_conversions::OccupancyEncoding::kNav2Costmap;
+  std::optional<Costmap> costmap_;
+  std::optional<RequestError> costmap_error_;
+  std::string frame_ = "map";
+  double stamp_ = 0;
+  std::uint64_t requests_ = 0;
+  std::set<std::string> logged_causes_;
+  std::shared_ptr<runtime::Publisher<nav_msgs::msg::Path>> path_pub_;
+  std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::PlannerStats>> stats_pub_;
+  std::shared_ptr<runtime::Subscription<nav_msgs::msg::OccupancyGrid>> costmap_sub_;
+  std::shared_ptr<runtime::Service<nav_msgs::srv::GetPlan>> service_;
+};
+
+}  // namespace alphanav::components
+
+ALPHANAV_REGISTER_COMPONENT(alphanav::components::PlannerServer, "planner_server")

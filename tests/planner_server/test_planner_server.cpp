@@ -1,0 +1,173 @@
+// planner_server over DDS: a costmap publisher and a GetPlan client on their
+// own participants (as separate processes are), against the real component.
+#include <catch2/catch.hpp>
+
+#include <alphanav_msgs/msg/PlannerStats.h>
+#include <nav_msgs/msg/OccupancyGrid.h>
+#include <nav_msgs/srv/GetPlan.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "alphanav/planner_core/astar.hpp"
+#include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/runtime/component.hpp"
+
+using namespace alphanav;
+using namespace std::chrono_literals;
+using nav_msgs::srv::GetPlan;
+
+namespace {
+
+// An open 6 m x 4 m costmap at 0.05 m, origin (-1, -1).
+planner_core::Costmap open_costmap() {
+  return planner_core::Costmap(120, 80, 0.05, -1.0, -1.0);
+}
+
+struct Harness {
+  std::shared_ptr<runtime::Context> peer = std::make_shared<runtime::Context>();
+  runtime::Node node{{"test_client", "/", {}, {}, peer}};
+  std::shared_ptr<runtime::Publisher<nav_msgs::msg::OccupancyGrid>> costmap =
+      node.create_publisher<nav_msgs::msg::OccupancyGrid>("/ps_test/costmap", runtime::QoS::latched());
+  std::shared_ptr<runtime::Client<GetPlan>> client = node.create_client<GetPlan>("/ps_test/plan");
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<alphanav_msgs::msg::PlannerStats> stats;
+  std::shared_ptr<runtime::Subscription<alphanav_msgs::msg::PlannerStats>> stats_sub =
+      node.create_subscription<alphanav_msgs::msg::PlannerStats>(
+          "/ps_test/planner/stats", runtime::QoS::default_profile(), [this](const alphanav_msgs::msg::PlannerStats& s) {
+            std::lock_guard<std::mutex> lock(m);
+            stats.push_back(s);
+            cv.notify_all();
+          });
+  Harness() { node.start(); }
+  ~Harness() { node.stop(); }
+
+  void publish(const planner_core::Costmap& c, double age = 0.0) {
+    auto stamp = ros_conversions::now();
+    stamp.sec(stamp.sec() - static_cast<std::int32_t>(age));
+    costmap->publish(ros_conversions::to_occupancy_grid(c, "map", stamp));
+  }
+  GetPlan::Response plan(double sx, double sy, double gx, double gy, float tolerance = 0.0f,
+                         const std::string& frame = "map") {
+    GetPlan::Request r;
+    r.start().header().frame_id(frame);
+    r.start().pose().position().x(sx);
+    r.start().pose().position().y(sy);
+    r.start().pose().orientation().w(1.0);
+    r.goal().header().frame_id(frame);
+    r.goal().pose().position().x(gx);
+    r.goal().pose().position().y(gy);
+    r.goal().pose().orientation().w(1.0);
+    r.tolerance(tolerance);
+    return client->call(r, 5000ms);
+  }
+  // The stats of request n (1-based), waiting for it.
+  alphanav_msgs::msg::PlannerStats stats_of(std::size_t n) {
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait_for(lock, 5s, [&] { return stats.size() >= n; });
+    REQUIRE(stats.size() >= n);
+    return stats[n - 1];
+  }
+};
+
+runtime::NodeOptions server_options(double costmap_timeout = 5.0) {
+  runtime::NodeOptions o{"planner_server", "/ps_test", {}, {}, nullptr};
+  o.parameters["costmap_timeout"] = {costmap_timeout, "test"};
+  o.parameters["path_deviation_tolerance"] = {0.3, "test"};
+  return o;
+}
+
+double optimum(const planner_core::Costmap& m, planner_core::Cell s, planner_core::Cell g) {
+  return planner_core::cost_to_goal(m, {}, g)[m.index(s)];
+}
+
+}  // namespace
+
+TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPlan") {
+  Harness h;
+  auto costmap = open_costmap();
+  h.publish(costmap);  // before the server exists: it must get it latched
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options());
+  server->start();
+  REQUIRE(h.client->wait_for_service(10s));
+  std::this_thread::sleep_for(300ms);
+  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+
+  auto res = h.plan(0.0, 0.0, 4.0, 2.0);
+  REQUIRE(res.plan().poses().size() > 2);
+  CHECK(res.plan().header().frame_id() == "map");
+  CHECK(res.plan().poses().front().pose().position().x() == Approx(0.0));
+  CHECK(res.plan().poses().back().pose().position().x() == Approx(4.0));
+  CHECK(res.plan().poses().back().pose().position().y() == Approx(2.0));
+  auto s = h.stats_of(1);
+  CHECK(s.reason() == "initial");
+  CHECK(s.algorithm() == "dstar_lite");
+  CHECK(s.error_code() == 0);
+  CHECK(s.path_cost() == Approx(optimum(costmap, {20, 20}, {100, 60})).epsilon(1e-9));
+  CHECK(s.path_length() > 4.4);
+
+  // The robot moves along the path: the rest of the same path comes back.
+  const auto& mid = res.plan().poses()[10].pose().position();
+  auto reuse = h.plan(mid.x(), mid.y(), 4.0, 2.0);
+  CHECK(h.stats_of(2).reason() == "reuse");
+  CHECK(h.stats_of(2).expanded() == 0);
+  CHECK(reuse.plan().poses().size() < res.plan().poses().size());
+
+  // A wall appears across the straight line: D* Lite repairs.
+  for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
+  h.publish(costmap);
+  std::this_thread::sleep_for(300ms);
+  h.plan(mid.x(), mid.y(), 4.0, 2.0);
+  s = h.stats_of(3);
+  CHECK(s.reason() == "replan");
+  CHECK(s.changed_cells() == 60);
+  const auto mid_cell = *costmap.world_to_cell(mid.x(), mid.y());
+  INFO("mid " << mid.x() << "," << mid.y() << " cell " << mid_cell.x << "," << mid_cell.y);
+  CHECK(s.path_cost() == Approx(optimum(costmap, mid_cell, {100, 60})).epsilon(1e-9));
+
+  // A new goal: from scratch.
+  h.plan(mid.x(), mid.y(), 0.5, 2.5);
+  CHECK(h.stats_of(4).reason() == "initial");
+  server->stop();
+}
+
+TEST_CASE("planner_server: every error returns an empty path and a typed stats error") {
+  Harness h;
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options(2.0));
+  server->start();
+  REQUIRE(h.client->wait_for_service(10s));
+  std::this_thread::sleep_for(300ms);
+  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  std::size_t n = 0;
+  auto expect_error = [&](const GetPlan::Response& r, int code, const std::string& text) {
+    CHECK(r.plan().poses().empty());
+    const auto s = h.stats_of(++n);
+    CHECK(s.reason() == "error");
+    CHECK(static_cast<int>(s.error_code()) == code);
+    CHECK_THAT(s.error_message(), Catch::Contains(text));
+  };
+  expect_error(h.plan(0, 0, 1, 1), 20, "no costmap");
+  auto costmap = open_costmap();
+  for (int y = 0; y < 80; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;  // a wall with no gap
+  costmap.at({100, 60}) = planner_core::cost::kLethal;
+  h.publish(costmap, 10.0);  // 10 s old: stale with costmap_timeout 2 s
+  std::this_thread::sleep_for(300ms);
+  expect_error(h.plan(0, 0, 1, 1), 21, "s old");
+  h.publish(costmap);
+  std::this_thread::sleep_for(300ms);
+  expect_error(h.plan(0, 0, 1, 1, 0.0f, "odom"), 22, "frame 'odom'");
+  expect_error(h.plan(std::nan(""), 0, 1, 1), 22, "not finite");
+  expect_error(h.plan(-5, 0, 1, 1), 1, "start");
+  expect_error(h.plan(0, 0, 9, 1), 2, "goal");
+  expect_error(h.plan(0, 0, 4.0, 2.0), 4, "goal cell");  // the goal cell is lethal
+  expect_error(h.plan(0, 0, 4.0, 1.0), 5, "no path");    // behind the wall
+  // With a tolerance, the free cell next to the lethal goal is used instead.
+  const auto ok = h.plan(4.0, 1.5, 4.0, 2.0, 0.1f);
+  CHECK_FALSE(ok.plan().poses().empty());
+  CHECK(h.stats_of(++n).error_code() == 0);
+  // Empty frame ids (ros2 service call without a header) mean the costmap's frame.
+  CHECK_FALSE(h.plan(3.5, 1.5, 4.5, 1.0, 0.0f, "").plan().poses().empty());
+  server->stop();
+}
