@@ -8,13 +8,35 @@ target_link_libraries(alphanav_catch_main PUBLIC Catch2::Catch2)
 set(ALPHANAV_TEST_ENV "ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST")
 set(ALPHANAV_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared data folder (tests skip without it)")
 
-# alphanav_add_catch_test(NAME sources... LIBS libs...)
+# Every test executable (and script test) gets a DDS domain of its own, and the
+# cases of one executable run one at a time (RESOURCE_LOCK): ctest runs them
+# in parallel, and tests that share topic names must not hear each other.
+set_property(GLOBAL PROPERTY alphanav_next_domain 10)
+function(alphanav_test_domain out)
+  get_property(d GLOBAL PROPERTY alphanav_next_domain)
+  math(EXPR next "${d} + 1")
+  set_property(GLOBAL PROPERTY alphanav_next_domain ${next})
+  set(${out} ${d} PARENT_SCOPE)
+endfunction()
+
+# alphanav_add_catch_test(NAME SOURCES sources... LIBS libs...)
 function(alphanav_add_catch_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE alphanav_catch_main ${T_LIBS} alphanav_warnings)
   target_compile_definitions(${name} PRIVATE ALPHANAV_SHARED_DIR="${ALPHANAV_SHARED_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 120)
+  alphanav_test_domain(domain)
+  # One ENVIRONMENT value only: catch_discover_tests flattens list values.
+  # ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST is set by catch_main.cpp (and scripts/test.sh).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: "
+    PROPERTIES ENVIRONMENT "ROS_DOMAIN_ID=${domain}" RESOURCE_LOCK ${name} TIMEOUT 120)
+endfunction()
+
+# alphanav_script_test(NAME TIMEOUT command...)
+function(alphanav_script_test name timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  alphanav_test_domain(domain)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV};ROS_DOMAIN_ID=${domain}" TIMEOUT ${timeout})
 endfunction()
 
 # --- backbone -----------------------------------------------------------------
@@ -28,8 +50,7 @@ target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${com
 
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
 
-add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
-set_tests_properties(cli PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 180)
+alphanav_script_test(cli 180 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
 
 add_subdirectory(interop)
 
@@ -42,9 +63,8 @@ alphanav_add_catch_test(test_planner_data
   SOURCES planner_core/test_inflation.cpp planner_core/test_movingai.cpp planner_core/test_nav2_events.cpp
   LIBS alphanav_map_io)
 
-add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench_smoke.sh $<TARGET_FILE:alphanav>
-                                  ${ALPHANAV_SHARED_DIR})
-set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 300)
+alphanav_script_test(bench_smoke 300 ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench_smoke.sh $<TARGET_FILE:alphanav>
+                     ${ALPHANAV_SHARED_DIR})
 
 # --- costmap: maps ---------------------------------------------------------------
 alphanav_add_catch_test(test_map_io SOURCES map_server/test_map_io.cpp LIBS alphanav_map_io)
@@ -62,7 +82,5 @@ alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buf
 alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp LIBS alphanav_components)
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
-add_test(NAME planner_two_process
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh $<TARGET_FILE:alphanav>
-          $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml)
-set_tests_properties(planner_two_process PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 120)
+alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh
+                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml)

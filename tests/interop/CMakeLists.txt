@@ -41,6 +41,5 @@ target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
 add_executable(alphanav_peer alphanav_peer.cpp)
 target_link_libraries(alphanav_peer PRIVATE alphanav_runtime alphanav_warnings)
 
-add_test(NAME interop_cyclone
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh $<TARGET_FILE:alphanav_peer> $<TARGET_FILE:cyclone_peer>)
-set_tests_properties(interop_cyclone PROPERTIES ENVIRONMENT "${ALPHANAV_TEST_ENV}" TIMEOUT 90)
+alphanav_script_test(interop_cyclone 90 ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh $<TARGET_FILE:alphanav_peer>
+                     $<TARGET_FILE:cyclone_peer>)

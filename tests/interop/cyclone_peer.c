@@ -52,7 +52,10 @@ static int found_enclave(dds_entity_t pp) {
 }
 
 int main(void) {
-  dds_entity_t pp = dds_create_participant(DDS_DOMAIN_DEFAULT, NULL, NULL);
+  /* As rmw_cyclonedds: the domain is ROS_DOMAIN_ID (default 0). */
+  const char* domain_env = getenv("ROS_DOMAIN_ID");
+  const dds_domainid_t domain = domain_env && *domain_env ? (dds_domainid_t)atoi(domain_env) : 0;
+  dds_entity_t pp = dds_create_participant(domain, NULL, NULL);
   if (pp < 0) {
     fprintf(stderr, "cyclone_peer: create_participant: %s\n", dds_strretcode(pp));
     return 2;

@@ -9,6 +9,7 @@
 #include "alphanav/msgs/type_support.hpp"
 #include "alphanav/runtime/endpoint_owner.hpp"
 #include "alphanav/runtime/gid.hpp"
+#include "alphanav/runtime/logging.hpp"
 #include "alphanav/runtime/qos.hpp"
 
 namespace eprosima::fastdds::dds {
@@ -34,10 +35,11 @@ class PublisherBase {
 
  protected:
   /// Throws DdsError naming the topic when DDS refuses the sample.
-  void write_sample(void* sample);
+  bool write_sample(void* sample);
 
  private:
   EndpointOwner owner_;
+  ThrottledLog refused_log_{std::chrono::seconds(5)};
   std::string topic_;
   eprosima::fastdds::dds::Topic* dds_topic_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
@@ -50,7 +52,8 @@ class Publisher : public PublisherBase {
   Publisher(EndpointOwner owner, std::string topic_fqn, const QoS& qos)
       : PublisherBase(std::move(owner), std::move(topic_fqn),
                       eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<M>::type()), qos) {}
-  void publish(const M& message) { write_sample(const_cast<M*>(&message)); }
+  /// False (and a rate-limited warning) when DDS did not take the sample.
+  bool publish(const M& message) { return write_sample(const_cast<M*>(&message)); }
 };
 
 }  // namespace alphanav::runtime
