@@ -21,4 +21,9 @@ add_library(alphanav_components OBJECT ${component_sources})
 target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
+# The GetPlan client helper for C++ nodes (the navigator).
+add_library(alphanav_planner_client STATIC planner_server/planner_client.cpp)
+target_include_directories(alphanav_planner_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(alphanav_planner_client PUBLIC alphanav_runtime alphanav_ros_conversions PRIVATE alphanav_warnings)
+
 add_subdirectory(cli)

@@ -79,7 +79,8 @@ alphanav_add_catch_test(test_real_depth SOURCES costmap/test_real_depth.cpp LIBS
 alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
 
 # --- planner service ----------------------------------------------------------------
-alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp LIBS alphanav_components)
+alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp
+  LIBS alphanav_components alphanav_planner_client)
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh

@@ -13,6 +13,7 @@
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
+#include "planner_server/planner_client.hpp"
 
 using namespace alphanav;
 using namespace std::chrono_literals;
@@ -169,5 +170,37 @@ TEST_CASE("planner_server: every error returns an empty path and a typed stats e
   CHECK(h.stats_of(++n).error_code() == 0);
   // Empty frame ids (ros2 service call without a header) mean the costmap's frame.
   CHECK_FALSE(h.plan(3.5, 1.5, 4.5, 1.0, 0.0f, "").plan().poses().empty());
+  server->stop();
+}
+
+TEST_CASE("PlannerClient returns the path with its stats, or a typed failure") {
+  Harness h;
+  auto costmap = open_costmap();
+  for (int y = 0; y < 80; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;  // a wall with no gap
+  h.publish(costmap);
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options());
+  server->start();
+  components::PlannerClient client(h.node, "/ps_test/plan", "/ps_test/planner/stats");
+  REQUIRE(client.wait_for_service(10s));
+  std::this_thread::sleep_for(500ms);
+  auto pose = [](double x, double y) {
+    geometry_msgs::msg::PoseStamped p;
+    p.header().frame_id("map");
+    p.pose().position().x(x);
+    p.pose().position().y(y);
+    p.pose().orientation().w(1.0);
+    return p;
+  };
+  const auto ok = client.plan(pose(0, 0), pose(1.5, 1.0), 0.0f, 5000ms);
+  CHECK(ok.path.poses().size() > 10);
+  CHECK(ok.has_stats);
+  CHECK(ok.stats.reason() == "initial");
+  try {
+    client.plan(pose(0, 0), pose(4.0, 1.0), 0.0f, 5000ms);  // behind the wall
+    FAIL("expected PlanningFailed");
+  } catch (const components::PlanningFailed& e) {
+    CHECK(e.code() == 5);
+    CHECK_THAT(e.what(), Catch::Contains("no path"));
+  }
   server->stop();
 }
