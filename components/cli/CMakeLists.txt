@@ -7,8 +7,9 @@ add_executable(alphanav
   bench_replan.cpp
   bench_paper.cpp
   bench_costmap.cpp
+  bench_service.cpp
   replan_episode.cpp
 )
-target_link_libraries(alphanav PRIVATE alphanav_components alphanav_runtime alphanav_map_io alphanav_warnings)
+target_link_libraries(alphanav PRIVATE alphanav_components alphanav_runtime alphanav_map_io alphanav_planner_client alphanav_warnings)
 target_compile_definitions(alphanav PRIVATE ALPHANAV_DEFAULT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 set_target_properties(alphanav PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

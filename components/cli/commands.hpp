@@ -15,5 +15,6 @@ int bench_movingai(const Args& args);      // alphanav bench movingai ...
 int bench_replan(const Args& args);        // alphanav bench replan ...
 int bench_paper(const Args& args);         // alphanav bench paper
 int bench_costmap(const Args& args);       // alphanav bench costmap
+int bench_service(const Args& args);       // alphanav bench service
 
 }  // namespace alphanav::cli

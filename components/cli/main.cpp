@@ -30,6 +30,8 @@ commands:
                   the seed paper's Tables II and III on tb3_sandbox
   bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]
                   per-frame costmap update time (640x480, 848x480, recorded frames)
+  bench service --map M.yaml [--requests N] [--paced N] [--json]
+                  GetPlan round trips to a planner_server in a second process
   --help          this text
   --version       the version
 
@@ -76,7 +78,8 @@ int main(int argc, char** argv) {
       if (what == "replan") return alphanav::cli::bench_replan(rest);
       if (what == "paper") return alphanav::cli::bench_paper(rest);
       if (what == "costmap") return alphanav::cli::bench_costmap(rest);
-      std::cerr << "alphanav bench: unknown benchmark '" << what << "' (movingai, replan, paper, costmap)\n";
+      if (what == "service") return alphanav::cli::bench_service(rest);
+      std::cerr << "alphanav bench: unknown benchmark '" << what << "' (movingai, replan, paper, costmap, service)\n";
       return 2;
     }
   } catch (const alphanav::cli::UsageError& e) {

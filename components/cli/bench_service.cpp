@@ -1,0 +1,189 @@
+// alphanav bench service: GetPlan round trips between two processes over
+// loopback. A child process runs planner_server; this process publishes the
+// (inflated) costmap and calls the service, at 2 Hz and as fast as it can,
+// with requests that reuse the path (the robot advancing along it) and
+// requests after a costmap change (replan). The DDS share of a round trip is
+// the round trip minus the server's own planning time from PlannerStats.
+#include <nav_msgs/msg/OccupancyGrid.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/runtime/container.hpp"
+#include "alphanav/runtime/node.hpp"
+#include "bench_support.hpp"
+#include "commands.hpp"
+#include "json_writer.hpp"
+#include "planner_server/planner_client.hpp"
+
+namespace alphanav::cli {
+
+using namespace std::chrono_literals;
+
+namespace {
+
+int run_server_child(const std::string& ns) {
+  runtime::reset_shutdown();
+  runtime::Container container;
+  runtime::ComponentSpec spec;
+  spec.type = "planner_server";
+  spec.name = "planner_server";
+  spec.ns = ns;
+  spec.source = "bench service";
+  runtime::ParamsFileEntry params;
+  params.node_pattern = ns + "/planner_server";
+  params.params["costmap_timeout"] = {0.0, "bench service"};
+  spec.parameters.push_back(params);
+  container.add(spec);
+  container.start();
+  runtime::wait_for_shutdown();
+  container.shutdown();
+  return 0;
+}
+
+struct Series {
+  std::string name;
+  std::vector<double> rtt, planning;
+};
+
+}  // namespace
+
+int bench_service(const Args& args) {
+  const Options o(args,
+                  {"--map", "--requests", "--paced", "--robot-radius", "--inflation-radius", "--cost-scaling-factor"},
+                  {"--json"});
+  const std::string map_path = o.require("--map");
+  const int requests = static_cast<int>(o.integer("--requests", 200));    // as fast as possible
+  const int paced_requests = static_cast<int>(o.integer("--paced", 20));  // at 2 Hz
+  if (requests < 1 || paced_requests < 1) throw UsageError("--requests and --paced must be >= 1");
+  const planner_core::Costmap base = inflated_map(map_path, inflation_from(o));
+  const std::string ns = "/bench_service_" + std::to_string(::getpid());
+
+  const pid_t child = ::fork();
+  if (child < 0) throw std::runtime_error("fork failed");
+  if (child == 0) {
+    // Only the child's own SIGTERM handler: leave through the container's shutdown.
+    runtime::SignalWatcher signals;
+    std::_Exit(run_server_child(ns));
+  }
+
+  int rc = 0;
+  std::vector<Series> series;
+  try {
+    runtime::Node node({"bench_client", ns, {}, {}, nullptr});
+    auto pub = node.create_publisher<nav_msgs::msg::OccupancyGrid>("costmap", runtime::QoS::latched());
+    components::PlannerClient client(node, "plan", "planner/stats");
+    node.start();
+    auto grid = [&](const planner_core::Costmap& c) {
+      return ros_conversions::to_occupancy_grid(c, "map", ros_conversions::now());
+    };
+    pub->publish(grid(base));
+    if (!client.wait_for_service(20s)) throw std::runtime_error("the planner_server child did not come up");
+    std::this_thread::sleep_for(500ms);
+    // A start and goal far apart on free cells: the first and last free cells on the middle row... found by scan.
+    auto free_cell = [&](bool from_left) {
+      for (int k = 0; k < base.width; ++k) {
+        const int x = from_left ? k : base.width - 1 - k;
+        for (int dy = 0; dy < base.height / 2; ++dy)
+          for (int y : {base.height / 2 + dy, base.height / 2 - dy})
+            if (base.at({x, y}) < 128) return planner_core::Cell{x, y};
+      }
+      throw std::runtime_error("no free cell in the map");
+    };
+    auto pose = [&](planner_core::Cell c) {
+      geometry_msgs::msg::PoseStamped p;
+      p.header().frame_id("map");
+      double wx, wy;
+      base.cell_to_world(c, wx, wy);
+      p.pose().position().x(wx);
+      p.pose().position().y(wy);
+      p.pose().orientation().w(1.0);
+      return p;
+    };
+    const auto start = free_cell(true), goal = free_cell(false);
+    const auto first = client.plan(pose(start), pose(goal), 0.2f, 10s);
+    const auto& route = first.path.poses();
+    auto planning_us = [](const components::PlannerClient::Result& r) {
+      return r.stats.diff_us() + r.stats.update_us() + r.stats.search_us() + r.stats.extract_us();
+    };
+    for (const bool paced : {true, false}) {
+      const int n = paced ? paced_requests : requests;
+      Series reuse{std::string("reuse_") + (paced ? "2hz" : "max"), {}, {}};
+      Series replan{std::string("replan_") + (paced ? "2hz" : "max"), {}, {}};
+      planner_core::Costmap changed = base;
+      for (int i = 0; i < n; ++i) {
+        const auto& p = route[std::min(route.size() - 1, static_cast<std::size_t>(i % 20))].pose().position();
+        geometry_msgs::msg::PoseStamped robot = pose(start);
+        robot.pose().position().x(p.x());
+        robot.pose().position().y(p.y());
+        auto t0 = BenchClock::now();
+        const auto r = client.plan(robot, pose(goal), 0.2f, 10s);
+        reuse.rtt.push_back(micros(t0, BenchClock::now()));
+        reuse.planning.push_back(planning_us(r));
+        if (paced) std::this_thread::sleep_for(500ms);
+      }
+      for (int i = 0; i < std::min(n, 40); ++i) {
+        // Toggle a small blob of cost on the route so every request is a repair.
+        const auto& q = route[route.size() / 2].pose().position();
+        const auto c = *base.world_to_cell(q.x(), q.y());
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx) {
+            const planner_core::Cell k{c.x + dx, c.y + dy};
+            if (base.contains(k)) changed.at(k) = (i % 2 == 0) ? 200 : base.at(k);
+          }
+        pub->publish(grid(changed));
+        std::this_thread::sleep_for(paced ? 500ms : 30ms);  // let it reach the server first
+        auto t0 = BenchClock::now();
+        const auto r = client.plan(pose(start), pose(goal), 0.2f, 10s);
+        replan.rtt.push_back(micros(t0, BenchClock::now()));
+        replan.planning.push_back(planning_us(r));
+      }
+      series.push_back(reuse);
+      series.push_back(replan);
+    }
+    node.stop();
+  } catch (const std::exception& e) {
+    std::cerr << "alphanav bench service: " << e.what() << "\n";
+    rc = 1;
+  }
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+
+  if (o.has("--json")) {
+    JsonWriter j(std::cout);
+    j.begin_object().field("map", map_path).key("cases").begin_array();
+    for (const auto& s : series) {
+      std::vector<double> dds;
+      for (std::size_t i = 0; i < s.rtt.size(); ++i) dds.push_back(s.rtt[i] - s.planning[i]);
+      j.begin_object()
+          .field("name", s.name)
+          .field("count", s.rtt.size())
+          .field("rtt_p50_us", quantile(s.rtt, 0.5))
+          .field("rtt_p95_us", quantile(s.rtt, 0.95))
+          .field("planning_p50_us", quantile(s.planning, 0.5))
+          .field("dds_p50_us", quantile(dds, 0.5))
+          .field("dds_p95_us", quantile(dds, 0.95))
+          .end_object();
+    }
+    j.end_array().end_object();
+    std::cout << "\n";
+  } else {
+    std::printf("%-12s %6s %12s %12s %14s %12s\n", "case", "n", "rtt p50 [us]", "rtt p95 [us]", "planning p50",
+                "dds p50");
+    for (const auto& s : series) {
+      std::vector<double> dds;
+      for (std::size_t i = 0; i < s.rtt.size(); ++i) dds.push_back(s.rtt[i] - s.planning[i]);
+      std::printf("%-12s %6zu %12.1f %12.1f %14.1f %12.1f\n", s.name.c_str(), s.rtt.size(), quantile(s.rtt, 0.5),
+                  quantile(s.rtt, 0.95), quantile(s.planning, 0.5), quantile(dds, 0.5));
+    }
+  }
+  return rc;
+}
+
+}  // namespace alphanav::cli
