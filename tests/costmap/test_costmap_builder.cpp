@@ -3,10 +3,12 @@
 
 #include <geometry_msgs/msg/TransformStamped.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
+#include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/CameraInfo.h>
 #include <sensor_msgs/msg/Image.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
+#include <cmath>
 #include <condition_variable>
 #include <cstring>
 #include <functional>
@@ -101,7 +103,7 @@ struct CostmapInbox {
   }
 };
 
-runtime::NodeOptions builder_options() {
+runtime::NodeOptions builder_options(bool odom = false) {
   runtime::NodeOptions o{"costmap_builder", "/", {}, {}, nullptr};
   auto set = [&](const std::string& k, runtime::ParameterValue v) { o.parameters[k] = {std::move(v), "test"}; };
   set("depth_topic", std::string("/test_cb/depth"));
@@ -109,6 +111,10 @@ runtime::NodeOptions builder_options() {
   set("costmap_topic", std::string("/test_cb/costmap"));
   set("use_static_map", false);
   set("publish_frequency", 10.0);
+  if (odom) {
+    set("pose_source", std::string("odom"));
+    set("odom_topic", std::string("/test_cb/odom"));
+  }
   return o;
 }
 
@@ -181,6 +187,67 @@ TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clear
   // so the pose is too old for these images
   CHECK(eventually_said("s old", [&] { feed.send_frame(with_box, ros_conversions::now()); }));
   CHECK(inbox.wait_for(1.02, 0.0, 0, 1s));  // still cleared: nothing bad was used
+  builder->stop();
+  runtime::remove_log_sink(sink);
+}
+
+TEST_CASE("costmap_builder takes the pose from Odometry, and drops frames it cannot place") {
+  std::vector<std::string> warnings;
+  std::mutex wm;
+  const int sink = runtime::add_log_sink([&](runtime::LogLevel level, const std::string&, const std::string& msg) {
+    if (level >= runtime::LogLevel::Warn) {
+      std::lock_guard<std::mutex> lock(wm);
+      warnings.push_back(msg);
+    }
+  });
+  auto said = [&](const std::string& text) {
+    std::lock_guard<std::mutex> lock(wm);
+    for (const auto& w : warnings)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  };
+  auto builder = runtime::ComponentRegistry::instance().create("costmap_builder", builder_options(true));
+  builder->start();
+  Feeder feed;
+  CostmapInbox inbox;
+  auto odom = feed.node.create_publisher<nav_msgs::msg::Odometry>("/test_cb/odom", runtime::QoS::default_profile());
+  const auto k = testing::d435();
+  // The robot stands at (1, 1) facing +y; the box is 1 m ahead of it.
+  const auto cam = testing::camera_pose(1.0, 1.0, M_PI / 2);
+  const auto frame = testing::render(k, cam, {{{0.9, 2.0, 0.0}, {1.1, 2.2, 0.2}}});
+  // No camera_info yet: dropped, said once.
+  for (int i = 0; i < 40 && !said("no camera_info"); ++i) {
+    sensor_msgs::msg::Image im;
+    im.width(640);
+    im.height(480);
+    im.encoding("16UC1");
+    im.step(1280);
+    im.data(std::vector<std::uint8_t>(640 * 480 * 2, 0));
+    feed.depth->publish(im);
+    std::this_thread::sleep_for(100ms);
+  }
+  CHECK(said("no camera_info"));
+  // Frames with no odometry at all: the chain map -> base_link does not exist.
+  for (int i = 0; i < 40 && !said("does not connect"); ++i) {
+    feed.send_frame(frame, ros_conversions::now());
+    std::this_thread::sleep_for(100ms);
+  }
+  CHECK(said("does not connect"));
+  bool marked = false;
+  for (int i = 0; i < 50 && !marked; ++i) {
+    const auto stamp = ros_conversions::now();
+    nav_msgs::msg::Odometry o;
+    o.header().frame_id("map");
+    o.header().stamp(stamp);
+    o.child_frame_id("base_link");
+    o.pose().pose().position().x(1.0);
+    o.pose().pose().position().y(1.0);
+    o.pose().pose().orientation(ros_conversions::quaternion_from_yaw(M_PI / 2));
+    odom->publish(o);
+    feed.send_frame(frame, stamp);
+    marked = inbox.wait_for(1.0, 2.02, 100, 200ms);
+  }
+  CHECK(marked);
   builder->stop();
   runtime::remove_log_sink(sink);
 }

@@ -6,6 +6,7 @@
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/srv/GetPlan.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -202,5 +203,28 @@ TEST_CASE("PlannerClient returns the path with its stats, or a typed failure") {
     CHECK(e.code() == 5);
     CHECK_THAT(e.what(), Catch::Contains("no path"));
   }
+  server->stop();
+}
+
+TEST_CASE("planner_server serves concurrent requests in order and loses none behind a slow one") {
+  Harness h;
+  h.publish(planner_core::Costmap(800, 800, 0.05, -1.0, -1.0));  // big and open: Dijkstra takes a while
+  auto options = server_options();
+  options.parameters["algorithm"] = {std::string("dijkstra"), "test"};
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", options);
+  server->start();
+  REQUIRE(h.client->wait_for_service(10s));
+  std::this_thread::sleep_for(500ms);
+  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  std::vector<std::thread> callers;
+  std::atomic<int> answered{0};
+  for (int i = 0; i < 6; ++i)
+    callers.emplace_back([&, i] {
+      const auto r = h.plan(0.0, 0.0, 35.0 - i, 30.0 + 0.5 * i);  // a new goal each: a new search each
+      if (!r.plan().poses().empty()) ++answered;
+    });
+  for (auto& t : callers) t.join();
+  CHECK(answered == 6);
+  for (std::size_t n = 1; n <= 6; ++n) CHECK(h.stats_of(n).request_id() == n);
   server->stop();
 }
