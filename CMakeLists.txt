@@ -38,6 +38,7 @@ target_compile_options(alphanav_warnings INTERFACE
 
 add_subdirectory(idl)
 add_subdirectory(planner_core)
+add_subdirectory(hardware)
 add_subdirectory(components)
 
 if(ALPHANAV_BUILD_TESTS)

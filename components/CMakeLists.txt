@@ -12,13 +12,18 @@ set(ALPHANAV_COMPONENTS
   costmap_builder
   depth_player
   planner_server
+  motor_step_controller
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)
   list(APPEND component_sources ${c}/${c}.cpp)
 endforeach()
+add_library(alphanav_step_controller STATIC motor_step_controller/step_controller.cpp)
+target_include_directories(alphanav_step_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/motor_step_controller)
+target_link_libraries(alphanav_step_controller PUBLIC alphanav_hardware PRIVATE alphanav_warnings)
+
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 # The GetPlan client helper for C++ nodes (the navigator).

@@ -85,3 +85,8 @@ add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh
                      $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml)
+
+# --- motor -------------------------------------------------------------------------
+alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/test_tb6612.cpp
+  LIBS alphanav_step_controller)
+alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.cpp LIBS alphanav_components)

@@ -1,0 +1,154 @@
+// motor_step_controller: cmd_vel (geometry_msgs/Twist) → step movements on
+// the AlphaBot2's motors (TB6612 on libgpiod) or the simulated motors, and
+// dead-reckoned odometry of the executed steps on `odom` (+ optional /tf).
+// Motors go off on a stale command (cmd_timeout), a zero Twist, shutdown and
+// any exception; see step_controller.hpp for the step model.
+#include <geometry_msgs/msg/TransformStamped.h>
+#include <geometry_msgs/msg/Twist.h>
+#include <nav_msgs/msg/Odometry.h>
+#include <tf2_msgs/msg/TFMessage.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "alphanav/hardware/sim_motor_driver.hpp"
+#include "alphanav/hardware/tb6612.hpp"
+#include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/errors.hpp"
+#include "step_controller.hpp"
+
+namespace alphanav::components {
+
+class MotorStepController : public runtime::Node {
+ public:
+  explicit MotorStepController(runtime::NodeOptions options) : Node(std::move(options)) {
+    StepParams p;
+    p.max_linear = declare_parameter("max_linear", p.max_linear, {"[m/s]", 0.0, 5.0, {}});
+    p.max_angular = declare_parameter("max_angular", p.max_angular, {"[rad/s]", 0.0, 20.0, {}});
+    p.max_linear_accel = declare_parameter("max_linear_accel", p.max_linear_accel, {"[m/s^2]", 0.01, 100.0, {}});
+    p.max_angular_accel = declare_parameter("max_angular_accel", p.max_angular_accel, {"[rad/s^2]", 0.01, 500.0, {}});
+    p.step_duration = declare_parameter("step_duration", p.step_duration, {"pulse [s]", 0.005, 5.0, {}});
+    p.step_pause = declare_parameter("step_pause", p.step_pause, {"pause between pulses [s]", 0.0, 5.0, {}});
+    p.wheel_separation = declare_parameter("wheel_separation", p.wheel_separation, {"[m]", 0.01, 2.0, {}});
+    p.max_wheel_speed = declare_parameter("max_wheel_speed", p.max_wheel_speed, {"at full duty [m/s]", 0.01, 10.0, {}});
+    p.min_duty = declare_parameter("min_duty", p.min_duty, {"deadband", 0.0, 0.95, {}});
+    p.trim_left = declare_parameter("trim_left", p.trim_left, {"left duty factor", 0.5, 1.5, {}});
+    p.trim_right = declare_parameter("trim_right", p.trim_right, {"right duty factor", 0.5, 1.5, {}});
+    p.rotation_duty_scale = declare_parameter("rotation_duty_scale", p.rotation_duty_scale, {"", 0.05, 1.0, {}});
+    p.cmd_timeout = declare_parameter("cmd_timeout", p.cmd_timeout, {"[s]", 0.01, 10.0, {}});
+    const double tick = declare_parameter("tick_period", 0.005, {"step machine period [s]", 0.001, 0.1, {}});
+    const auto driver = declare_parameter<std::string>("driver", "sim", {"motor backend", {}, {}, {"sim", "tb6612"}});
+    publish_tf_ = declare_parameter("publish_tf", false, {"also publish odom -> base_link on /tf"});
+    odom_frame_ = declare_parameter<std::string>("odom_frame", "odom");
+    base_frame_ = declare_parameter<std::string>("base_frame", "base_link");
+    if (driver == "tb6612") {
+      hardware::Tb6612Config c;
+      c.chip = declare_parameter<std::string>("tb6612.chip", c.chip, {"gpiochip0 on a Pi 4, gpiochip4 on a Pi 5"});
+      auto pin = [&](const char* name, unsigned def) {
+        return static_cast<unsigned>(declare_parameter<std::int64_t>(name, def, {"BCM line", 0.0, 511.0, {}}));
+      };
+      c.ain1 = pin("tb6612.ain1", c.ain1);
+      c.ain2 = pin("tb6612.ain2", c.ain2);
+      c.pwma = pin("tb6612.pwma", c.pwma);
+      c.bin1 = pin("tb6612.bin1", c.bin1);
+      c.bin2 = pin("tb6612.bin2", c.bin2);
+      c.pwmb = pin("tb6612.pwmb", c.pwmb);
+      c.left_is_channel_a = declare_parameter("tb6612.left_is_channel_a", c.left_is_channel_a);
+      c.invert_left = declare_parameter("tb6612.invert_left", c.invert_left);
+      c.invert_right = declare_parameter("tb6612.invert_right", c.invert_right);
+      c.pwm_frequency = declare_parameter("tb6612.pwm_frequency", c.pwm_frequency, {"[Hz]", 10.0, 20000.0, {}});
+      try {
+        driver_ = std::make_unique<hardware::Tb6612Driver>(c);
+      } catch (const hardware::HardwareError& e) {
+        throw runtime::ConfigError("node " + fqn() + ": driver tb6612: " + e.what());
+      }
+    } else {
+      hardware::SimMotorParams sp;
+      sp.max_wheel_speed = declare_parameter("sim.max_wheel_speed", p.max_wheel_speed, {"[m/s]", 0.01, 10.0, {}});
+      sp.deadband = declare_parameter("sim.deadband", p.min_duty, {"", 0.0, 0.95, {}});
+      sp.time_constant = declare_parameter("sim.time_constant", 0.03, {"[s]", 1e-4, 5.0, {}});
+      sp.gain_left = declare_parameter("sim.gain_left", 1.0, {"", 0.1, 2.0, {}});
+      sp.gain_right = declare_parameter("sim.gain_right", 1.0, {"", 0.1, 2.0, {}});
+      driver_ = std::make_unique<hardware::SimMotorDriver>(sp);
+    }
+    controller_ = std::make_unique<StepController>(p, *driver_);
+    odom_pub_ = create_publisher<nav_msgs::msg::Odometry>("odom", runtime::QoS::default_profile());
+    if (publish_tf_) tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
+    cmd_sub_ = create_subscription<geometry_msgs::msg::Twist>(
+        "cmd_vel", runtime::QoS::default_profile(), [this](const geometry_msgs::msg::Twist& t) {
+          if (!controller_->command(t.linear().x(), t.angular().z(), now()))
+            throttled_.log(logger(), runtime::LogLevel::Warn, "nan", "ignoring a non-finite cmd_vel; motors off");
+        });
+    timer_ = create_timer(std::chrono::duration<double>(tick), [this] { on_tick(); });
+  }
+
+  ~MotorStepController() override { controller_->stop(); }
+  void on_shutdown() override { controller_->stop(); }
+
+  /// The simulated motors when driver = sim (the simulator advances them), else null.
+  hardware::SimMotorDriver* sim_motors() { return dynamic_cast<hardware::SimMotorDriver*>(driver_.get()); }
+
+ private:
+  static double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
+  void on_tick() {
+    ExecutedStep s;
+    if (!controller_->tick(now(), s)) return;
+    // Dead reckoning of the executed pulse (midpoint heading).
+    const double d = s.v * s.duration, dth = s.w * s.duration;
+    x_ += d * std::cos(yaw_ + dth / 2);
+    y_ += d * std::sin(yaw_ + dth / 2);
+    yaw_ = std::remainder(yaw_ + dth, 2 * M_PI);
+    distance_ += std::abs(d);
+    rotation_ += std::abs(dth);
+    publish_odom(s);
+  }
+
+  void publish_odom(const ExecutedStep& s) {
+    nav_msgs::msg::Odometry o;
+    o.header().stamp(ros_conversions::now());
+    o.header().frame_id(odom_frame_);
+    o.child_frame_id(base_frame_);
+    o.pose().pose().position().x(x_);
+    o.pose().pose().position().y(y_);
+    o.pose().pose().orientation(ros_conversions::quaternion_from_yaw(yaw_));
+    // Open loop: uncertainty grows with distance (5 %) and rotation (10 %).
+    auto& c = o.pose().covariance();
+    const double sxy = 0.05 * distance_ + 1e-3, syaw = 0.1 * rotation_ + 0.02 * distance_ + 1e-3;
+    c[0] = c[7] = sxy * sxy;
+    c[35] = syaw * syaw;
+    c[14] = c[21] = c[28] = 1e6;  // z, roll, pitch: not estimated
+    o.twist().twist().linear().x(s.v);
+    o.twist().twist().angular().z(s.w);
+    odom_pub_->publish(o);
+    if (tf_pub_) {
+      geometry_msgs::msg::TransformStamped t;
+      t.header() = o.header();
+      t.child_frame_id(base_frame_);
+      t.transform().translation().x(x_);
+      t.transform().translation().y(y_);
+      t.transform().rotation(o.pose().pose().orientation());
+      tf2_msgs::msg::TFMessage m;
+      m.transforms({t});
+      tf_pub_->publish(m);
+    }
+  }
+
+  std::unique_ptr<hardware::MotorDriver> driver_;
+  std::unique_ptr<StepController> controller_;
+  bool publish_tf_ = false;
+  std::string odom_frame_, base_frame_;
+  double x_ = 0, y_ = 0, yaw_ = 0, distance_ = 0, rotation_ = 0;
+  runtime::ThrottledLog throttled_{std::chrono::seconds(5)};
+  std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
+  std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_;
+  std::shared_ptr<runtime::Subscription<geometry_msgs::msg::Twist>> cmd_sub_;
+  std::unique_ptr<runtime::Timer> timer_;
+};
+
+}  // namespace alphanav::components
+
+ALPHANAV_REGISTER_COMPONENT(alphanav::components::MotorStepController, "motor_step_controller")

@@ -1,0 +1,62 @@
+// motor_step_controller over DDS with the simulated motors: cmd_vel in,
+// dead-reckoned odom out, and no motion once commands stop.
+#include <catch2/catch.hpp>
+
+#include <geometry_msgs/msg/Twist.h>
+#include <nav_msgs/msg/Odometry.h>
+
+#include <mutex>
+#include <thread>
+
+#include "alphanav/runtime/component.hpp"
+
+using namespace alphanav;
+using namespace std::chrono_literals;
+
+TEST_CASE("motor_step_controller turns cmd_vel into steps and odometry, and stops without commands") {
+  runtime::NodeOptions o{"motor_step_controller", "/motor_test", {}, {}, nullptr};
+  o.parameters["driver"] = {std::string("sim"), "test"};
+  auto motor = runtime::ComponentRegistry::instance().create("motor_step_controller", o);
+  motor->start();
+  runtime::Node peer({"teleop", "/motor_test", {}, {}, std::make_shared<runtime::Context>()});
+  auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+  std::mutex m;
+  std::vector<nav_msgs::msg::Odometry> odom;
+  auto sub = peer.create_subscription<nav_msgs::msg::Odometry>("odom", runtime::QoS::default_profile(),
+                                                               [&](const nav_msgs::msg::Odometry& od) {
+                                                                 std::lock_guard<std::mutex> lock(m);
+                                                                 odom.push_back(od);
+                                                               });
+  peer.start();
+  REQUIRE(cmd->wait_for_matched(1, 5s));
+  REQUIRE(sub->wait_for_matched(1, 5s));
+  geometry_msgs::msg::Twist t;
+  t.linear().x(0.2);
+  for (int i = 0; i < 20; ++i) {  // 1 s of commands at 20 Hz
+    cmd->publish(t);
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(800ms);  // > cmd_timeout: the watchdog stops it
+  double x_stopped;
+  std::size_t n_stopped;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    REQUIRE(odom.size() >= 4);
+    x_stopped = odom.back().pose().pose().position().x();
+    n_stopped = odom.size();
+    CHECK(odom.back().header().frame_id() == "odom");
+    CHECK(odom.back().child_frame_id() == "base_link");
+    CHECK(odom.back().pose().covariance()[0] > odom.front().pose().covariance()[0]);  // grows with distance
+  }
+  // About 1 s × 0.2 m/s × 2/3 duty cycle (pulse 0.1 s, pause 0.05 s), less the ramp.
+  CHECK(x_stopped > 0.05);
+  CHECK(x_stopped < 0.2);
+  std::this_thread::sleep_for(500ms);
+  {
+    std::lock_guard<std::mutex> lock(m);
+    CHECK(odom.size() == n_stopped);  // no steps without commands
+  }
+  peer.stop();
+  motor->on_shutdown();
+  motor->stop();
+}
