@@ -8,6 +8,7 @@ add_executable(alphanav
   bench_paper.cpp
   bench_costmap.cpp
   bench_service.cpp
+  motor_calibrate.cpp
   replan_episode.cpp
 )
 target_link_libraries(alphanav PRIVATE alphanav_components alphanav_runtime alphanav_map_io alphanav_planner_client alphanav_warnings)

@@ -22,6 +22,9 @@ commands:
        [--png F] [--json] [--no-inflation] [--robot-radius R] [--inflation-radius R]
                   one plan; MAP is a map_server .yaml (X,Y in metres, inflated as
                   Nav2) or a Moving AI .map (X,Y in cells); A = dstar_lite|astar|dijkstra
+  motor calibrate --pattern forward|spin [--steps N] [--driver sim|tb6612] [--speed S]
+                  [--max-wheel-speed V] [--wheel-separation L] [--min-duty D] [--trim-left T] [--trim-right T]
+                  drive a step pattern and print what to measure to fit the motor calibration
   bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
                   a planner against Moving AI optimal lengths (exit 3 on a mismatch)
   bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--json]
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
     if (command == "run") return alphanav::cli::run_command(args);
     if (command == "components") return alphanav::cli::components_command(args);
     if (command == "plan") return alphanav::cli::plan_command(args);
+    if (command == "motor") return alphanav::cli::motor_command(args);
     if (command == "bench") {
       const std::string what = args.empty() ? "" : args[0];
       const alphanav::cli::Args rest(args.begin() + (args.empty() ? 0 : 1), args.end());

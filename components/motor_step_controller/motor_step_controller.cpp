@@ -11,7 +11,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "alphanav/hardware/sim_motor_driver.hpp"
+#include "alphanav/hardware/ir_sensors.hpp"
+#include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/hardware/tb6612.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
@@ -70,7 +71,25 @@ class MotorStepController : public runtime::Node {
       sp.time_constant = declare_parameter("sim.time_constant", 0.03, {"[s]", 1e-4, 5.0, {}});
       sp.gain_left = declare_parameter("sim.gain_left", 1.0, {"", 0.1, 2.0, {}});
       sp.gain_right = declare_parameter("sim.gain_right", 1.0, {"", 0.1, 2.0, {}});
-      driver_ = std::make_unique<hardware::SimMotorDriver>(sp);
+      sim_name_ = declare_parameter<std::string>("sim.robot", "alphabot2", {"the simulated robot to drive"});
+      sim_motors_ = hardware::sim_robot(sim_name_, sp).motors;
+      driver_ = std::make_unique<SharedDriver>(sim_motors_);
+    }
+    const auto estop = declare_parameter<std::string>(
+        "estop", "none", {"emergency stop input: the front IR sensors", {}, {}, {"none", "ir_gpio", "sim"}});
+    if (estop == "ir_gpio") {
+      const auto chip = declare_parameter<std::string>("estop_chip", "gpiochip0");
+      const auto left =
+          static_cast<unsigned>(declare_parameter<std::int64_t>("estop_left_line", 19, {"BCM", 0.0, 511.0, {}}));
+      const auto right =
+          static_cast<unsigned>(declare_parameter<std::int64_t>("estop_right_line", 16, {"BCM", 0.0, 511.0, {}}));
+      try {
+        estop_ = hardware::open_gpiod_ir_sensors(chip, left, right);
+      } catch (const hardware::HardwareError& e) {
+        throw runtime::ConfigError("node " + fqn() + ": estop ir_gpio: " + e.what());
+      }
+    } else if (estop == "sim") {
+      sim_ir_ = hardware::sim_robot(sim_name_.empty() ? "alphabot2" : sim_name_).ir;
     }
     controller_ = std::make_unique<StepController>(p, *driver_);
     odom_pub_ = create_publisher<nav_msgs::msg::Odometry>("odom", runtime::QoS::default_profile());
@@ -86,15 +105,29 @@ class MotorStepController : public runtime::Node {
   ~MotorStepController() override { controller_->stop(); }
   void on_shutdown() override { controller_->stop(); }
 
-  /// The simulated motors when driver = sim (the simulator advances them), else null.
-  hardware::SimMotorDriver* sim_motors() { return dynamic_cast<hardware::SimMotorDriver*>(driver_.get()); }
-
  private:
+  // Drives a motor set shared with the simulator (hardware::sim_robot).
+  struct SharedDriver : hardware::MotorDriver {
+    explicit SharedDriver(std::shared_ptr<hardware::SimMotorDriver> m) : motors(std::move(m)) {}
+    ~SharedDriver() override { motors->stop(); }
+    void set(double l, double r) override { motors->set(l, r); }
+    void stop() override { motors->stop(); }
+    std::shared_ptr<hardware::SimMotorDriver> motors;
+  };
+
   static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   }
 
   void on_tick() {
+    if ((estop_ && estop_->obstacle()) || (sim_ir_ && sim_ir_->obstacle())) {
+      if (!estopped_) logger().warn("emergency stop: obstacle at the front IR sensors; motors off");
+      estopped_ = true;
+      controller_->stop();
+      return;
+    }
+    if (estopped_) logger().info("emergency stop cleared; waiting for a new cmd_vel");
+    estopped_ = false;
     ExecutedStep s;
     if (!controller_->tick(now(), s)) return;
     // Dead reckoning of the executed pulse (midpoint heading).
@@ -139,6 +172,11 @@ class MotorStepController : public runtime::Node {
 
   std::unique_ptr<hardware::MotorDriver> driver_;
   std::unique_ptr<StepController> controller_;
+  std::unique_ptr<hardware::ObstacleSensors> estop_;
+  std::string sim_name_;
+  std::shared_ptr<hardware::SimMotorDriver> sim_motors_;
+  std::shared_ptr<hardware::SimObstacleSensors> sim_ir_;
+  bool estopped_ = false;
   bool publish_tf_ = false;
   std::string odom_frame_, base_frame_;
   double x_ = 0, y_ = 0, yaw_ = 0, distance_ = 0, rotation_ = 0;

@@ -46,12 +46,11 @@ void StepController::start_pulse(double now) {
   const double dt = p_.step_duration + p_.step_pause;
   const double v = clamp(cmd_v_, last_v_ - p_.max_linear_accel * dt, last_v_ + p_.max_linear_accel * dt);
   const double w = clamp(cmd_w_, last_w_ - p_.max_angular_accel * dt, last_w_ + p_.max_angular_accel * dt);
-  double left = duty_for(v - w * p_.wheel_separation / 2, p_.trim_left);
-  double right = duty_for(v + w * p_.wheel_separation / 2, p_.trim_right);
-  if (std::abs(v) < 1e-9 && std::abs(w) > 1e-9) {
-    left *= p_.rotation_duty_scale;
-    right *= p_.rotation_duty_scale;
-  }
+  // Pure rotations run slower: the scale applies to the wheel speeds, above
+  // the deadband, so a slow spin still turns the wheels.
+  const double spin = (std::abs(v) < 1e-9 && std::abs(w) > 1e-9) ? p_.rotation_duty_scale : 1.0;
+  const double left = duty_for(spin * (v - w * p_.wheel_separation / 2), p_.trim_left);
+  const double right = duty_for(spin * (v + w * p_.wheel_separation / 2), p_.trim_right);
   driver_.set(left, right);
   // What the calibration says these duties do (rotation scaling, deadband, saturation included).
   const double vl = speed_for(left, p_.trim_left), vr = speed_for(right, p_.trim_right);

@@ -5,7 +5,7 @@
 //
 //   cmd (v [m/s], w [rad/s]) → clamp to max_linear/max_angular → acceleration
 //   limit → wheel speeds v ∓ w·L/2 → duty = sign·(min_duty + (1 − min_duty)·|s|/max_wheel_speed)·trim
-//   (pure rotations: duty × rotation_duty_scale) → pulse, pause, pulse, …
+//   (pure rotations: wheel speeds × rotation_duty_scale) → pulse, pause, pulse, …
 //
 // Safety: no command for cmd_timeout → motors off within one tick; a zero
 // command stops at once; NaN/inf commands are rejected; the newest command

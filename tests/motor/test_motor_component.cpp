@@ -5,9 +5,11 @@
 #include <geometry_msgs/msg/Twist.h>
 #include <nav_msgs/msg/Odometry.h>
 
+#include <functional>
 #include <mutex>
 #include <thread>
 
+#include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/runtime/component.hpp"
 
 using namespace alphanav;
@@ -58,5 +60,43 @@ TEST_CASE("motor_step_controller turns cmd_vel into steps and odometry, and stop
   }
   peer.stop();
   motor->on_shutdown();
+  motor->stop();
+}
+
+TEST_CASE("motor_step_controller: the emergency stop and shutdown leave the motors off") {
+  runtime::NodeOptions o{"motor_step_controller", "/motor_test2", {}, {}, nullptr};
+  o.parameters["driver"] = {std::string("sim"), "test"};
+  o.parameters["sim.robot"] = {std::string("estop_robot"), "test"};
+  o.parameters["estop"] = {std::string("sim"), "test"};
+  o.parameters["step_pause"] = {0.0, "test"};
+  auto motor = runtime::ComponentRegistry::instance().create("motor_step_controller", o);
+  auto& robot = hardware::sim_robot("estop_robot");
+  motor->start();
+  runtime::Node peer({"teleop", "/motor_test2", {}, {}, std::make_shared<runtime::Context>()});
+  auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+  REQUIRE(cmd->wait_for_matched(1, 5s));
+  geometry_msgs::msg::Twist t;
+  t.linear().x(0.2);
+  auto driving = [&] {
+    double l, r;
+    robot.motors->duties(l, r);
+    return l != 0.0 || r != 0.0;
+  };
+  auto keep_commanding = [&](std::chrono::milliseconds total, const std::function<bool()>& until) {
+    for (auto waited = 0ms; waited < total; waited += 20ms) {
+      cmd->publish(t);
+      std::this_thread::sleep_for(20ms);
+      if (until()) return true;
+    }
+    return false;
+  };
+  CHECK(keep_commanding(2000ms, driving));
+  robot.ir->set(true);  // something right in front
+  std::this_thread::sleep_for(50ms);
+  CHECK_FALSE(keep_commanding(300ms, driving));  // commands keep coming; the motors stay off
+  robot.ir->set(false);
+  CHECK(keep_commanding(2000ms, driving));
+  motor->on_shutdown();  // what the container does on SIGINT/SIGTERM
+  CHECK_FALSE(driving());
   motor->stop();
 }

@@ -79,8 +79,8 @@ TEST_CASE("backward, turn in place (slower), arc, and clamping") {
   CHECK(s.left < 0);
   CHECK(s.right > 0);
   CHECK(-s.left == Approx(s.right));
-  // wheel speed 2·0.044 = 0.088 m/s → duty 0.2 + 0.8·0.176 = 0.3408, × rotation_duty_scale 0.6
-  CHECK(s.right == Approx((0.2 + 0.8 * 0.088 / 0.5) * 0.6));
+  // wheel speed 2·0.044 = 0.088 m/s, × rotation_duty_scale 0.6, above the 0.2 deadband
+  CHECK(s.right == Approx(0.2 + 0.8 * 0.088 * 0.6 / 0.5));
 
   StepParams q;
   q.max_linear_accel = 100;
