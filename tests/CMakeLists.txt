@@ -69,7 +69,8 @@ alphanav_script_test(bench_smoke 300 ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench
 # --- costmap: maps ---------------------------------------------------------------
 alphanav_add_catch_test(test_map_io SOURCES map_server/test_map_io.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_map_server SOURCES map_server/test_map_server.cpp LIBS alphanav_components)
-alphanav_add_catch_test(test_obstacle_layer SOURCES costmap/test_obstacle_layer.cpp LIBS alphanav_planner_core)
+alphanav_add_catch_test(test_obstacle_layer SOURCES costmap/test_obstacle_layer.cpp costmap/test_height_map.cpp
+  LIBS alphanav_planner_core)
 alphanav_add_catch_test(test_costmap_builder SOURCES costmap/test_costmap_builder.cpp LIBS alphanav_components)
 add_executable(make_demo_frames costmap/make_demo_frames.cpp)
 target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_warnings)
