@@ -13,6 +13,7 @@ set(ALPHANAV_COMPONENTS
   depth_player
   planner_server
   motor_step_controller
+  simulator
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)

@@ -1,0 +1,298 @@
+// simulator: the robot and its world without hardware. The world is a
+// map_server map (lethal cells become walls `wall_height` high) plus boxes that
+// drop in at given times or when the robot comes near them. The robot is a
+// differential drive moved by the simulated motors the motor_step_controller
+// drives (hardware::sim_robot: same process), so its deadband and trim errors
+// are in the loop. Publishes ground truth on /tf (map → odom → base_link),
+// base_link → camera on /tf_static, and a simulated D435 depth stream exactly
+// as realsense-ros does (16UC1 mm + CameraInfo, same topics, frame, QoS), with
+// noise growing with z², dropouts and the minimum range. Real time only.
+#include <geometry_msgs/msg/TransformStamped.h>
+#include <nav_msgs/msg/Odometry.h>
+#include <sensor_msgs/msg/CameraInfo.h>
+#include <sensor_msgs/msg/Image.h>
+#include <tf2_msgs/msg/TFMessage.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "alphanav/hardware/sim_hardware.hpp"
+#include "alphanav/map_io/map_io.hpp"
+#include "alphanav/planner_core/height_map.hpp"
+#include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/errors.hpp"
+
+namespace alphanav::components {
+
+class Simulator : public runtime::Node {
+ public:
+  explicit Simulator(runtime::NodeOptions options) : Node(std::move(options)) {
+    const auto world = declare_parameter<std::string>("world_yaml", "", {"map_server .yaml of the world"});
+    const double wall_height = declare_parameter("wall_height", 0.5, {"[m]", 0.01, 10.0, {}});
+    const auto pose = declare_parameter<std::vector<double>>("initial_pose", {0.0, 0.0, 0.0}, {"x, y [m], yaw [rad]"});
+    wheel_separation_ = declare_parameter("wheel_separation", 0.088, {"true track width [m]", 0.01, 2.0, {}});
+    robot_radius_ = declare_parameter("robot_radius", 0.1, {"collision radius [m]", 0.01, 2.0, {}});
+    const auto robot = declare_parameter<std::string>("sim_robot", "alphabot2", {"the simulated robot's devices"});
+    const double physics_rate = declare_parameter("physics_rate", 200.0, {"[Hz]", 10.0, 2000.0, {}});
+    camera_rate_ = declare_parameter("camera.rate", 15.0, {"[Hz]", 0.1, 90.0, {}});
+    k_.width = static_cast<int>(declare_parameter<std::int64_t>("camera.width", 640, {"[px]", 16.0, 4096.0, {}}));
+    k_.height = static_cast<int>(declare_parameter<std::int64_t>("camera.height", 480, {"[px]", 16.0, 4096.0, {}}));
+    k_.fx = declare_parameter("camera.fx", 382.6, {"[px]", 1.0, 1e5, {}});
+    k_.fy = declare_parameter("camera.fy", 382.6, {"[px]", 1.0, 1e5, {}});
+    k_.cx = declare_parameter("camera.cx", 319.0, {"[px]"});
+    k_.cy = declare_parameter("camera.cy", 246.3, {"[px]"});
+    const auto mount =
+        declare_parameter<std::vector<double>>("camera.mount_xyz", {0.1, 0.0, 0.1}, {"[m] in base_link"});
+    min_range_ = declare_parameter("camera.min_range", 0.2, {"[m]", 0.0, 10.0, {}});
+    max_range_ = declare_parameter("camera.max_range", 6.0, {"[m]", 0.1, 50.0, {}});
+    noise_ = declare_parameter("camera.noise", true, {"depth noise ~ z^2 (D435 stereo model)"});
+    dropout_ = declare_parameter("camera.dropout", 0.01, {"share of pixels without data", 0.0, 0.9, {}});
+    const auto boxes =
+        declare_parameter<std::vector<double>>("obstacles.boxes", {}, {"x0 y0 x1 y1 height, per box [m]"});
+    const auto after =
+        declare_parameter<std::vector<double>>("obstacles.appear_after", {}, {"[s] per box (< 0: never)"});
+    const auto near = declare_parameter<std::vector<double>>(
+        "obstacles.trigger_distance", {}, {"[m] per box: appear when the robot is this close (0: off)"});
+    if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
+    if (pose.size() != 3 || mount.size() != 3)
+      throw runtime::ParameterError("node " + fqn() + ": initial_pose and camera.mount_xyz need 3 numbers");
+    if (boxes.size() % 5 != 0 || (!after.empty() && after.size() != boxes.size() / 5) ||
+        (!near.empty() && near.size() != boxes.size() / 5))
+      throw runtime::ParameterError(
+          "node " + fqn() + ": obstacles.boxes needs 5 numbers per box, appear_after/trigger_distance one per box");
+    try {
+      truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
+    } catch (const map_io::MapFileError& e) {
+      throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
+    }
+    world_ = planner_core::HeightMap(truth_, wall_height);
+    for (std::size_t i = 0; i < boxes.size() / 5; ++i)
+      pending_.push_back({boxes[5 * i], boxes[5 * i + 1], boxes[5 * i + 2], boxes[5 * i + 3], boxes[5 * i + 4],
+                          after.empty() ? -1.0 : after[i], near.empty() ? 0.0 : near[i], false});
+    x_ = pose[0];
+    y_ = pose[1];
+    yaw_ = pose[2];
+    mount_ = Eigen::Vector3d(mount[0], mount[1], mount[2]);
+    robot_ = hardware::sim_robot(robot);
+
+    tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
+    tf_static_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf_static", runtime::QoS::latched());
+    truth_pub_ = create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile());
+    depth_pub_ = create_publisher<sensor_msgs::msg::Image>("/camera/camera/depth/image_rect_raw",
+                                                           runtime::QoS::realsense_default());
+    info_pub_ = create_publisher<sensor_msgs::msg::CameraInfo>("/camera/camera/depth/camera_info",
+                                                               runtime::QoS::realsense_default());
+    publish_static();
+    start_ = last_ = std::chrono::steady_clock::now();
+    physics_timer_ = create_timer(std::chrono::duration<double>(1.0 / physics_rate), [this] { step_physics(); });
+    camera_thread_ = std::thread([this] { camera_loop(); });
+    logger().info("world " + world + ": " + std::to_string(truth_.width) + " x " + std::to_string(truth_.height) +
+                  " cells, " + std::to_string(pending_.size()) + " dropping obstacle(s)");
+  }
+
+  ~Simulator() override { stop_camera(); }
+  void on_shutdown() override {
+    robot_.motors->stop();
+    stop_camera();
+  }
+
+ private:
+  struct Drop {
+    double x0, y0, x1, y1, h, after, near;
+    bool done;
+  };
+
+  void stop_camera() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      running_ = false;
+    }
+    cv_.notify_all();
+    if (camera_thread_.joinable()) camera_thread_.join();
+  }
+
+  bool blocked(double x, double y) const {
+    // The robot's footprint: its centre and 8 points on its radius must be in free cells of the true world.
+    for (int i = -1; i < 8; ++i) {
+      const double a = i * M_PI / 4;
+      const double px = x + (i < 0 ? 0 : robot_radius_ * std::cos(a)),
+                   py = y + (i < 0 ? 0 : robot_radius_ * std::sin(a));
+      const int cx = static_cast<int>(std::floor((px - world_.origin_x) / world_.resolution));
+      const int cy = static_cast<int>(std::floor((py - world_.origin_y) / world_.resolution));
+      if (cx < 0 || cy < 0 || cx >= world_.width || cy >= world_.height || world_.at(cx, cy) > 0.02f) return true;
+    }
+    return false;
+  }
+
+  void step_physics() {
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    const double t = std::chrono::duration<double>(now - start_).count();
+    robot_.motors->advance(dt);
+    double l, r;
+    robot_.motors->wheel_speeds(l, r);
+    const double v = (l + r) / 2, w = (r - l) / wheel_separation_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double nx = x_ + v * dt * std::cos(yaw_ + w * dt / 2), ny = y_ + v * dt * std::sin(yaw_ + w * dt / 2);
+    if (!blocked(nx, ny)) {
+      x_ = nx;
+      y_ = ny;
+    } else if (v != 0) {
+      ++collisions_;
+    }
+    yaw_ = std::remainder(yaw_ + w * dt, 2 * M_PI);
+    for (auto& d : pending_) {
+      if (d.done) continue;
+      const double dist = std::hypot((d.x0 + d.x1) / 2 - x_, (d.y0 + d.y1) / 2 - y_);
+      if ((d.after >= 0 && t >= d.after) || (d.near > 0 && dist <= d.near)) {
+        world_.add_box(d.x0, d.y0, d.x1, d.y1, d.h);
+        d.done = true;
+        logger().info("obstacle dropped at (" + std::to_string((d.x0 + d.x1) / 2) + ", " +
+                      std::to_string((d.y0 + d.y1) / 2) + ") t = " + std::to_string(t) + " s");
+      }
+    }
+    // The IR sensors: something within 5 cm of the front.
+    robot_.ir->set(blocked(x_ + 0.05 * std::cos(yaw_), y_ + 0.05 * std::sin(yaw_)));
+    if (++ticks_ % 4 == 0) publish_pose();
+  }
+
+  void publish_pose() {
+    const auto stamp = ros_conversions::now();
+    tf2_msgs::msg::TFMessage m;
+    geometry_msgs::msg::TransformStamped map_odom, odom_base;
+    map_odom.header().frame_id("map");
+    map_odom.header().stamp(stamp);
+    map_odom.child_frame_id("odom");
+    map_odom.transform().rotation().w(1.0);
+    odom_base.header().frame_id("odom");
+    odom_base.header().stamp(stamp);
+    odom_base.child_frame_id("base_link");
+    odom_base.transform().translation().x(x_);
+    odom_base.transform().translation().y(y_);
+    odom_base.transform().rotation(ros_conversions::quaternion_from_yaw(yaw_));
+    m.transforms({map_odom, odom_base});
+    tf_pub_->publish(m);
+    nav_msgs::msg::Odometry o;
+    o.header().frame_id("map");
+    o.header().stamp(stamp);
+    o.child_frame_id("base_link");
+    o.pose().pose().position().x(x_);
+    o.pose().pose().position().y(y_);
+    o.pose().pose().orientation(odom_base.transform().rotation());
+    truth_pub_->publish(o);
+  }
+
+  void publish_static() {
+    tf2_msgs::msg::TFMessage m;
+    geometry_msgs::msg::TransformStamped t;
+    t.header().frame_id("base_link");
+    t.header().stamp(ros_conversions::now());
+    t.child_frame_id("camera_depth_optical_frame");
+    t.transform().translation().x(mount_.x());
+    t.transform().translation().y(mount_.y());
+    t.transform().translation().z(mount_.z());
+    const Eigen::Quaterniond q(optical());
+    t.transform().rotation().x(q.x());
+    t.transform().rotation().y(q.y());
+    t.transform().rotation().z(q.z());
+    t.transform().rotation().w(q.w());
+    m.transforms({t});
+    tf_static_pub_->publish(m);
+  }
+
+  static Eigen::Matrix3d optical() {
+    Eigen::Matrix3d r;
+    r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+    return r;
+  }
+
+  void camera_loop() {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    std::vector<float> depth;
+    auto next = std::chrono::steady_clock::now();
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / camera_rate_));
+    while (true) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        if (cv_.wait_until(lock, next, [&] { return !running_; })) return;
+      }
+      next += period;
+      if (std::chrono::steady_clock::now() > next) next = std::chrono::steady_clock::now() + period;
+      Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
+      planner_core::HeightMap snapshot;
+      builtin_interfaces::msg::Time stamp;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        cam.translate(Eigen::Vector3d(x_, y_, 0)).rotate(Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()));
+        cam.translate(mount_).rotate(Eigen::Quaterniond(optical()));
+        snapshot = world_;
+        stamp = ros_conversions::now();
+      }
+      planner_core::render(snapshot, k_, cam, max_range_, depth);
+      sensor_msgs::msg::CameraInfo ci;
+      ci.header().stamp(stamp);
+      ci.header().frame_id("camera_depth_optical_frame");
+      ci.width(static_cast<std::uint32_t>(k_.width));
+      ci.height(static_cast<std::uint32_t>(k_.height));
+      ci.distortion_model("plumb_bob");
+      ci.d({0, 0, 0, 0, 0});
+      ci.k({k_.fx, 0, k_.cx, 0, k_.fy, k_.cy, 0, 0, 1});
+      ci.r({1, 0, 0, 0, 1, 0, 0, 0, 1});
+      ci.p({k_.fx, 0, k_.cx, 0, 0, k_.fy, k_.cy, 0, 0, 0, 1, 0});
+      sensor_msgs::msg::Image im;
+      im.header() = ci.header();
+      im.width(ci.width());
+      im.height(ci.height());
+      im.encoding("16UC1");
+      im.step(ci.width() * 2);
+      std::vector<std::uint8_t> bytes(depth.size() * 2);
+      for (std::size_t i = 0; i < depth.size(); ++i) {
+        double z = depth[i];
+        if (z < min_range_ || uni(rng) < dropout_) z = 0;
+        // D435 stereo noise: sigma = z^2 * subpixel / (f * baseline), subpixel 0.08, baseline 50 mm.
+        if (z > 0 && noise_) z += gauss(rng) * z * z * 0.08 / (k_.fx * 0.05);
+        const auto mm = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000), 0L, 65535L));
+        std::memcpy(&bytes[2 * i], &mm, 2);
+      }
+      im.data(std::move(bytes));
+      info_pub_->publish(ci);
+      depth_pub_->publish(im);
+    }
+  }
+
+  planner_core::Costmap truth_;
+  planner_core::HeightMap world_;
+  std::vector<Drop> pending_;
+  double x_ = 0, y_ = 0, yaw_ = 0, wheel_separation_ = 0.088, robot_radius_ = 0.1;
+  std::size_t collisions_ = 0, ticks_ = 0;
+  Eigen::Vector3d mount_;
+  hardware::SimRobot robot_;
+  planner_core::PinholeIntrinsics k_;
+  double camera_rate_ = 15, min_range_ = 0.2, max_range_ = 6, dropout_ = 0.01;
+  bool noise_ = true;
+  std::chrono::steady_clock::time_point start_, last_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool running_ = true;
+  std::thread camera_thread_;
+  std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_, tf_static_pub_;
+  std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> truth_pub_;
+  std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> depth_pub_;
+  std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;
+  std::unique_ptr<runtime::Timer> physics_timer_;
+};
+
+}  // namespace alphanav::components
+
+ALPHANAV_REGISTER_COMPONENT(alphanav::components::Simulator, "simulator")

@@ -1,0 +1,88 @@
+// The simulator with the real motor_step_controller in the loop: cmd_vel
+// moves the simulated robot (through the motor model), the simulated D435
+// publishes like realsense-ros, and a box drops in on schedule.
+#include <catch2/catch.hpp>
+
+#include <geometry_msgs/msg/Twist.h>
+#include <nav_msgs/msg/Odometry.h>
+#include <sensor_msgs/msg/Image.h>
+
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "alphanav/runtime/component.hpp"
+
+using namespace alphanav;
+using namespace std::chrono_literals;
+
+TEST_CASE("simulator: the motor controller drives the simulated robot; the camera sees a dropped box") {
+  auto& registry = runtime::ComponentRegistry::instance();
+  runtime::NodeOptions so{"simulator", "/", {}, {}, nullptr};
+  so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
+  so.parameters["initial_pose"] = {std::vector<double>{-1.5, 0.0, 0.0}, "test"};
+  so.parameters["sim_robot"] = {std::string("sim_test"), "test"};
+  so.parameters["camera.noise"] = {false, "test"};
+  so.parameters["camera.dropout"] = {0.0, "test"};
+  so.parameters["camera.rate"] = {5.0, "test"};
+  so.parameters["obstacles.boxes"] = {std::vector<double>{0.0, -0.15, 0.3, 0.15, 0.2}, "test"};
+  so.parameters["obstacles.appear_after"] = {std::vector<double>{1.5}, "test"};
+  auto sim = registry.create("simulator", so);
+  runtime::NodeOptions mo{"motor_step_controller", "/", {}, {}, nullptr};
+  mo.parameters["driver"] = {std::string("sim"), "test"};
+  mo.parameters["sim.robot"] = {std::string("sim_test"), "test"};
+  auto motor = registry.create("motor_step_controller", mo);
+  sim->start();
+  motor->start();
+
+  runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
+  std::mutex m;
+  double x = -99, centre_depth = -1;
+  int images = 0;
+  auto truth = peer.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile(),
+                                                                 [&](const nav_msgs::msg::Odometry& o) {
+                                                                   std::lock_guard<std::mutex> lock(m);
+                                                                   x = o.pose().pose().position().x();
+                                                                 });
+  auto depth = peer.create_subscription<sensor_msgs::msg::Image>(
+      "/camera/camera/depth/image_rect_raw", runtime::QoS::sensor_data(), [&](const sensor_msgs::msg::Image& im) {
+        std::uint16_t mm;
+        std::memcpy(&mm, &im.data()[(246 * im.width() + 319) * 2], 2);
+        std::lock_guard<std::mutex> lock(m);
+        ++images;
+        centre_depth = mm * 0.001;
+        CHECK(im.encoding() == "16UC1");
+        CHECK(im.header().frame_id() == "camera_depth_optical_frame");
+      });
+  auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+  peer.start();
+  REQUIRE(cmd->wait_for_matched(1, 5s));
+  std::this_thread::sleep_for(800ms);
+  double x0, before;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    x0 = x;
+    before = centre_depth;
+  }
+  CHECK(x0 == Approx(-1.5).margin(0.01));
+  CHECK(before == Approx(3.3).margin(0.05));  // the east wall at x = 1.9, seen from x = -1.4
+  geometry_msgs::msg::Twist t;
+  t.linear().x(0.2);
+  for (int i = 0; i < 30; ++i) {  // 1.5 s forward
+    cmd->publish(t);
+    std::this_thread::sleep_for(50ms);
+  }
+  cmd->publish(geometry_msgs::msg::Twist());
+  std::this_thread::sleep_for(800ms);
+  std::lock_guard<std::mutex> lock(m);
+  CHECK(x > x0 + 0.08);  // it moved, less than commanded (pulses, pauses, ramp, deadband)
+  CHECK(x < x0 + 0.3);
+  CHECK(images >= 5);
+  CHECK(centre_depth < 1.5);  // the dropped box, now ≈ 1.2–1.4 m ahead
+  CHECK(centre_depth > 0.5);
+  peer.stop();
+  motor->on_shutdown();
+  sim->on_shutdown();
+  motor->stop();
+  sim->stop();
+}
