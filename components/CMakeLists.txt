@@ -14,22 +14,23 @@ set(ALPHANAV_COMPONENTS
   planner_server
   motor_step_controller
   simulator
+  navigator
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)
   list(APPEND component_sources ${c}/${c}.cpp)
 endforeach()
+# The GetPlan client helper for C++ nodes (the navigator).
+add_library(alphanav_planner_client STATIC planner_server/planner_client.cpp)
+target_include_directories(alphanav_planner_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(alphanav_planner_client PUBLIC alphanav_runtime alphanav_ros_conversions PRIVATE alphanav_warnings)
+
 add_library(alphanav_step_controller STATIC motor_step_controller/step_controller.cpp)
 target_include_directories(alphanav_step_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/motor_step_controller)
 target_link_libraries(alphanav_step_controller PUBLIC alphanav_hardware PRIVATE alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_planner_client PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
-
-# The GetPlan client helper for C++ nodes (the navigator).
-add_library(alphanav_planner_client STATIC planner_server/planner_client.cpp)
-target_include_directories(alphanav_planner_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(alphanav_planner_client PUBLIC alphanav_runtime alphanav_ros_conversions PRIVATE alphanav_warnings)
 
 add_subdirectory(cli)

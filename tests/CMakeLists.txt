@@ -95,3 +95,5 @@ alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.
 # --- simulation -------------------------------------------------------------------
 alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp LIBS alphanav_components)
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.sh $<TARGET_FILE:alphanav>
+                     ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)

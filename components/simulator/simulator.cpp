@@ -101,6 +101,9 @@ class Simulator : public runtime::Node {
   void on_shutdown() override {
     robot_.motors->stop();
     stop_camera();
+    std::lock_guard<std::mutex> lock(mutex_);
+    logger().info("final pose (" + std::to_string(x_) + ", " + std::to_string(y_) + ", yaw " + std::to_string(yaw_) +
+                  "), collisions " + std::to_string(collisions_));
   }
 
  private:
