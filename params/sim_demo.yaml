@@ -24,10 +24,11 @@ components:
       - {driver: sim, step_pause: 0.02, max_linear: 0.3}
   - type: costmap_builder
     parameters:
-      - {publish_frequency: 2.0, robot_radius: 0.15, inflation_radius: 0.5, max_range: 3.0, window: 2.0}
+      - {publish_frequency: 2.0, robot_radius: 0.15, inflation_radius: 0.5, max_range: 3.0, window: 2.0,
+         depth_timeout: 1.0}
   - type: planner_server
     parameters:
-      - {algorithm: dstar_lite, policy: diff, costmap_timeout: 3.0}
+      - {algorithm: dstar_lite, policy: diff, costmap_timeout: 1.0}
   - type: navigator
     parameters:
       - {goal: [1.5, 0.0, 0.0], planner_frequency: 2.0, max_linear: 0.25, exit_on_goal: true, goal_timeout: 150.0}

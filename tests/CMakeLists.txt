@@ -97,3 +97,5 @@ alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp LIBS alpha
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)
+alphanav_script_test(sim_camera_failure 90 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_camera_failure.sh $<TARGET_FILE:alphanav>
+                     ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)

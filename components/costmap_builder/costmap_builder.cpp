@@ -101,6 +101,8 @@ class CostmapBuilder : public runtime::Node {
         declare_parameter("cost_scaling_factor", inf.cost_scaling_factor, {"[1/m]", 1e-6, 1e3, {}});
     lp.track_unknown_space = declare_parameter("track_unknown_space", true);
     const double frequency = declare_parameter("publish_frequency", 1.0, {"[Hz]", 0.01, 100.0, {}});
+    depth_timeout_ = declare_parameter(
+        "depth_timeout", 0.0, {"no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)", 0.0, 1e4, {}});
     const auto costmap_topic = declare_parameter<std::string>("costmap_topic", "costmap");
     if (ob.min_range >= ob.max_range)
       throw runtime::ParameterError("node " + fqn() + ": min_range must be below max_range");
@@ -211,11 +213,19 @@ class CostmapBuilder : public runtime::Node {
     const Eigen::Isometry3d map_T_cam = map_T_base * base_T_cam;
     const auto box = layers_->add_depth(d, *intrinsics_, map_T_cam, map_T_base.translation().head<2>());
     ++frames_used_;
+    last_frame_ = std::chrono::steady_clock::now();
     if (!box.empty()) changed_ = true;
   }
 
   void publish() {
     if (!layers_) return;
+    if (depth_timeout_ > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_frame_).count() > depth_timeout_) {
+      // A costmap without fresh depth must not look fresh: let it go stale.
+      throttled_.log(logger(), runtime::LogLevel::Warn, "depth_timeout",
+                     "no usable depth frame for " + std::to_string(depth_timeout_) + " s: costmap not refreshed");
+      return;
+    }
     if (changed_ || !published_once_) {
       auto snap = layers_->snapshot();
       {
@@ -241,6 +251,8 @@ class CostmapBuilder : public runtime::Node {
   tf_buffer::TransformBuffer tf_;
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;
+  double depth_timeout_ = 0;
+  std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
   std::map<std::string, std::size_t> dropped_;
   runtime::ThrottledLog throttled_{std::chrono::seconds(5)};
   nav_msgs::msg::OccupancyGrid message_;

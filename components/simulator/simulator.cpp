@@ -54,6 +54,8 @@ class Simulator : public runtime::Node {
     max_range_ = declare_parameter("camera.max_range", 6.0, {"[m]", 0.1, 50.0, {}});
     noise_ = declare_parameter("camera.noise", true, {"depth noise ~ z^2 (D435 stereo model)"});
     dropout_ = declare_parameter("camera.dropout", 0.01, {"share of pixels without data", 0.0, 0.9, {}});
+    camera_stop_after_ = declare_parameter("camera.stop_after", 0.0,
+                                           {"failure injection: the camera goes silent after this long [s] (0: never)", 0.0, 1e6, {}});
     const auto boxes =
         declare_parameter<std::vector<double>>("obstacles.boxes", {}, {"x0 y0 x1 y1 height, per box [m]"});
     const auto after =
@@ -232,6 +234,13 @@ class Simulator : public runtime::Node {
       }
       next += period;
       if (std::chrono::steady_clock::now() > next) next = std::chrono::steady_clock::now() + period;
+      if (camera_stop_after_ > 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > camera_stop_after_) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        logger().warn("camera stopped (failure injection) with the robot at (" + std::to_string(x_) + ", " +
+                      std::to_string(y_) + ")");
+        return;
+      }
       Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
       planner_core::HeightMap snapshot;
       builtin_interfaces::msg::Time stamp;
@@ -282,7 +291,7 @@ class Simulator : public runtime::Node {
   Eigen::Vector3d mount_;
   hardware::SimRobot robot_;
   planner_core::PinholeIntrinsics k_;
-  double camera_rate_ = 15, min_range_ = 0.2, max_range_ = 6, dropout_ = 0.01;
+  double camera_rate_ = 15, min_range_ = 0.2, max_range_ = 6, dropout_ = 0.01, camera_stop_after_ = 0;
   bool noise_ = true;
   std::chrono::steady_clock::time_point start_, last_;
   std::mutex mutex_;
