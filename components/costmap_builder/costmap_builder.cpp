@@ -102,7 +102,11 @@ class CostmapBuilder : public runtime::Node {
     lp.track_unknown_space = declare_parameter("track_unknown_space", true);
     const double frequency = declare_parameter("publish_frequency", 1.0, {"[Hz]", 0.01, 100.0, {}});
     depth_timeout_ = declare_parameter(
-        "depth_timeout", 0.0, {"no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)", 0.0, 1e4, {}});
+        "depth_timeout", 0.0,
+        {"no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)",
+         0.0,
+         1e4,
+         {}});
     const auto costmap_topic = declare_parameter<std::string>("costmap_topic", "costmap");
     if (ob.min_range >= ob.max_range)
       throw runtime::ParameterError("node " + fqn() + ": min_range must be below max_range");

@@ -108,20 +108,7 @@ class DepthPlayer : public runtime::Node {
   }
 
   void publish_pose(const builtin_interfaces::msg::Time& stamp) {
-    tf2_msgs::msg::TFMessage m;
-    geometry_msgs::msg::TransformStamped map_odom, odom_base;
-    map_odom.header().frame_id("map");
-    map_odom.header().stamp(stamp);
-    map_odom.child_frame_id("odom");
-    map_odom.transform().rotation().w(1.0);
-    odom_base.header().frame_id("odom");
-    odom_base.header().stamp(stamp);
-    odom_base.child_frame_id("base_link");
-    odom_base.transform().translation().x(pose_[0]);
-    odom_base.transform().translation().y(pose_[1]);
-    odom_base.transform().rotation(ros_conversions::quaternion_from_yaw(pose_[2]));
-    m.transforms({map_odom, odom_base});
-    tf_pub_->publish(m);
+    tf_pub_->publish(ros_conversions::planar_pose_tf(stamp, pose_[0], pose_[1], pose_[2]));
   }
 
   map_io::CameraCalibration calibration_;

@@ -54,8 +54,9 @@ class Simulator : public runtime::Node {
     max_range_ = declare_parameter("camera.max_range", 6.0, {"[m]", 0.1, 50.0, {}});
     noise_ = declare_parameter("camera.noise", true, {"depth noise ~ z^2 (D435 stereo model)"});
     dropout_ = declare_parameter("camera.dropout", 0.01, {"share of pixels without data", 0.0, 0.9, {}});
-    camera_stop_after_ = declare_parameter("camera.stop_after", 0.0,
-                                           {"failure injection: the camera goes silent after this long [s] (0: never)", 0.0, 1e6, {}});
+    camera_stop_after_ =
+        declare_parameter("camera.stop_after", 0.0,
+                          {"failure injection: the camera goes silent after this long [s] (0: never)", 0.0, 1e6, {}});
     const auto boxes =
         declare_parameter<std::vector<double>>("obstacles.boxes", {}, {"x0 y0 x1 y1 height, per box [m]"});
     const auto after =
@@ -171,27 +172,14 @@ class Simulator : public runtime::Node {
 
   void publish_pose() {
     const auto stamp = ros_conversions::now();
-    tf2_msgs::msg::TFMessage m;
-    geometry_msgs::msg::TransformStamped map_odom, odom_base;
-    map_odom.header().frame_id("map");
-    map_odom.header().stamp(stamp);
-    map_odom.child_frame_id("odom");
-    map_odom.transform().rotation().w(1.0);
-    odom_base.header().frame_id("odom");
-    odom_base.header().stamp(stamp);
-    odom_base.child_frame_id("base_link");
-    odom_base.transform().translation().x(x_);
-    odom_base.transform().translation().y(y_);
-    odom_base.transform().rotation(ros_conversions::quaternion_from_yaw(yaw_));
-    m.transforms({map_odom, odom_base});
-    tf_pub_->publish(m);
+    tf_pub_->publish(ros_conversions::planar_pose_tf(stamp, x_, y_, yaw_));
     nav_msgs::msg::Odometry o;
     o.header().frame_id("map");
     o.header().stamp(stamp);
     o.child_frame_id("base_link");
     o.pose().pose().position().x(x_);
     o.pose().pose().position().y(y_);
-    o.pose().pose().orientation(odom_base.transform().rotation());
+    o.pose().pose().orientation(ros_conversions::quaternion_from_yaw(yaw_));
     truth_pub_->publish(o);
   }
 

@@ -36,19 +36,7 @@ struct Feeder {
       node.create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
 
   void send_tf(const builtin_interfaces::msg::Time& stamp, double x) {
-    tf2_msgs::msg::TFMessage m;
-    geometry_msgs::msg::TransformStamped a, b;
-    a.header().frame_id("map");
-    a.header().stamp(stamp);
-    a.child_frame_id("odom");
-    a.transform().rotation().w(1.0);
-    b.header().frame_id("odom");
-    b.header().stamp(stamp);
-    b.child_frame_id("base_link");
-    b.transform().translation().x(x);
-    b.transform().rotation().w(1.0);
-    m.transforms({a, b});
-    tf->publish(m);
+    tf->publish(ros_conversions::planar_pose_tf(stamp, x, 0.0, 0.0));
   }
   void send_frame(const std::vector<std::uint16_t>& mm, const builtin_interfaces::msg::Time& stamp,
                   const std::string& encoding = "16UC1") {

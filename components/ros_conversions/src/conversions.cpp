@@ -34,6 +34,23 @@ double yaw_from_quaternion(const geometry_msgs::msg::Quaternion& q) {
   return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
+tf2_msgs::msg::TFMessage planar_pose_tf(const builtin_interfaces::msg::Time& stamp, double x, double y, double yaw) {
+  geometry_msgs::msg::TransformStamped map_odom, odom_base;
+  map_odom.header().frame_id("map");
+  map_odom.header().stamp(stamp);
+  map_odom.child_frame_id("odom");
+  map_odom.transform().rotation().w(1.0);
+  odom_base.header().frame_id("odom");
+  odom_base.header().stamp(stamp);
+  odom_base.child_frame_id("base_link");
+  odom_base.transform().translation().x(x);
+  odom_base.transform().translation().y(y);
+  odom_base.transform().rotation(quaternion_from_yaw(yaw));
+  tf2_msgs::msg::TFMessage m;
+  m.transforms({map_odom, odom_base});
+  return m;
+}
+
 namespace {
 void fill_info(nav_msgs::msg::OccupancyGrid& g, int w, int h, double res, double ox, double oy, double yaw,
                const std::string& frame, const builtin_interfaces::msg::Time& stamp) {

@@ -7,6 +7,7 @@
 #include <builtin_interfaces/msg/Time.h>
 #include <geometry_msgs/msg/Quaternion.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
+#include <tf2_msgs/msg/TFMessage.h>
 
 #include <chrono>
 #include <stdexcept>
@@ -32,6 +33,10 @@ double to_seconds(const builtin_interfaces::msg::Time& t);
 geometry_msgs::msg::Quaternion quaternion_from_yaw(double yaw);
 /// The yaw [rad] of a quaternion (its rotation about z, REP-103).
 double yaw_from_quaternion(const geometry_msgs::msg::Quaternion& q);
+
+/// A planar robot pose as REP-105 /tf: map → odom (identity: no drift) and
+/// odom → base_link at (x, y, yaw) [m, m, rad].
+tf2_msgs::msg::TFMessage planar_pose_tf(const builtin_interfaces::msg::Time& stamp, double x, double y, double yaw);
 
 /// A map_server map as the OccupancyGrid nav2_map_server publishes.
 nav_msgs::msg::OccupancyGrid to_occupancy_grid(const map_io::OccupancyMap& map, const std::string& frame_id,
