@@ -59,6 +59,12 @@ class MotorStepController : public runtime::Node {
       c.invert_left = declare_parameter("tb6612.invert_left", c.invert_left);
       c.invert_right = declare_parameter("tb6612.invert_right", c.invert_right);
       c.pwm_frequency = declare_parameter("tb6612.pwm_frequency", c.pwm_frequency, {"[Hz]", 10.0, 20000.0, {}});
+      c.hw_pwm_chip = static_cast<int>(declare_parameter<std::int64_t>(
+          "tb6612.hw_pwm_chip", -1, {"sysfs pwmchip for PWMA/PWMB (-1: software PWM)", -1.0, 64.0, {}}));
+      c.hw_pwm_channel_a =
+          static_cast<int>(declare_parameter<std::int64_t>("tb6612.hw_pwm_channel_a", 0, {"", 0.0, 64.0, {}}));
+      c.hw_pwm_channel_b =
+          static_cast<int>(declare_parameter<std::int64_t>("tb6612.hw_pwm_channel_b", 1, {"", 0.0, 64.0, {}}));
       try {
         driver_ = std::make_unique<hardware::Tb6612Driver>(c);
       } catch (const hardware::HardwareError& e) {

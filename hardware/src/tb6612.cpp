@@ -10,6 +10,13 @@ Tb6612Driver::Tb6612Driver(Tb6612Config config, const OutputLinesFactory& open) 
     throw HardwareError("pwm_frequency " + std::to_string(config_.pwm_frequency) + " Hz is outside 10..20000 Hz");
   lines_ = open(config_.chip, {config_.ain1, config_.ain2, config_.pwma, config_.bin1, config_.bin2, config_.pwmb});
   lines_->set_values(std::vector<int>(6, 0));
+  if (config_.hw_pwm_chip >= 0) {
+    hw_a_ = std::make_unique<SysfsPwmChannel>(config_.hw_pwm_chip, config_.hw_pwm_channel_a, config_.pwm_frequency,
+                                              config_.sysfs_pwm_root);
+    hw_b_ = std::make_unique<SysfsPwmChannel>(config_.hw_pwm_chip, config_.hw_pwm_channel_b, config_.pwm_frequency,
+                                              config_.sysfs_pwm_root);
+    return;  // no software PWM thread: the direction pins are set in set()
+  }
   thread_ = std::thread([this] { pwm_loop(); });
 }
 
@@ -21,6 +28,10 @@ Tb6612Driver::~Tb6612Driver() {
   }
   cv_.notify_all();
   if (thread_.joinable()) thread_.join();
+  if (hw_a_) {
+    hw_a_->set_duty(0);
+    hw_b_->set_duty(0);
+  }
   lines_->set_values(std::vector<int>(6, 0));  // both motors off, whatever happened before
 }
 
@@ -33,6 +44,13 @@ void Tb6612Driver::set(double left, double right) {
     std::lock_guard<std::mutex> lock(mutex_);
     duty_a_ = config_.left_is_channel_a ? left : right;
     duty_b_ = config_.left_is_channel_a ? right : left;
+    if (hw_a_) {
+      // Hardware PWM: direction on the GPIO lines (PWM lines held low), duty in sysfs.
+      auto v = levels(false, false);
+      lines_->set_values(v);
+      hw_a_->set_duty(duty_a_);
+      hw_b_->set_duty(duty_b_);
+    }
   }
   cv_.notify_all();
 }
@@ -42,6 +60,10 @@ void Tb6612Driver::stop() {
     std::lock_guard<std::mutex> lock(mutex_);
     duty_a_ = duty_b_ = 0;
     lines_->set_values(std::vector<int>(6, 0));  // at once, not at the next PWM edge
+    if (hw_a_) {
+      hw_a_->set_duty(0);
+      hw_b_->set_duty(0);
+    }
   }
   cv_.notify_all();
 }

@@ -1,8 +1,12 @@
 // The TB6612 logic through the OutputLines seam (no GPIO chip here).
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <thread>
+
+#include <unistd.h>
 
 #include "alphanav/hardware/tb6612.hpp"
 
@@ -110,4 +114,44 @@ TEST_CASE("without a GPIO chip the libgpiod backend fails with a clear error") {
   } catch (const HardwareError& e) {
     CHECK_THAT(e.what(), Catch::Contains("gpiochip_does_not_exist") && Catch::Contains("--device"));
   }
+}
+
+namespace {
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
+}  // namespace
+
+TEST_CASE("TB6612 with hardware PWM writes sysfs duty cycles and keeps direction on GPIO") {
+  const auto root = std::filesystem::temp_directory_path() / ("alphanav_pwm_" + std::to_string(::getpid()));
+  for (const char* ch : {"pwm0", "pwm1"}) {
+    std::filesystem::create_directories(root / "pwmchip0" / ch);
+    for (const char* f : {"period", "duty_cycle", "enable"}) std::ofstream(root / "pwmchip0" / ch / f) << "";
+  }
+  for (const char* f : {"export", "unexport"}) std::ofstream(root / "pwmchip0" / f) << "";
+  Recorder rec;
+  {
+    Tb6612Config c;
+    c.hw_pwm_chip = 0;
+    c.sysfs_pwm_root = root.string();
+    Tb6612Driver d(c, rec.factory());
+    CHECK(read_file(root / "pwmchip0/pwm0/period") == "2000000");  // 500 Hz
+    CHECK(read_file(root / "pwmchip0/pwm0/enable") == "1");
+    d.set(0.5, -0.25);
+    CHECK(read_file(root / "pwmchip0/pwm0/duty_cycle") == "1000000");
+    CHECK(read_file(root / "pwmchip0/pwm1/duty_cycle") == "500000");
+    CHECK(rec.last() == std::vector<int>{0, 1, 0, 1, 0, 0});  // A forward, B backward, GPIO PWM lines low
+    d.stop();
+    CHECK(read_file(root / "pwmchip0/pwm0/duty_cycle") == "0");
+    CHECK(rec.last() == std::vector<int>(6, 0));
+    d.set(1.0, 1.0);
+  }
+  CHECK(read_file(root / "pwmchip0/pwm0/duty_cycle") == "0");
+  CHECK(read_file(root / "pwmchip0/pwm0/enable") == "0");
+  CHECK_THROWS_WITH(SysfsPwmChannel(7, 0, 500.0, root.string()),
+                    Catch::Contains("pwmchip7") && Catch::Contains("overlay"));
+  std::filesystem::remove_all(root);
 }

@@ -22,6 +22,7 @@
 
 #include "alphanav/hardware/motor_driver.hpp"
 #include "alphanav/hardware/output_lines.hpp"
+#include "alphanav/hardware/sysfs_pwm.hpp"
 
 namespace alphanav::hardware {
 
@@ -32,6 +33,10 @@ struct Tb6612Config {
   bool left_is_channel_a = true;
   bool invert_left = false, invert_right = false;
   double pwm_frequency = 500.0;  ///< [Hz]
+  /// Hardware PWM instead of the software thread: sysfs pwmchip and channels
+  /// for PWMA and PWMB (-1: software PWM on the pwma/pwmb GPIO lines).
+  int hw_pwm_chip = -1, hw_pwm_channel_a = 0, hw_pwm_channel_b = 1;
+  std::string sysfs_pwm_root = "/sys/class/pwm";
 };
 
 class Tb6612Driver : public MotorDriver {
@@ -47,6 +52,7 @@ class Tb6612Driver : public MotorDriver {
   std::vector<int> levels(bool pwm_a_on, bool pwm_b_on) const;
   Tb6612Config config_;
   std::unique_ptr<OutputLines> lines_;
+  std::unique_ptr<SysfsPwmChannel> hw_a_, hw_b_;  // hardware PWM, when configured
   std::mutex mutex_;
   std::condition_variable cv_;
   double duty_a_ = 0, duty_b_ = 0;  // signed, per channel (after side mapping and inversion)
