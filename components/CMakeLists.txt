@@ -15,6 +15,7 @@ set(ALPHANAV_COMPONENTS
   motor_step_controller
   simulator
   navigator
+  run_recorder
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)

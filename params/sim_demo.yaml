@@ -32,3 +32,6 @@ components:
   - type: navigator
     parameters:
       - {goal: [1.5, 0.0, 0.0], planner_frequency: 2.0, max_linear: 0.25, exit_on_goal: true, goal_timeout: 150.0}
+  - type: run_recorder
+    parameters:
+      - {world_yaml: $(dirname)/worlds/room.yaml, output_dir: .}

@@ -8,6 +8,7 @@
 // as realsense-ros does (16UC1 mm + CameraInfo, same topics, frame, QoS), with
 // noise growing with z², dropouts and the minimum range. Real time only.
 #include <geometry_msgs/msg/TransformStamped.h>
+#include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/CameraInfo.h>
 #include <sensor_msgs/msg/Image.h>
@@ -88,11 +89,13 @@ class Simulator : public runtime::Node {
     tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
     tf_static_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf_static", runtime::QoS::latched());
     truth_pub_ = create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile());
+    world_pub_ = create_publisher<nav_msgs::msg::OccupancyGrid>("sim/world", runtime::QoS::latched());
     depth_pub_ = create_publisher<sensor_msgs::msg::Image>("/camera/camera/depth/image_rect_raw",
                                                            runtime::QoS::realsense_default());
     info_pub_ = create_publisher<sensor_msgs::msg::CameraInfo>("/camera/camera/depth/camera_info",
                                                                runtime::QoS::realsense_default());
     publish_static();
+    publish_world();
     start_ = last_ = std::chrono::steady_clock::now();
     physics_timer_ = create_timer(std::chrono::duration<double>(1.0 / physics_rate), [this] { step_physics(); });
     camera_thread_ = std::thread([this] { camera_loop(); });
@@ -161,6 +164,7 @@ class Simulator : public runtime::Node {
       if ((d.after >= 0 && t >= d.after) || (d.near > 0 && dist <= d.near)) {
         world_.add_box(d.x0, d.y0, d.x1, d.y1, d.h);
         d.done = true;
+        publish_world();
         logger().info("obstacle dropped at (" + std::to_string((d.x0 + d.x1) / 2) + ", " +
                       std::to_string((d.y0 + d.y1) / 2) + ") t = " + std::to_string(t) + " s");
       }
@@ -181,6 +185,15 @@ class Simulator : public runtime::Node {
     o.pose().pose().position().y(y_);
     o.pose().pose().orientation(ros_conversions::quaternion_from_yaw(yaw_));
     truth_pub_->publish(o);
+  }
+
+  // The true obstacles (walls and dropped boxes) as an OccupancyGrid, for
+  // comparing what the robot mapped with the truth.
+  void publish_world() {
+    planner_core::Costmap c(world_.width, world_.height, world_.resolution, world_.origin_x, world_.origin_y);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      c.cells[i] = world_.heights[i] > 0.02f ? planner_core::cost::kLethal : planner_core::cost::kFree;
+    world_pub_->publish(ros_conversions::to_occupancy_grid(c, "map", ros_conversions::now()));
   }
 
   void publish_static() {
@@ -288,6 +301,7 @@ class Simulator : public runtime::Node {
   std::thread camera_thread_;
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_, tf_static_pub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> truth_pub_;
+  std::shared_ptr<runtime::Publisher<nav_msgs::msg::OccupancyGrid>> world_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> depth_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;
   std::unique_ptr<runtime::Timer> physics_timer_;

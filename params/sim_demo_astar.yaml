@@ -1,0 +1,37 @@
+# alphanav run params/sim_demo_astar.yaml: sim_demo.yaml with A*, policy always
+# The seed paper's experiment, simulated: the robot drives across the room
+# while two obstacles drop onto its path; the depth camera sees them, the
+# costmap changes, D* Lite repairs the plan, and the run ends (exit 0) when
+# the goal is reached. Every component is the one that runs on the robot,
+# except the simulator and the simulated motors behind the step controller.
+description: the same run planned with A* from scratch on every request (the paper's "without")
+components:
+  - type: map_server
+    parameters:
+      - {yaml_filename: $(dirname)/worlds/room.yaml}
+  - type: simulator
+    parameters:
+      - world_yaml: $(dirname)/worlds/room.yaml
+        initial_pose: [-1.5, 0.0, 0.0]
+        camera.rate: 5.0
+        # Two boxes [x0, y0, x1, y1, height], each dropping onto the path when
+        # the robot comes within 1 m of it: the first blocks the straight line,
+        # the second the way around the first.
+        obstacles.boxes: [0.0, -0.35, 0.3, 0.15, 0.2,   0.8, 0.1, 1.0, 0.8, 0.2]
+        obstacles.trigger_distance: [1.0, 1.0]
+  - type: motor_step_controller
+    parameters:
+      - {driver: sim, step_pause: 0.02, max_linear: 0.3}
+  - type: costmap_builder
+    parameters:
+      - {publish_frequency: 2.0, robot_radius: 0.15, inflation_radius: 0.5, max_range: 3.0, window: 2.0,
+         depth_timeout: 1.0}
+  - type: planner_server
+    parameters:
+      - {algorithm: astar, policy: always, costmap_timeout: 1.0}
+  - type: navigator
+    parameters:
+      - {goal: [1.5, 0.0, 0.0], planner_frequency: 2.0, max_linear: 0.25, exit_on_goal: true, goal_timeout: 150.0}
+  - type: run_recorder
+    parameters:
+      - {world_yaml: $(dirname)/worlds/room.yaml, output_dir: .}
