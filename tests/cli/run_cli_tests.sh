@@ -102,6 +102,11 @@ if [ $rc -eq 0 ] && grep -q "Publishing: 'across: 2'" <<<"$out" && ! grep -q "ac
   pass "--params-file"
 else fail "--params-file: exit $rc: $out"; fi
 
+# The real-robot launch: every parameter is valid; without a GPIO chip it stops with the hint.
+out="$("$alphanav" run "$(dirname "$0")/../../params/alphabot2.yaml" 2>&1)"; rc=$?
+if [ $rc -ne 0 ] && grep -q "gpiochip0" <<<"$out" && grep -q -- "--device" <<<"$out"; then pass "alphabot2.yaml: clear GPIO error"
+else fail "alphabot2.yaml: exit $rc: $out"; fi
+
 components="$("$alphanav" components)"
 grep -q "^talker" <<<"$components" && grep -q "^listener" <<<"$components" && pass "components" ||
   fail "components: $components"

@@ -1,0 +1,29 @@
+# syntax=docker/dockerfile:1
+# alphanav for the Raspberry Pi (arm64) and laptops (amd64). The build stage
+# runs the same scripts as CI; the runtime stage carries only the runtime
+# libraries (no compilers, no OpenCV) and runs as a non-root user.
+ARG BASE=debian:bookworm-slim
+
+FROM ${BASE} AS build
+COPY scripts/install-deps.sh /src/scripts/install-deps.sh
+RUN /src/scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
+COPY . /src
+WORKDIR /src
+RUN rm -rf build && scripts/build.sh
+# The tests that need no network namespace and no ../shared data (they skip it).
+RUN cd build && ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ctest --output-on-failure -j2 -E "interop_cyclone"
+
+FROM ${BASE} AS runtime
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libgpiod2 libpng16-16 \
+ && rm -rf /var/lib/apt/lists/* \
+ && groupadd --system gpio \
+ && useradd --create-home --uid 1000 --groups gpio alphanav
+COPY --from=build /src/build/alphanav /usr/local/bin/alphanav
+COPY --from=build /src/params /opt/alphanav/params
+USER alphanav
+WORKDIR /home/alphanav
+ENV ROS_DOMAIN_ID=0 ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET
+ENTRYPOINT ["alphanav"]
+CMD ["run", "/opt/alphanav/params/alphabot2.yaml"]
