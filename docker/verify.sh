@@ -33,8 +33,12 @@ base="localhost/debian-bookworm-minbase-$arch"
 if ! buildah inspect --type image "$base" >/dev/null 2>&1; then
   mmdebstrap --variant=minbase --architectures="$arch" --include=ca-certificates bookworm "$work/base.tar" \
     http://deb.debian.org/debian
-  buildah import "$work/base.tar" "$base" 2>/dev/null || buildah pull "docker-archive:$work/base.tar"
-  buildah tag "$(buildah images -q | head -1)" "$base" 2>/dev/null || true
+  # A rootfs tarball, not an image archive: unpack it into a scratch container and commit that.
+  b=$(buildah from scratch)
+  tar -xf "$work/base.tar" -C "$(buildah mount "$b")"
+  buildah umount "$b" >/dev/null
+  buildah config --cmd /bin/bash "$b"
+  buildah commit --rm "$b" "$base"
 fi
 buildah bud --isolation chroot --arch "$arch" --build-arg BASE="$base" -f "$root/docker/Dockerfile" \
   -t "localhost/alphanav:$arch" "$root"
