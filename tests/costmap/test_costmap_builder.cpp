@@ -91,6 +91,24 @@ struct CostmapInbox {
   }
 };
 
+// Collects WARN and worse log lines while alive.
+struct WarningLog {
+  std::mutex m;
+  std::vector<std::string> lines;
+  int sink = runtime::add_log_sink([this](runtime::LogLevel level, const std::string&, const std::string& msg) {
+    if (level < runtime::LogLevel::Warn) return;
+    std::lock_guard<std::mutex> lock(m);
+    lines.push_back(msg);
+  });
+  ~WarningLog() { runtime::remove_log_sink(sink); }
+  bool said(const std::string& text) {
+    std::lock_guard<std::mutex> lock(m);
+    for (const auto& w : lines)
+      if (w.find(text) != std::string::npos) return true;
+    return false;
+  }
+};
+
 runtime::NodeOptions builder_options(bool odom = false) {
   runtime::NodeOptions o{"costmap_builder", "/", {}, {}, nullptr};
   auto set = [&](const std::string& k, runtime::ParameterValue v) { o.parameters[k] = {std::move(v), "test"}; };
@@ -109,14 +127,7 @@ runtime::NodeOptions builder_options(bool odom = false) {
 }  // namespace
 
 TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clears it when it leaves") {
-  std::vector<std::string> warnings;
-  std::mutex wm;
-  const int sink = runtime::add_log_sink([&](runtime::LogLevel level, const std::string&, const std::string& msg) {
-    if (level >= runtime::LogLevel::Warn) {
-      std::lock_guard<std::mutex> lock(wm);
-      warnings.push_back(msg);
-    }
-  });
+  WarningLog log;
   auto builder = runtime::ComponentRegistry::instance().create("costmap_builder", builder_options());
   builder->start();
   Feeder feed;
@@ -146,12 +157,7 @@ TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clear
   CHECK(cleared);
 
   // Bad input is dropped with a clear log line each, and the last costmap stays.
-  auto said = [&](const std::string& text) {
-    std::lock_guard<std::mutex> lock(wm);
-    for (const auto& w : warnings)
-      if (w.find(text) != std::string::npos) return true;
-    return false;
-  };
+  auto said = [&](const std::string& text) { return log.said(text); };
   // Images are best effort: send again until the drop shows in the log.
   auto eventually_said = [&](const std::string& text, const std::function<void()>& send) {
     for (int i = 0; i < 40 && !said(text); ++i) {
@@ -176,24 +182,11 @@ TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clear
   CHECK(eventually_said("s old", [&] { feed.send_frame(with_box, ros_conversions::now()); }));
   CHECK(inbox.wait_for(1.02, 0.0, 0, 1s));  // still cleared: nothing bad was used
   builder->stop();
-  runtime::remove_log_sink(sink);
 }
 
 TEST_CASE("costmap_builder takes the pose from Odometry, and drops frames it cannot place") {
-  std::vector<std::string> warnings;
-  std::mutex wm;
-  const int sink = runtime::add_log_sink([&](runtime::LogLevel level, const std::string&, const std::string& msg) {
-    if (level >= runtime::LogLevel::Warn) {
-      std::lock_guard<std::mutex> lock(wm);
-      warnings.push_back(msg);
-    }
-  });
-  auto said = [&](const std::string& text) {
-    std::lock_guard<std::mutex> lock(wm);
-    for (const auto& w : warnings)
-      if (w.find(text) != std::string::npos) return true;
-    return false;
-  };
+  WarningLog log;
+  auto said = [&](const std::string& text) { return log.said(text); };
   auto builder = runtime::ComponentRegistry::instance().create("costmap_builder", builder_options(true));
   builder->start();
   Feeder feed;
@@ -237,5 +230,4 @@ TEST_CASE("costmap_builder takes the pose from Odometry, and drops frames it can
   }
   CHECK(marked);
   builder->stop();
-  runtime::remove_log_sink(sink);
 }

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "alphanav/map_io/map_io.hpp"
+#include "png_write_rows.hpp"
 
 namespace alphanav::map_io {
 
@@ -57,28 +58,10 @@ Depth16Image read_png16(const std::string& path) {
 }
 
 void write_png16(const std::string& path, const Depth16Image& image) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw MapFileError(path + ": cannot write PNG");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, &info);
-    throw MapFileError(path + ": libpng init failed");
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw MapFileError(path + ": PNG encoding failed");
-  }
-  png_init_io(png, file.get());
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 16,
-               PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_set_swap(png);
-  for (int y = 0; y < image.height; ++y)
-    png_write_row(png, reinterpret_cast<png_const_bytep>(
-                           &image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width)]));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
+  detail::write_png_rows(path, image.width, image.height, 16, PNG_COLOR_TYPE_GRAY, true, [&](int y) {
+    return reinterpret_cast<const std::uint8_t*>(
+        &image.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width)]);
+  });
 }
 
 }  // namespace alphanav::map_io

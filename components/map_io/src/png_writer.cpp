@@ -4,10 +4,14 @@
 #include <memory>
 
 #include "alphanav/map_io/map_io.hpp"
+#include "png_write_rows.hpp"
 
 namespace alphanav::map_io {
 
-void write_png(const std::string& path, const RgbImage& image) {
+namespace detail {
+
+void write_png_rows(const std::string& path, int width, int height, int bit_depth, int color_type, bool swap16,
+                    const std::function<const std::uint8_t*(int)>& row) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
   if (!file) throw MapFileError(path + ": cannot write PNG");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -21,14 +25,21 @@ void write_png(const std::string& path, const RgbImage& image) {
     throw MapFileError(path + ": PNG encoding failed");
   }
   png_init_io(png, file.get());
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth, color_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y)
-    png_write_row(png, const_cast<png_bytep>(
-                           &image.rgb[static_cast<std::size_t>(y) * 3 * static_cast<std::size_t>(image.width)]));
+  if (swap16) png_set_swap(png);
+  for (int y = 0; y < height; ++y) png_write_row(png, row(y));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+}
+
+}  // namespace detail
+
+void write_png(const std::string& path, const RgbImage& image) {
+  detail::write_png_rows(path, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, false, [&](int y) {
+    return &image.rgb[static_cast<std::size_t>(y) * 3 * static_cast<std::size_t>(image.width)];
+  });
 }
 
 RgbImage render_costmap(const planner_core::Costmap& map, const std::vector<planner_core::Cell>& path) {
