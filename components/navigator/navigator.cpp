@@ -7,7 +7,6 @@
 // cmd_vel) when the planner fails or is silent, the pose is stale, or the goal
 // is reached; with exit_on_goal the process then shuts down with a summary.
 // Planning runs on its own thread so a slow planner never stalls control.
-#include <alphanav_msgs/msg/PlannerStats.h>
 #include <geometry_msgs/msg/PoseStamped.h>
 #include <geometry_msgs/msg/Twist.h>
 #include <nav_msgs/msg/Path.h>
@@ -61,11 +60,6 @@ class Navigator : public runtime::Node {
           set_goal(g.pose().position().x(), g.pose().position().y(),
                    ros_conversions::yaw_from_quaternion(g.pose().orientation()));
           logger().info("new goal from goal_pose");
-        });
-    stats_sub_ = create_subscription<alphanav_msgs::msg::PlannerStats>(
-        "planner/stats", runtime::QoS::default_profile(), [this](const alphanav_msgs::msg::PlannerStats& s) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          ++reasons_[s.reason()];
         });
     client_ = std::make_unique<PlannerClient>(*this);
     control_timer_ = create_timer(std::chrono::duration<double>(1.0 / control_frequency), [this] { control(); });
@@ -138,6 +132,7 @@ class Navigator : public runtime::Node {
         auto r = client_->plan(s, g, static_cast<float>(xy_tolerance_),
                                std::chrono::milliseconds(static_cast<int>(plan_timeout_ * 1000)));
         std::lock_guard<std::mutex> lock(mutex_);
+        if (r.has_stats) ++reasons_[r.stats.reason()];  // the client already matched this request's stats
         path_ = std::move(r.path);
         path_time_ = now();
         ++plans_;
@@ -249,7 +244,6 @@ class Navigator : public runtime::Node {
   std::shared_ptr<runtime::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
   std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_sub_, tf_static_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
-  std::shared_ptr<runtime::Subscription<alphanav_msgs::msg::PlannerStats>> stats_sub_;
   std::unique_ptr<runtime::Timer> control_timer_;
 };
 

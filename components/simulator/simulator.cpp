@@ -77,6 +77,7 @@ class Simulator : public runtime::Node {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
     }
     world_ = planner_core::HeightMap(truth_, wall_height);
+    camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
     for (std::size_t i = 0; i < boxes.size() / 5; ++i)
       pending_.push_back({boxes[5 * i], boxes[5 * i + 1], boxes[5 * i + 2], boxes[5 * i + 3], boxes[5 * i + 4],
                           after.empty() ? -1.0 : after[i], near.empty() ? 0.0 : near[i], false});
@@ -163,6 +164,7 @@ class Simulator : public runtime::Node {
       const double dist = std::hypot((d.x0 + d.x1) / 2 - x_, (d.y0 + d.y1) / 2 - y_);
       if ((d.after >= 0 && t >= d.after) || (d.near > 0 && dist <= d.near)) {
         world_.add_box(d.x0, d.y0, d.x1, d.y1, d.h);
+        camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
         d.done = true;
         publish_world();
         logger().info("obstacle dropped at (" + std::to_string((d.x0 + d.x1) / 2) + ", " +
@@ -243,16 +245,16 @@ class Simulator : public runtime::Node {
         return;
       }
       Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
-      planner_core::HeightMap snapshot;
+      std::shared_ptr<const planner_core::HeightMap> snapshot;
       builtin_interfaces::msg::Time stamp;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         cam.translate(Eigen::Vector3d(x_, y_, 0)).rotate(Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()));
         cam.translate(mount_).rotate(Eigen::Quaterniond(optical()));
-        snapshot = world_;
+        snapshot = camera_world_;  // the world changes only when a box drops: no copy per frame
         stamp = ros_conversions::now();
       }
-      planner_core::render(snapshot, k_, cam, max_range_, depth);
+      planner_core::render(*snapshot, k_, cam, max_range_, depth);
       sensor_msgs::msg::CameraInfo ci;
       ci.header().stamp(stamp);
       ci.header().frame_id("camera_depth_optical_frame");
@@ -286,6 +288,7 @@ class Simulator : public runtime::Node {
 
   planner_core::Costmap truth_;
   planner_core::HeightMap world_;
+  std::shared_ptr<const planner_core::HeightMap> camera_world_;  // what the camera renders, replaced on drops
   std::vector<Drop> pending_;
   double x_ = 0, y_ = 0, yaw_ = 0, wheel_separation_ = 0.088, robot_radius_ = 0.1;
   std::size_t collisions_ = 0, ticks_ = 0;

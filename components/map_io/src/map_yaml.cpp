@@ -124,7 +124,7 @@ planner_core::Costmap to_costmap(const OccupancyMap& map) {
   planner_core::Costmap c(map.width, map.height, map.meta.resolution, map.meta.origin[0], map.meta.origin[1]);
   for (std::size_t i = 0; i < map.data.size(); ++i) {
     const std::int8_t v = map.data[i];
-    c.cells[i] = v == 100 ? planner_core::cost::kLethal : planner_core::occupancy_to_cost(v);
+    c.cells[i] = planner_core::occupancy_to_cost(v);  // 100 → 254
   }
   return c;
 }

@@ -134,7 +134,7 @@ planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid, Occup
     if (encoding == OccupancyEncoding::kNav2Costmap)
       c.cells[i] = v < 0 ? planner_core::cost::kUnknown : inverse[static_cast<std::size_t>(v)];
     else
-      c.cells[i] = v == 100 ? planner_core::cost::kLethal : planner_core::occupancy_to_cost(v);
+      c.cells[i] = planner_core::occupancy_to_cost(v);  // 100 → 254
   }
   return c;
 }
