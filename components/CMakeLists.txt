@@ -3,6 +3,10 @@ add_subdirectory(map_io)
 add_subdirectory(ros_conversions)
 add_subdirectory(tf_buffer)
 
+# The JSON writer of the bench output and the run report (header only).
+add_library(alphanav_json INTERFACE)
+target_include_directories(alphanav_json INTERFACE json/include)
+
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
 # An OBJECT library, so every registration is linked into each executable.
 set(ALPHANAV_COMPONENTS
@@ -31,7 +35,7 @@ target_include_directories(alphanav_step_controller PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(alphanav_step_controller PUBLIC alphanav_hardware PRIVATE alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_planner_client PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_planner_client alphanav_json PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

@@ -7,14 +7,16 @@
 #include <filesystem>
 #include <iostream>
 
+#include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/map_io.hpp"
 #include "alphanav/planner_core/costmap_layers.hpp"
 #include "alphanav/planner_core/depth_render.hpp"
 #include "bench_support.hpp"
 #include "commands.hpp"
-#include "json_writer.hpp"
 
 namespace alphanav::cli {
+
+using json::JsonWriter;
 
 using namespace planner_core;
 

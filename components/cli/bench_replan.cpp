@@ -6,14 +6,16 @@
 #include <map>
 #include <random>
 
+#include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/scenarios.hpp"
 #include "alphanav/planner_core/replanning_policy.hpp"
 #include "bench_support.hpp"
 #include "commands.hpp"
-#include "json_writer.hpp"
 #include "replan_episode.hpp"
 
 namespace alphanav::cli {
+
+using json::JsonWriter;
 
 using namespace planner_core;
 

@@ -13,15 +13,17 @@
 #include <iostream>
 #include <thread>
 
+#include "alphanav/json/json_writer.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/container.hpp"
 #include "alphanav/runtime/node.hpp"
 #include "bench_support.hpp"
 #include "commands.hpp"
-#include "json_writer.hpp"
 #include "planner_server/planner_client.hpp"
 
 namespace alphanav::cli {
+
+using json::JsonWriter;
 
 using namespace std::chrono_literals;
 

@@ -4,13 +4,15 @@
 #include <filesystem>
 #include <iostream>
 
+#include "alphanav/json/json_writer.hpp"
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/planner_core/dstar_lite.hpp"
 #include "bench_support.hpp"
 #include "commands.hpp"
-#include "json_writer.hpp"
 
 namespace alphanav::cli {
+
+using json::JsonWriter;
 
 using namespace planner_core;
 

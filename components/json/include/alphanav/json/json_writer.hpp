@@ -1,4 +1,4 @@
-// A small streaming JSON writer for the bench output (no dependency needed).
+// A small streaming JSON writer (bench output, run reports); no dependency needed.
 #pragma once
 
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace alphanav::cli {
+namespace alphanav::json {
 
 class JsonWriter {
  public:
@@ -106,4 +106,4 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-}  // namespace alphanav::cli
+}  // namespace alphanav::json
