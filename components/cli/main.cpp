@@ -14,9 +14,10 @@ const char* kUsage = R"(alphanav - a navigation stack for low-cost robots, ROS 2
 usage: alphanav <command> [options]
 
 commands:
-  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L]
+  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L] [--time-scale S]
                   compose the launch file's components in this process and run
-                  them until SIGINT/SIGTERM (or a component finishes its job)
+                  them until SIGINT/SIGTERM (or a component finishes its job);
+                  --time-scale runs a simulation S times as fast as real time
   components      list the registered component types
   plan --map MAP --start X,Y --goal X,Y [--cells] [--algo A] [--tolerance M]
        [--png F] [--json] [--no-inflation] [--robot-radius R] [--inflation-radius R]

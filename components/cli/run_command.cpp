@@ -1,6 +1,10 @@
 // alphanav run LAUNCH.yaml: the component container.
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 
+#include "alphanav/runtime/clock.hpp"
+#include "alphanav/runtime/clock_follower.hpp"
 #include "alphanav/runtime/container.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "commands.hpp"
@@ -12,6 +16,7 @@ int run_command(const Args& args) {
   runtime::SignalWatcher signals;
   std::string launch_path;
   std::vector<runtime::ParamsFileEntry> extra;
+  std::optional<double> time_scale;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
@@ -25,6 +30,13 @@ int run_command(const Args& args) {
       auto parsed = runtime::parse_log_level(level);
       if (!parsed) throw runtime::ConfigError("--log-level '" + level + "': use debug, info, warn, error or fatal");
       runtime::set_log_level(*parsed);
+    } else if (a == "--time-scale") {
+      const std::string v = value("--time-scale");
+      char* end = nullptr;
+      const double s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(s >= 0.1 && s <= 100.0))
+        throw runtime::ConfigError("--time-scale '" + v + "': a number from 0.1 to 100");
+      time_scale = s;
     } else if (!a.empty() && a[0] == '-') {
       throw runtime::ConfigError("unknown option '" + a + "' (see alphanav --help)");
     } else if (launch_path.empty()) {
@@ -35,21 +47,33 @@ int run_command(const Args& args) {
   }
   if (launch_path.empty()) throw runtime::ConfigError("usage: alphanav run LAUNCH.yaml [--params-file P.yaml]...");
   const runtime::LaunchDescription launch = runtime::load_launch_file(launch_path);
+  // Before any node exists: timers take their wall periods from the scale.
+  runtime::node_clock::set_time_scale(time_scale.value_or(launch.time_scale));
 
   int exit_code = 0;
   {
+    std::unique_ptr<runtime::ClockFollower> follower;
+    if (launch.use_sim_time) {
+      follower = std::make_unique<runtime::ClockFollower>();
+      follower->start();
+    }
     runtime::Container container;
     for (const auto& spec : launch.components) container.add(spec, extra);
-    runtime::log_message(
-        runtime::LogLevel::Info, "alphanav",
-        "running " + std::to_string(launch.components.size()) + " component(s) from " + launch_path + " (discovery " +
-            runtime::discovery_range_name(runtime::Context::default_context()->discovery().range) + ", domain " +
-            std::to_string(runtime::Context::default_context()->discovery().domain_id) + ")");
+    runtime::log_message(runtime::LogLevel::Info, "alphanav",
+                         "running " + std::to_string(launch.components.size()) + " component(s) from " + launch_path +
+                             " (discovery " +
+                             runtime::discovery_range_name(runtime::Context::default_context()->discovery().range) +
+                             ", domain " + std::to_string(runtime::Context::default_context()->discovery().domain_id) +
+                             (runtime::node_clock::time_scale() != 1.0
+                                  ? ", time_scale " + std::to_string(runtime::node_clock::time_scale())
+                                  : std::string()) +
+                             (launch.use_sim_time ? ", use_sim_time" : "") + ")");
     container.start();
     const auto [reason, code] = runtime::wait_for_shutdown();
     runtime::log_message(runtime::LogLevel::Info, "alphanav", "shutdown: " + reason);
     exit_code = code;
     container.shutdown();
+    if (follower) follower->stop();
   }
   runtime::Context::reset_default_context();
   return exit_code;

@@ -44,6 +44,9 @@ class MotorStepController : public runtime::Node {
     odom_frame_ = declare_parameter<std::string>("odom_frame", "odom");
     base_frame_ = declare_parameter<std::string>("base_frame", "base_link");
     if (driver == "tb6612") {
+      if (runtime::node_clock::time_scale() != 1.0)
+        throw runtime::ConfigError("node " + fqn() + ": driver tb6612 drives real motors in wall time; time_scale " +
+                                   std::to_string(runtime::node_clock::time_scale()) + " is for simulation only");
       hardware::Tb6612Config c;
       c.chip = declare_parameter<std::string>("tb6612.chip", c.chip, {"gpiochip0 on a Pi 4, gpiochip4 on a Pi 5"});
       auto pin = [&](const char* name, unsigned def) {
@@ -121,9 +124,7 @@ class MotorStepController : public runtime::Node {
     std::shared_ptr<hardware::SimMotorDriver> motors;
   };
 
-  static double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-  }
+  static double now() { return runtime::node_clock::now_s(); }
 
   void on_tick() {
     if ((estop_ && estop_->obstacle()) || (sim_ir_ && sim_ir_->obstacle())) {

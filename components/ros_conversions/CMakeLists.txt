@@ -1,4 +1,4 @@
 # ROS 2 messages ↔ alphanav cores (times, poses, OccupancyGrid ↔ costmaps).
 add_library(alphanav_ros_conversions STATIC src/conversions.cpp)
 target_include_directories(alphanav_ros_conversions PUBLIC include)
-target_link_libraries(alphanav_ros_conversions PUBLIC alphanav_msgs alphanav_map_io PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_ros_conversions PUBLIC alphanav_msgs alphanav_map_io alphanav_clock PRIVATE alphanav_warnings)

@@ -1,6 +1,13 @@
+# The node clock (wall time, or scaled for simulation): no DDS, so the
+# message conversions can stamp with it too.
+add_library(alphanav_clock STATIC src/clock.cpp)
+target_include_directories(alphanav_clock PUBLIC include)
+target_link_libraries(alphanav_clock PRIVATE alphanav_warnings)
+
 # The DDS runtime: nodes, pub/sub, services, graph, parameters, launch and the
 # container. The only library that talks to Fast DDS.
 add_library(alphanav_runtime STATIC
+  src/clock_follower.cpp
   src/component.cpp
   src/container.cpp
   src/context.cpp
@@ -20,5 +27,5 @@ add_library(alphanav_runtime STATIC
 )
 target_include_directories(alphanav_runtime PUBLIC include)
 target_link_libraries(alphanav_runtime
-  PUBLIC alphanav_msgs fastrtps fastcdr Threads::Threads
+  PUBLIC alphanav_msgs alphanav_clock fastrtps fastcdr Threads::Threads
   PRIVATE yaml-cpp alphanav_warnings)

@@ -58,3 +58,18 @@ TEST_CASE("$(dirname) in inline string parameters is the launch file's folder") 
   const auto o = overrides_for(d.components[0], {});
   CHECK(std::get<std::string>(o.at("yaml_filename").value) == "/opt/robot/params/worlds/room.yaml");
 }
+
+TEST_CASE("time_scale and use_sim_time: defaults, values and errors naming the key") {
+  const auto plain = parse_launch_yaml("components:\n  - type: talker\n", "l.yaml");
+  CHECK(plain.time_scale == 1.0);
+  CHECK_FALSE(plain.use_sim_time);
+  const auto fast = parse_launch_yaml("time_scale: 4\nuse_sim_time: true\ncomponents:\n  - type: talker\n", "l.yaml");
+  CHECK(fast.time_scale == 4.0);
+  CHECK(fast.use_sim_time);
+  CHECK_THROWS_WITH(parse_launch_yaml("time_scale: fast\ncomponents:\n  - type: talker\n", "l.yaml"),
+                    Catch::Contains("l.yaml:1") && Catch::Contains("time_scale") && Catch::Contains("fast"));
+  CHECK_THROWS_WITH(parse_launch_yaml("time_scale: 0\ncomponents:\n  - type: talker\n", "l.yaml"),
+                    Catch::Contains("time_scale"));
+  CHECK_THROWS_WITH(parse_launch_yaml("use_sim_time: maybe\ncomponents:\n  - type: talker\n", "l.yaml"),
+                    Catch::Contains("use_sim_time") && Catch::Contains("maybe"));
+}

@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "alphanav/runtime/clock.hpp"
+
 namespace alphanav::ros_conversions {
 
 builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t) {
@@ -14,7 +16,11 @@ builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t) {
 }
 
 builtin_interfaces::msg::Time now() {
-  return to_time(std::chrono::system_clock::now());
+  const std::int64_t ns = runtime::node_clock::now_ns();
+  builtin_interfaces::msg::Time out;
+  out.sec(static_cast<std::int32_t>(ns / 1000000000));
+  out.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
+  return out;
 }
 
 double to_seconds(const builtin_interfaces::msg::Time& t) {
@@ -35,19 +41,23 @@ double yaw_from_quaternion(const geometry_msgs::msg::Quaternion& q) {
 }
 
 tf2_msgs::msg::TFMessage planar_pose_tf(const builtin_interfaces::msg::Time& stamp, double x, double y, double yaw) {
-  geometry_msgs::msg::TransformStamped map_odom, odom_base;
-  map_odom.header().frame_id("map");
-  map_odom.header().stamp(stamp);
-  map_odom.child_frame_id("odom");
-  map_odom.transform().rotation().w(1.0);
-  odom_base.header().frame_id("odom");
-  odom_base.header().stamp(stamp);
-  odom_base.child_frame_id("base_link");
-  odom_base.transform().translation().x(x);
-  odom_base.transform().translation().y(y);
-  odom_base.transform().rotation(quaternion_from_yaw(yaw));
+  return planar_pose_tf(stamp, {0.0, 0.0, 0.0}, {x, y, yaw});
+}
+
+tf2_msgs::msg::TFMessage planar_pose_tf(const builtin_interfaces::msg::Time& stamp,
+                                        const std::array<double, 3>& map_odom, const std::array<double, 3>& odom_base) {
+  auto planar = [&](const char* parent, const char* child, const std::array<double, 3>& p) {
+    geometry_msgs::msg::TransformStamped t;
+    t.header().frame_id(parent);
+    t.header().stamp(stamp);
+    t.child_frame_id(child);
+    t.transform().translation().x(p[0]);
+    t.transform().translation().y(p[1]);
+    t.transform().rotation(quaternion_from_yaw(p[2]));
+    return t;
+  };
   tf2_msgs::msg::TFMessage m;
-  m.transforms({map_odom, odom_base});
+  m.transforms({planar("map", "odom", map_odom), planar("odom", "base_link", odom_base)});
   return m;
 }
 

@@ -109,14 +109,29 @@ LaunchDescription parse_launch_yaml(const std::string& text, const std::string& 
   if (!root.IsMap()) throw ConfigError(path + ": a launch file must be a map with a 'components' list");
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "components" && key != "description")
-      throw ConfigError(path + line_of(kv.first) + ": unknown key '" + key + "' (known: components, description)");
+    if (key != "components" && key != "description" && key != "time_scale" && key != "use_sim_time")
+      throw ConfigError(path + line_of(kv.first) + ": unknown key '" + key +
+                        "' (known: components, description, time_scale, use_sim_time)");
   }
   const YAML::Node comps = root["components"];
   if (!comps || !comps.IsSequence() || comps.size() == 0)
     throw ConfigError(path + ": 'components' must be a non-empty list");
   LaunchDescription out;
   out.path = path;
+  if (const YAML::Node ts = root["time_scale"]) {
+    double v = 0;
+    if (!ts.IsScalar() || !YAML::convert<double>::decode(ts, v) || !(v >= 0.1 && v <= 100.0))
+      throw ConfigError(path + line_of(ts) + ": 'time_scale' must be a number from 0.1 to 100 (got '" +
+                        (ts.IsScalar() ? ts.Scalar() : std::string("a non-scalar")) + "')");
+    out.time_scale = v;
+  }
+  if (const YAML::Node st = root["use_sim_time"]) {
+    bool v = false;
+    if (!st.IsScalar() || !YAML::convert<bool>::decode(st, v))
+      throw ConfigError(path + line_of(st) + ": 'use_sim_time' must be true or false (got '" +
+                        (st.IsScalar() ? st.Scalar() : std::string("a non-scalar")) + "')");
+    out.use_sim_time = v;
+  }
   std::set<std::string> fqns;
   for (size_t i = 0; i < comps.size(); ++i) {
     ComponentSpec spec = parse_component(comps[i], path, i);

@@ -9,6 +9,7 @@
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -23,7 +24,7 @@ class ConversionError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Wall-clock time as builtin_interfaces/Time (ROS time without sim time).
+/// The node clock's time (runtime/clock.hpp: wall time unless time_scale or /clock say otherwise).
 builtin_interfaces::msg::Time now();
 builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t);
 /// Seconds since the epoch.
@@ -37,6 +38,9 @@ double yaw_from_quaternion(const geometry_msgs::msg::Quaternion& q);
 /// A planar robot pose as REP-105 /tf: map → odom (identity: no drift) and
 /// odom → base_link at (x, y, yaw) [m, m, rad].
 tf2_msgs::msg::TFMessage planar_pose_tf(const builtin_interfaces::msg::Time& stamp, double x, double y, double yaw);
+/// The same with a map → odom correction (x, y, yaw) [m, m, rad] for drifting odometry.
+tf2_msgs::msg::TFMessage planar_pose_tf(const builtin_interfaces::msg::Time& stamp,
+                                        const std::array<double, 3>& map_odom, const std::array<double, 3>& odom_base);
 
 /// A map_server map as the OccupancyGrid nav2_map_server publishes.
 nav_msgs::msg::OccupancyGrid to_occupancy_grid(const map_io::OccupancyMap& map, const std::string& frame_id,

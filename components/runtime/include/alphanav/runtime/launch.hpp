@@ -1,5 +1,8 @@
 // Launch files: which components to compose in one process.
 //
+//   time_scale: 1.0               # node time ÷ wall time (simulation only; default 1)
+//   use_sim_time: false           # take node time from /clock (a process without
+//                                 # the simulator, in a split simulated run)
 //   components:
 //     - type: talker              # registered name or C++ class (required)
 //       name: talker              # node name (default: the type's name)
@@ -34,6 +37,8 @@ struct ComponentSpec {
 
 struct LaunchDescription {
   std::string path;
+  double time_scale = 1.0;
+  bool use_sim_time = false;
   std::vector<ComponentSpec> components;
 };
 

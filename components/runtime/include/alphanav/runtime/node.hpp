@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "alphanav/runtime/clock.hpp"
 #include "alphanav/runtime/context.hpp"
 #include "alphanav/runtime/endpoint_owner.hpp"
 #include "alphanav/runtime/logging.hpp"
@@ -106,7 +107,7 @@ class Node {
 
   template <class Rep, class Period>
   std::unique_ptr<Timer> create_timer(std::chrono::duration<Rep, Period> period, std::function<void()> callback) {
-    const auto p = std::chrono::duration_cast<Strand::Clock::duration>(period);
+    const auto p = node_clock::to_wall(std::chrono::duration<double>(period));
     return std::make_unique<Timer>(strand_, strand_->add_timer(p, std::move(callback)));
   }
 

@@ -36,6 +36,8 @@ struct QoS {
   /// What realsense-ros offers under Fast DDS with SYSTEM_DEFAULT (the Fast DDS
   /// DataWriterQos defaults): reliable, transient local, keep last 1.
   static QoS realsense_default() { return latched(); }
+  /// /clock as rclcpp's ClockQoS: best effort, volatile, keep last 1.
+  static QoS clock() { return {Reliability::BestEffort, Durability::Volatile, History::KeepLast, 1}; }
   /// ros_discovery_info: reliable, transient local, keep last 1.
   static QoS graph_info() { return latched(); }
 
