@@ -10,6 +10,7 @@ add_library(alphanav_planner_core STATIC
   src/obstacle_layer.cpp
   src/costmap_layers.cpp
   src/height_map.cpp
+  src/map_accuracy.cpp
 )
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_include_directories(alphanav_planner_core PUBLIC include)

@@ -7,6 +7,7 @@
 // camera_info; the robot pose from /tf (map → odom → base_link) or an
 // Odometry topic; the camera mount from parameters or /tf_static. Frames that
 // cannot be used are dropped with one rate-limited log line each and counted.
+#include <alphanav_msgs/msg/CostmapStats.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/CameraInfo.h>
@@ -94,6 +95,10 @@ class CostmapBuilder : public runtime::Node {
     ob.pixel_stride = static_cast<int>(declare_parameter<std::int64_t>("pixel_stride", 2, {"", 1.0, 64.0, {}}));
     ob.min_points =
         static_cast<int>(declare_parameter<std::int64_t>("min_points", 2, {"points to mark a cell", 1.0, 1e4, {}}));
+    ob.mark_frames = static_cast<int>(declare_parameter<std::int64_t>(
+        "mark_frames", 1, {"frames in a row that must mark a cell before it turns lethal", 1.0, 255.0, {}}));
+    ob.clear_frames = static_cast<int>(declare_parameter<std::int64_t>(
+        "clear_frames", 1, {"frames in a row that must see through a cell before it turns free", 1.0, 255.0, {}}));
     auto& inf = lp.inflation;
     inf.inscribed_radius = declare_parameter("robot_radius", inf.inscribed_radius, {"[m]", 0.0, 10.0, {}});
     inf.inflation_radius = declare_parameter("inflation_radius", inf.inflation_radius, {"[m]", 0.0, 50.0, {}});
@@ -126,6 +131,8 @@ class CostmapBuilder : public runtime::Node {
           map_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& m) { on_map(m); });
     }
     costmap_pub_ = create_publisher<nav_msgs::msg::OccupancyGrid>(costmap_topic, runtime::QoS::latched());
+    stats_pub_ =
+        create_publisher<alphanav_msgs::msg::CostmapStats>(costmap_topic + "/stats", runtime::QoS::default_profile());
     info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
         info_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::CameraInfo& c) { on_camera_info(c); });
     depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
@@ -215,16 +222,20 @@ class CostmapBuilder : public runtime::Node {
     }
     if (!map_T_base.matrix().allFinite()) return drop("pose", "the robot pose is not finite");
     const Eigen::Isometry3d map_T_cam = map_T_base * base_T_cam;
+    const auto t0 = std::chrono::steady_clock::now();
     const auto box = layers_->add_depth(d, *intrinsics_, map_T_cam, map_T_base.translation().head<2>());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    update_ms_last_ = ms;
+    update_ms_total_ += ms;
+    update_ms_max_ = std::max(update_ms_max_, ms);
     ++frames_used_;
-    last_frame_ = std::chrono::steady_clock::now();
+    last_frame_ = runtime::node_clock::now_s();
     if (!box.empty()) changed_ = true;
   }
 
   void publish() {
     if (!layers_) return;
-    if (depth_timeout_ > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_frame_).count() > depth_timeout_) {
+    if (depth_timeout_ > 0 && runtime::node_clock::now_s() - last_frame_ > depth_timeout_) {
       // A costmap without fresh depth must not look fresh: let it go stale.
       throttled_.log(logger(), runtime::LogLevel::Warn, "depth_timeout",
                      "no usable depth frame for " + std::to_string(depth_timeout_) + " s: costmap not refreshed");
@@ -243,6 +254,16 @@ class CostmapBuilder : public runtime::Node {
     }
     costmap_pub_->publish(message_);
     published_once_ = true;
+    alphanav_msgs::msg::CostmapStats st;
+    st.header() = message_.header();
+    st.frames_used(frames_used_);
+    std::size_t dropped = 0;
+    for (const auto& [reason, n] : dropped_) dropped += n;
+    st.frames_dropped(dropped);
+    st.update_ms_last(update_ms_last_);
+    st.update_ms_mean(frames_used_ ? update_ms_total_ / static_cast<double>(frames_used_) : 0.0);
+    st.update_ms_max(update_ms_max_);
+    stats_pub_->publish(st);
   }
 
   std::string global_frame_, base_frame_;
@@ -255,8 +276,9 @@ class CostmapBuilder : public runtime::Node {
   tf_buffer::TransformBuffer tf_;
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;
+  double update_ms_last_ = 0, update_ms_total_ = 0, update_ms_max_ = 0;  // [ms] wall time per depth frame
   double depth_timeout_ = 0;
-  std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
+  double last_frame_ = runtime::node_clock::now_s();  // [s] node time
   std::map<std::string, std::size_t> dropped_;
   runtime::ThrottledLog throttled_{std::chrono::seconds(5)};
   nav_msgs::msg::OccupancyGrid message_;
@@ -268,6 +290,7 @@ class CostmapBuilder : public runtime::Node {
   std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_sub_, tf_static_sub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::Odometry>> odom_sub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::OccupancyGrid>> costmap_pub_;
+  std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::CostmapStats>> stats_pub_;
   std::unique_ptr<runtime::Timer> publish_timer_;
 };
 

@@ -12,6 +12,10 @@ ObstacleLayer::ObstacleLayer(const Costmap& geometry, ObstacleParams params, boo
             track_unknown_space ? cost::kUnknown : cost::kFree) {
   params_.pixel_stride = std::max(1, params_.pixel_stride);
   params_.min_points = std::max(1, params_.min_points);
+  params_.mark_frames = std::clamp(params_.mark_frames, 1, 255);
+  params_.clear_frames = std::clamp(params_.clear_frames, 1, 255);
+  mark_run_.assign(grid_.size(), 0);
+  clear_run_.assign(grid_.size(), 0);
   const int half = static_cast<int>(std::ceil(params_.window / grid_.resolution));
   win_w_ = 2 * half + 1;
   const std::size_t n = static_cast<std::size_t>(win_w_) * static_cast<std::size_t>(win_w_);
@@ -126,10 +130,16 @@ CellBox ObstacleLayer::update(const DepthImage& image, const PinholeIntrinsics& 
       const std::size_t s = slot(x, y);
       std::uint8_t& c = grid_.at({x, y});
       std::uint8_t v = c;
-      if (hit_stamp_[s] == frame_ && hits_[s] >= params_.min_points)
-        v = cost::kLethal;
-      else if (clear_stamp_[s] == frame_)
-        v = cost::kFree;
+      const std::size_t g = grid_.index({x, y});
+      if (hit_stamp_[s] == frame_ && hits_[s] >= params_.min_points) {
+        clear_run_[g] = 0;
+        if (mark_run_[g] < 255) ++mark_run_[g];
+        if (mark_run_[g] >= params_.mark_frames) v = cost::kLethal;
+      } else if (clear_stamp_[s] == frame_) {
+        mark_run_[g] = 0;
+        if (clear_run_[g] < 255) ++clear_run_[g];
+        if (clear_run_[g] >= params_.clear_frames) v = cost::kFree;
+      }
       if (v == c) continue;
       (v == cost::kLethal ? stats_.marked : stats_.cleared) += 1;
       c = v;

@@ -141,3 +141,32 @@ TEST_CASE("depth images are validated before use") {
   CHECK(df.depth(2, 0) == 0.0);
   CHECK(df.depth(3, 0) == 0.0);
 }
+
+TEST_CASE("hysteresis: a cell needs mark_frames marking frames in a row to turn lethal, clear_frames to clear") {
+  const auto k = d435();
+  const auto cam = camera_pose(0, 0, 0);
+  ObstacleParams p;
+  p.mark_frames = 2;
+  p.clear_frames = 3;
+  ObstacleLayer layer(empty_map(), p, true);
+  const auto with_box = render(k, cam, {{{1.0, -0.1, 0.0}, {1.2, 0.1, 0.2}}});
+  const auto without = render(k, cam, {});
+  const Cell face = cell(layer.grid(), 1.02, 0.0);
+  auto seen = [&](const std::vector<std::uint16_t>& mm) { layer.update(view(mm, k.width, k.height), k, cam, {0, 0}); };
+  seen(with_box);
+  CHECK(layer.grid().at(face) == cost::kUnknown);  // one frame is not enough
+  seen(without);                                   // a miss breaks the run (and is only 1 of 3 clears)
+  seen(with_box);
+  CHECK(layer.grid().at(face) == cost::kUnknown);
+  seen(with_box);
+  REQUIRE(layer.grid().at(face) == cost::kLethal);  // two in a row
+  seen(without);
+  seen(without);
+  CHECK(layer.grid().at(face) == cost::kLethal);  // two clears: still there
+  seen(with_box);                                 // a mark resets the clearing run
+  seen(without);
+  seen(without);
+  CHECK(layer.grid().at(face) == cost::kLethal);
+  seen(without);
+  CHECK(layer.grid().at(face) == cost::kFree);  // three in a row
+}

@@ -3,7 +3,10 @@
 // z = 0), points within the height band mark their cell, and every ray clears
 // the cells it passed on its way (to max_range when it hit nothing nearer),
 // so obstacles that moved or vanished disappear. All of it only inside a
-// square window around the robot; pixels without data never clear.
+// square window around the robot; pixels without data never clear. Optional
+// hysteresis (mark_frames, clear_frames) keeps noisy edge cells from flickering,
+// which matters because every flip re-inflates a disc of cells and so turns an
+// unchanged world into a 'changed' costmap for the replanning policy.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -24,6 +27,12 @@ struct ObstacleParams {
   double window = 3.0;                ///< [m] half-size of the marking/clearing square around the robot
   int pixel_stride = 2;               ///< use every n-th pixel in u and v
   int min_points = 2;                 ///< points in a cell, in one frame, to mark it
+  /// Hysteresis against flicker at obstacle edges (depth noise): a cell turns
+  /// lethal after `mark_frames` frames in a row that mark it, and free after
+  /// `clear_frames` frames in a row whose rays pass it without a mark. Frames
+  /// that do not see the cell keep its run. 1 and 1: every frame decides.
+  int mark_frames = 1;
+  int clear_frames = 1;
 };
 
 struct ObstacleFrameStats {
@@ -65,6 +74,8 @@ class ObstacleLayer {
   std::vector<std::uint16_t> hits_;
   std::vector<std::uint32_t> hit_stamp_, clear_stamp_, end_stamp_;
   std::uint32_t frame_ = 0;
+  // Per cell of the whole grid: frames in a row that marked / cleared it (saturating).
+  std::vector<std::uint8_t> mark_run_, clear_run_;
   int win_w_ = 0, win_x0_ = 0, win_y0_ = 0;
 };
 
