@@ -29,11 +29,14 @@ set(ALPHANAV_IDL_FILES
   sensor_msgs/msg/Image.idl
   sensor_msgs/msg/CameraInfo.idl
   tf2_msgs/msg/TFMessage.idl
+  rosgraph_msgs/msg/Clock.idl
   rmw_dds_common/msg/Gid.idl
   rmw_dds_common/msg/NodeEntitiesInfo.idl
   rmw_dds_common/msg/ParticipantEntitiesInfo.idl
   rcl_interfaces/msg/Log.idl
   alphanav_msgs/msg/PlannerStats.idl
+  alphanav_msgs/msg/CostmapStats.idl
+  alphanav_msgs/msg/NavigationResult.idl
 )
 
 if(ALPHANAV_ROS_DISTRO STREQUAL "jazzy")

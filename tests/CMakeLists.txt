@@ -41,7 +41,7 @@ endfunction()
 
 # --- backbone -----------------------------------------------------------------
 alphanav_add_catch_test(test_runtime_config
-  SOURCES runtime/test_names.cpp runtime/test_parameters.cpp runtime/test_launch.cpp
+  SOURCES runtime/test_names.cpp runtime/test_parameters.cpp runtime/test_launch.cpp runtime/test_clock.cpp
   LIBS alphanav_runtime)
 
 alphanav_add_catch_test(test_registry SOURCES runtime/test_registry.cpp LIBS alphanav_components)
@@ -70,6 +70,7 @@ alphanav_script_test(bench_smoke 300 ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench
 alphanav_add_catch_test(test_map_io SOURCES map_server/test_map_io.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_map_server SOURCES map_server/test_map_server.cpp LIBS alphanav_components)
 alphanav_add_catch_test(test_obstacle_layer SOURCES costmap/test_obstacle_layer.cpp costmap/test_height_map.cpp
+          costmap/test_map_accuracy.cpp
   LIBS alphanav_planner_core)
 alphanav_add_catch_test(test_costmap_builder SOURCES costmap/test_costmap_builder.cpp LIBS alphanav_components)
 add_executable(make_demo_frames costmap/make_demo_frames.cpp)
@@ -93,7 +94,9 @@ alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/
 alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.cpp LIBS alphanav_components alphanav_hardware)
 
 # --- simulation -------------------------------------------------------------------
-alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp LIBS alphanav_components)
+alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_odometry_drift.cpp
+  LIBS alphanav_components)
+target_include_directories(test_simulator PRIVATE ${PROJECT_SOURCE_DIR}/components)
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)

@@ -5,8 +5,11 @@
 // the `goal` parameter. Following: rotate in place while the heading error to
 // the lookahead point exceeds rotate_threshold, else pure pursuit. Stops (zero
 // cmd_vel) when the planner fails or is silent, the pose is stale, or the goal
-// is reached; with exit_on_goal the process then shuts down with a summary.
+// is reached (within xy_goal_tolerance, then turned to the goal's yaw within
+// yaw_goal_tolerance); with exit_on_goal the process then shuts down. The end
+// of each goal is published on navigator/result (latched) for recorders.
 // Planning runs on its own thread so a slow planner never stalls control.
+#include <alphanav_msgs/msg/NavigationResult.h>
 #include <geometry_msgs/msg/PoseStamped.h>
 #include <geometry_msgs/msg/Twist.h>
 #include <nav_msgs/msg/Path.h>
@@ -15,6 +18,7 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <thread>
@@ -35,6 +39,8 @@ class Navigator : public runtime::Node {
     planner_frequency_ = declare_parameter("planner_frequency", 2.0, {"plan requests [Hz]", 0.1, 50.0, {}});
     const double control_frequency = declare_parameter("control_frequency", 10.0, {"cmd_vel [Hz]", 1.0, 100.0, {}});
     xy_tolerance_ = declare_parameter("xy_goal_tolerance", 0.15, {"[m]", 0.01, 5.0, {}});
+    yaw_tolerance_ = declare_parameter(
+        "yaw_goal_tolerance", 0.25, {"[rad] at the goal, turn in place to its yaw until within this", 0.01, 7.0, {}});
     max_linear_ = declare_parameter("max_linear", 0.15, {"[m/s]", 0.01, 5.0, {}});
     max_angular_ = declare_parameter("max_angular", 1.2, {"[rad/s]", 0.05, 10.0, {}});
     lookahead_ = declare_parameter("lookahead", 0.3, {"pure pursuit lookahead [m]", 0.05, 5.0, {}});
@@ -51,6 +57,7 @@ class Navigator : public runtime::Node {
     if (goal.size() == 3) set_goal(goal[0], goal[1], goal[2]);
 
     cmd_pub_ = create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+    result_pub_ = create_publisher<alphanav_msgs::msg::NavigationResult>("navigator/result", runtime::QoS::latched());
     tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf", runtime::QoS::default_profile(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, false); });
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
@@ -79,6 +86,10 @@ class Navigator : public runtime::Node {
     std::lock_guard<std::mutex> lock(mutex_);
     goal_ = {x, y, yaw};
     reached_ = false;
+    xy_reached_ = false;
+    travelled_at_goal_ = travelled_;
+    reasons_.clear();
+    plan_failures_ = 0;
     path_.reset();
     goal_time_ = now();
   }
@@ -110,7 +121,7 @@ class Navigator : public runtime::Node {
         std::unique_lock<std::mutex> lock(mutex_);
         cv_.wait_until(lock, next, [&] { return !running_.load(); });
       }
-      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+      next += runtime::node_clock::to_wall(period);  // the rate is in node time (time_scale)
       if (!running_) break;
       std::optional<std::array<double, 3>> goal;
       {
@@ -130,7 +141,8 @@ class Navigator : public runtime::Node {
       g.pose().orientation(ros_conversions::quaternion_from_yaw((*goal)[2]));
       try {
         auto r = client_->plan(s, g, static_cast<float>(xy_tolerance_),
-                               std::chrono::milliseconds(static_cast<int>(plan_timeout_ * 1000)));
+                               std::chrono::duration_cast<std::chrono::milliseconds>(
+                                   runtime::node_clock::to_wall(std::chrono::duration<double>(plan_timeout_))));
         std::lock_guard<std::mutex> lock(mutex_);
         if (r.has_stats) ++reasons_[r.stats.reason()];  // the client already matched this request's stats
         path_ = std::move(r.path);
@@ -159,20 +171,33 @@ class Navigator : public runtime::Node {
     const double t = now();
     if (goal_ && !reached_ && have_pose) {
       const double to_goal = std::hypot((*goal_)[0] - x, (*goal_)[1] - y);
-      if (to_goal <= xy_tolerance_) {
+      // Once inside the xy tolerance it counts as reached in xy (Nav2's
+      // stateful goal checker): turning to the goal yaw may shift the robot a little.
+      if (to_goal <= xy_tolerance_) xy_reached_ = true;
+      const double yaw_error = std::remainder((*goal_)[2] - yaw, 2 * M_PI);
+      if (xy_reached_ && std::abs(yaw_error) <= yaw_tolerance_) {
         reached_ = true;
-        finish(true, t);
+        finish(true, t, to_goal);
       } else if (goal_timeout_ > 0 && t - goal_time_ > goal_timeout_) {
         reached_ = true;
-        finish(false, t);
+        finish(false, t, to_goal);
+      } else if (xy_reached_) {
+        // Slower near the goal yaw, but never below what a step-driven robot turns with.
+        const double w = std::clamp(2.0 * std::abs(yaw_error), 0.4 * max_angular_, max_angular_);
+        cmd.angular().z(yaw_error > 0 ? w : -w);
       } else if (path_ && t - path_time_ <= 2.0 / planner_frequency_ + plan_timeout_ && path_->poses().size() >= 2) {
         follow(x, y, yaw, cmd);
         if (t - last_progress_ > 2.0) {
           last_progress_ = t;
-          logger().info("distance to goal " + std::to_string(to_goal) + " m at (" + std::to_string(x) + ", " +
-                        std::to_string(y) + ", yaw " + std::to_string(yaw) + "), cmd (" +
-                        std::to_string(cmd.linear().x()) + ", " + std::to_string(cmd.angular().z()) + "), plans " +
-                        std::to_string(plans_) + ", failures " + std::to_string(plan_failures_));
+          // ETA from the path still to drive at the speed made good so far (max_linear until there is one).
+          const double remaining = remaining_path(x, y);
+          const double elapsed = t - goal_time_, made_good = travelled_ - travelled_at_goal_;
+          const double speed = elapsed > 1.0 && made_good > 0.05 ? made_good / elapsed : max_linear_;
+          logger().info("distance to goal " + fixed(remaining) + " m along the path (" + fixed(to_goal) +
+                        " m straight) at (" + fixed(x) + ", " + fixed(y) + ", yaw " + fixed(yaw) + "), ETA " +
+                        fixed(remaining / speed, 1) + " s, plans " + std::to_string(plans_) + " (replans " +
+                        std::to_string(reasons_.count("replan") ? reasons_.at("replan") : 0) + "), failures " +
+                        std::to_string(plan_failures_));
         }
       }
     }
@@ -213,12 +238,56 @@ class Navigator : public runtime::Node {
     cmd.angular().z(w);
   }
 
-  void finish(bool reached, double t) {
+  static std::string fixed(double v, int digits = 2) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+  }
+
+  // Path length [m] from the path point closest to (x, y) to its end; the caller holds the mutex.
+  double remaining_path(double x, double y) const {
+    const auto& p = path_->poses();
+    std::size_t closest = 0;
+    double best = INFINITY;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double d = std::hypot(p[i].pose().position().x() - x, p[i].pose().position().y() - y);
+      if (d < best) {
+        best = d;
+        closest = i;
+      }
+    }
+    double len = best;
+    for (std::size_t i = closest + 1; i < p.size(); ++i)
+      len += std::hypot(p[i].pose().position().x() - p[i - 1].pose().position().x(),
+                        p[i].pose().position().y() - p[i - 1].pose().position().y());
+    return len;
+  }
+
+  void finish(bool reached, double t, double remaining) {
     std::string reasons;
     for (const auto& [r, n] : reasons_) reasons += (reasons.empty() ? "" : ", ") + r + " " + std::to_string(n);
+    const double driven = travelled_ - travelled_at_goal_;
     logger().info(std::string(reached ? "goal reached" : "goal NOT reached (goal_timeout)") + " after " +
-                  std::to_string(t - goal_time_) + " s, driven " + std::to_string(travelled_) + " m, plan requests: " +
+                  std::to_string(t - goal_time_) + " s, driven " + std::to_string(driven) + " m, plan requests: " +
                   (reasons.empty() ? "none" : reasons) + ", failures " + std::to_string(plan_failures_));
+    alphanav_msgs::msg::NavigationResult res;
+    res.header().stamp(ros_conversions::now());
+    res.header().frame_id(global_frame_);
+    res.reached(reached);
+    res.outcome(reached ? "reached" : "goal_timeout");
+    res.duration_s(t - goal_time_);
+    res.distance_m(driven);
+    res.remaining_m(remaining);
+    auto count = [&](const char* r) {
+      const auto it = reasons_.find(r);
+      return static_cast<std::uint32_t>(it == reasons_.end() ? 0 : it->second);
+    };
+    res.plans_initial(count("initial"));
+    res.plans_replan(count("replan"));
+    res.plans_reuse(count("reuse"));
+    res.plans_deviation(count("deviation"));
+    res.plans_error(static_cast<std::uint32_t>(plan_failures_) + count("error"));
+    result_pub_->publish(res);
     if (exit_on_goal_)
       runtime::request_shutdown(reached ? "navigator reached the goal" : "navigator gave up", reached ? 0 : 3);
   }
@@ -231,17 +300,18 @@ class Navigator : public runtime::Node {
   std::thread planning_;
   std::optional<std::array<double, 3>> goal_;
   std::optional<nav_msgs::msg::Path> path_;
-  double path_time_ = 0, goal_time_ = 0, last_progress_ = 0, travelled_ = 0;
+  double path_time_ = 0, goal_time_ = 0, last_progress_ = 0, travelled_ = 0, travelled_at_goal_ = 0;
   std::optional<double> last_x_, last_y_;
-  bool reached_ = false, exit_on_goal_ = false, rotating_ = false;
+  bool reached_ = false, xy_reached_ = false, exit_on_goal_ = false, rotating_ = false;
   double turn_sign_ = 1.0;
   std::size_t plans_ = 0, plan_failures_ = 0;
   std::map<std::string, std::size_t> reasons_;
-  double planner_frequency_ = 2, xy_tolerance_ = 0.15, max_linear_ = 0.15, max_angular_ = 1.2, lookahead_ = 0.3,
-         rotate_threshold_ = 0.6, pose_timeout_ = 0.5, plan_timeout_ = 1.0, goal_timeout_ = 0;
+  double planner_frequency_ = 2, xy_tolerance_ = 0.15, yaw_tolerance_ = 0.25, max_linear_ = 0.15, max_angular_ = 1.2,
+         lookahead_ = 0.3, rotate_threshold_ = 0.6, pose_timeout_ = 0.5, plan_timeout_ = 1.0, goal_timeout_ = 0;
   std::string global_frame_, base_frame_;
   runtime::ThrottledLog throttled_{std::chrono::seconds(3)};
   std::shared_ptr<runtime::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
+  std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::NavigationResult>> result_pub_;
   std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_sub_, tf_static_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::unique_ptr<runtime::Timer> control_timer_;

@@ -35,7 +35,11 @@ PlannerClient::Result PlannerClient::plan(const geometry_msgs::msg::PoseStamped&
         if (ros_conversions::to_seconds(it->header().stamp()) >= called - 0.05) return &*it;
       return nullptr;
     };
-    cv_.wait_for(lock, std::chrono::milliseconds(200), [&] { return newest() != nullptr; });
+    // Only an alphanav planner publishes stats: without a matched stats writer
+    // (e.g. Nav2's planner_server) do not wait at all; with one, allow for a
+    // loaded machine (the wait ends as soon as the message is in).
+    const bool stats_writer = stats_sub_->publisher_count() > 0;
+    cv_.wait_for(lock, std::chrono::milliseconds(stats_writer ? 1000 : 0), [&] { return newest() != nullptr; });
     if (const auto* s = newest()) {
       out.stats = *s;
       out.has_stats = true;

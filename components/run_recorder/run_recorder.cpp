@@ -1,21 +1,31 @@
-// run_recorder: watches a run and writes, at shutdown, `run_report.json`
-// (plan requests by reason with planning times, the costmap against the true
-// world — walls and dropped boxes, from the simulator's `sim/world` — and the
-// driven distance) and `run.png` (the true world, the
-// costmap as seen, every planned path, the driven trajectory).
+// run_recorder: watches a run and writes, at shutdown, `run_report.json` and
+// `run.png`. The report: reached (from navigator/result), duration, distance
+// driven (ground truth), plan requests by reason with planning time total and
+// max and every request's stats (planner/stats), the costmap builder's update
+// time (costmap/stats), this process' CPU time and peak RSS, and the map
+// accuracy: the costmap's lethal cells against the true world's obstacles
+// (walls and dropped boxes, from sim/world) inside the area the camera saw
+// along the true trajectory. The picture: the true world, the costmap as seen,
+// every planned path, the driven trajectory and the dropped obstacles.
+#include <alphanav_msgs/msg/CostmapStats.h>
+#include <alphanav_msgs/msg/NavigationResult.h>
 #include <alphanav_msgs/msg/PlannerStats.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <nav_msgs/msg/Path.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
 
+#include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/map_io.hpp"
+#include "alphanav/planner_core/map_accuracy.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -27,12 +37,21 @@ class RunRecorder : public runtime::Node {
   explicit RunRecorder(runtime::NodeOptions options) : Node(std::move(options)) {
     const auto world = declare_parameter<std::string>("world_yaml", "", {"the true world (map_server .yaml)"});
     output_dir_ = declare_parameter<std::string>("output_dir", ".", {"where run_report.json and run.png go"});
+    camera_hfov_ =
+        declare_parameter("camera_hfov", 1.52, {"[rad] horizontal field of view (D435 depth: 87 deg)", 0.1, 6.28, {}});
+    camera_range_ = declare_parameter("camera_range", 3.0,
+                                      {"[m] range that counts as observed (the costmap's "
+                                       "max_range)",
+                                       0.1,
+                                       50.0,
+                                       {}});
     if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
     try {
       truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
     }
+    static_truth_ = truth_;
     start_ = ros_conversions::to_seconds(ros_conversions::now());
     costmap_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>("costmap", runtime::QoS::latched(),
                                                                      [this](const nav_msgs::msg::OccupancyGrid& g) {
@@ -48,8 +67,9 @@ class RunRecorder : public runtime::Node {
         "sim/ground_truth", runtime::QoS::default_profile(), [this](const nav_msgs::msg::Odometry& o) {
           std::lock_guard<std::mutex> lock(m_);
           const double x = o.pose().pose().position().x(), y = o.pose().pose().position().y();
-          if (!track_.empty()) distance_ += std::hypot(x - track_.back().first, y - track_.back().second);
-          track_.emplace_back(x, y);
+          const double yaw = ros_conversions::yaw_from_quaternion(o.pose().pose().orientation());
+          if (!track_.empty()) distance_ += std::hypot(x - track_.back().x, y - track_.back().y);
+          track_.push_back({x, y, yaw});
         });
     world_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>("sim/world", runtime::QoS::latched(),
                                                                    [this](const nav_msgs::msg::OccupancyGrid& g) {
@@ -57,18 +77,29 @@ class RunRecorder : public runtime::Node {
                                                                      truth_ = ros_conversions::to_costmap(g);
                                                                    });
     stats_sub_ = create_subscription<alphanav_msgs::msg::PlannerStats>(
-        "planner/stats", runtime::QoS::default_profile(), [this](const alphanav_msgs::msg::PlannerStats& s) {
+        "planner/stats", runtime::QoS::default_profile().keep_last(100),
+        [this](const alphanav_msgs::msg::PlannerStats& s) {
           std::lock_guard<std::mutex> lock(m_);
-          auto& r = reasons_[s.reason()];
-          ++r.count;
-          const double us = s.diff_us() + s.update_us() + s.search_us() + s.extract_us();
-          r.total_us += us;
-          r.max_us = std::max(r.max_us, us);
+          plans_.push_back(s);
+        });
+    costmap_stats_sub_ = create_subscription<alphanav_msgs::msg::CostmapStats>(
+        "costmap/stats", runtime::QoS::default_profile(), [this](const alphanav_msgs::msg::CostmapStats& s) {
+          std::lock_guard<std::mutex> lock(m_);
+          costmap_stats_ = s;
+        });
+    result_sub_ = create_subscription<alphanav_msgs::msg::NavigationResult>(
+        "navigator/result", runtime::QoS::latched(), [this](const alphanav_msgs::msg::NavigationResult& r) {
+          std::lock_guard<std::mutex> lock(m_);
+          result_ = r;
+          cv_.notify_all();
         });
   }
 
   void on_shutdown() override {
-    std::lock_guard<std::mutex> lock(m_);
+    std::unique_lock<std::mutex> lock(m_);
+    // The navigator publishes its result just before it asks for the shutdown:
+    // give the message a moment to arrive (a run stopped by a signal has none).
+    cv_.wait_for(lock, std::chrono::milliseconds(500), [&] { return result_.has_value(); });
     try {
       write_report();
       write_image();
@@ -79,61 +110,134 @@ class RunRecorder : public runtime::Node {
   }
 
  private:
-  struct ReasonStats {
-    std::size_t count = 0;
-    double total_us = 0, max_us = 0;
-  };
+  static double total_us(const alphanav_msgs::msg::PlannerStats& s) {
+    return s.diff_us() + s.update_us() + s.search_us() + s.extract_us();
+  }
 
-  // The costmap against the truth: the share of true obstacle cells the
-  // costmap has as lethal, and the share of the costmap's lethal cells that
-  // are true obstacles (precision).
-  void accuracy(std::size_t& observed, double& obstacle_recall, double& free_agreement) const {
-    observed = 0;
-    std::size_t obst = 0, obst_hit = 0, lethal = 0, lethal_true = 0;
-    if (!costmap_) return;
-    const auto c = ros_conversions::to_costmap(*costmap_, ros_conversions::OccupancyEncoding::kNav2Costmap);
-    for (int y = 0; y < c.height; ++y)
-      for (int x = 0; x < c.width; ++x) {
-        double wx, wy;
-        c.cell_to_world({x, y}, wx, wy);
-        const auto t = truth_.world_to_cell(wx, wy);
-        if (!t) continue;
-        const auto seen = c.at({x, y});
-        if (seen == planner_core::cost::kUnknown) continue;
-        ++observed;
-        const bool is_obstacle = truth_.at(*t) == planner_core::cost::kLethal;
-        obst += is_obstacle;
-        obst_hit += is_obstacle && seen == planner_core::cost::kLethal;
-        if (seen == planner_core::cost::kLethal) {
-          ++lethal;
-          lethal_true += is_obstacle;
-        }
-      }
-    obstacle_recall = obst ? static_cast<double>(obst_hit) / static_cast<double>(obst) : 1.0;
-    free_agreement = lethal ? static_cast<double>(lethal_true) / static_cast<double>(lethal) : 1.0;
+  planner_core::MapAccuracy accuracy() const {
+    if (!costmap_) return {};
+    const auto seen = ros_conversions::to_costmap(*costmap_, ros_conversions::OccupancyEncoding::kNav2Costmap);
+    std::vector<planner_core::ViewPose> poses;
+    for (const auto& p : track_)
+      if (poses.empty() || std::hypot(p.x - poses.back().x, p.y - poses.back().y) > 0.05 ||
+          std::abs(std::remainder(p.yaw - poses.back().yaw, 2 * M_PI)) > 0.1)
+        poses.push_back(p);
+    return planner_core::map_accuracy(truth_, seen,
+                                      planner_core::observed_cells(truth_, poses, camera_hfov_, camera_range_));
   }
 
   void write_report() const {
-    std::size_t observed;
-    double recall = 0, agree = 0;
-    accuracy(observed, recall, agree);
+    const auto acc = accuracy();
+    std::map<std::string, std::size_t> count{
+        {"initial", 0}, {"replan", 0}, {"reuse", 0}, {"deviation", 0}, {"error", 0}};
+    std::map<std::string, std::pair<double, double>> time_by_reason;  // total, max [us]
+    double total = 0, max = 0;
+    std::size_t no_search = 0;
+    for (const auto& s : plans_) {
+      ++count[s.reason()];
+      // A repair that expanded nothing: D* Lite proved the change irrelevant to the path.
+      no_search += s.reason() == "replan" && s.expanded() == 0;
+      const double us = total_us(s);
+      total += us;
+      max = std::max(max, us);
+      auto& t = time_by_reason[s.reason()];
+      t.first += us;
+      t.second = std::max(t.second, us);
+    }
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
     std::ofstream out(output_dir_ + "/run_report.json");
     if (!out) throw std::runtime_error("cannot write " + output_dir_ + "/run_report.json");
-    out << "{\"duration_s\":" << ros_conversions::to_seconds(ros_conversions::now()) - start_
-        << ",\"driven_m\":" << distance_ << ",\"plans_published\":" << paths_.size() << ",\"requests\":{";
-    bool first = true;
-    for (const auto& [reason, r] : reasons_) {
-      out << (first ? "" : ",") << "\"" << reason << "\":{\"count\":" << r.count
-          << ",\"mean_us\":" << (r.count ? r.total_us / static_cast<double>(r.count) : 0.0)
-          << ",\"max_us\":" << r.max_us << "}";
-      first = false;
+    json::JsonWriter j(out);
+    j.begin_object();
+    j.field("reached", result_ && result_->reached());
+    j.key("outcome");
+    if (result_)
+      j.value(result_->outcome());
+    else
+      j.null();
+    j.field("duration_s",
+            result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_);
+    j.field("distance_m", distance_);
+    j.key("remaining_m");
+    if (result_)
+      j.value(result_->remaining_m());
+    else
+      j.null();
+    j.key("requests").begin_object();
+    for (const auto& [reason, n] : count) j.field(reason, n);
+    j.end_object();
+    j.field("replans_without_search", no_search);
+    if (result_) j.field("navigator_failed_requests", static_cast<std::size_t>(result_->plans_error()));
+    j.field("planning_ms_total", total / 1000);
+    j.field("planning_ms_max", max / 1000);
+    j.key("planning_ms_by_reason").begin_object();
+    for (const auto& [reason, t] : time_by_reason) {
+      j.key(reason).begin_object();
+      j.field("total", t.first / 1000).field("max", t.second / 1000);
+      j.end_object();
     }
-    out << "},\"map_accuracy\":{\"known_cells\":" << observed << ",\"true_obstacles_lethal\":" << recall
-        << ",\"lethal_that_are_obstacles\":" << agree << "}}\n";
+    j.end_object();
+    j.key("costmap").begin_object();
+    if (costmap_stats_) {
+      j.field("frames_used", static_cast<std::size_t>(costmap_stats_->frames_used()));
+      j.field("frames_dropped", static_cast<std::size_t>(costmap_stats_->frames_dropped()));
+      j.field("update_ms_mean", costmap_stats_->update_ms_mean());
+      j.field("update_ms_max", costmap_stats_->update_ms_max());
+    }
+    j.end_object();
+    j.field("cpu_s", cpu_s);
+    j.field("peak_rss_mb", static_cast<double>(ru.ru_maxrss) / 1024.0);  // ru_maxrss is in KiB on Linux
+    j.key("map_accuracy").begin_object();
+    j.field("precision", acc.precision).field("recall", acc.recall);
+    j.field("observed_cells", acc.observed).field("true_obstacle_cells", acc.true_obstacles);
+    j.field("lethal_cells", acc.lethal);
+    j.end_object();
+    j.field("plans_published", paths_.size());
+    j.key("plans").begin_array();
+    for (const auto& s : plans_) {
+      j.begin_object();
+      j.field("t", ros_conversions::to_seconds(s.header().stamp()) - start_);
+      j.field("request_id", static_cast<std::size_t>(s.request_id()));
+      j.field("reason", s.reason()).field("algorithm", s.algorithm());
+      j.field("changed_cells", static_cast<std::size_t>(s.changed_cells()));
+      j.field("expanded", static_cast<std::size_t>(s.expanded()));
+      j.field("updated", static_cast<std::size_t>(s.updated()));
+      j.field("diff_us", s.diff_us()).field("update_us", s.update_us());
+      j.field("search_us", s.search_us()).field("extract_us", s.extract_us());
+      j.field("total_us", total_us(s));
+      j.field("path_cost", s.path_cost()).field("path_length_m", s.path_length());
+      if (s.error_code() != 0) j.field("error", s.error_message());
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+    out << "\n";
+    summary(count, no_search, total, max, acc);
+  }
+
+  void summary(const std::map<std::string, std::size_t>& count, std::size_t no_search, double total_us, double max_us,
+               const planner_core::MapAccuracy& acc) const {
+    std::string reasons;
+    for (const auto& [r, n] : count) reasons += (reasons.empty() ? "" : ", ") + r + " " + std::to_string(n);
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "run summary: reached %s, %.1f s, %.2f m driven; plan requests: %s (%zu replans needed no "
+                  "search); planning %.2f ms total, %.2f ms max; costmap update %.2f ms mean, %.2f ms max; map "
+                  "precision %.3f, recall %.3f",
+                  result_ && result_->reached() ? "yes" : "no",
+                  result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_,
+                  distance_, reasons.c_str(), no_search, total_us / 1000, max_us / 1000,
+                  costmap_stats_ ? costmap_stats_->update_ms_mean() : 0.0,
+                  costmap_stats_ ? costmap_stats_->update_ms_max() : 0.0, acc.precision, acc.recall);
+    logger().info(buf);
   }
 
   void write_image() const {
-    // World in grey, the costmap's lethal cells in orange, paths in blue, the trajectory in red.
+    // World in grey, the costmap's lethal cells in orange, paths in blue, dropped
+    // obstacles in magenta, the trajectory in red.
     map_io::RgbImage img = map_io::render_costmap(truth_, {});
     auto put = [&](double wx, double wy, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
       const auto c = truth_.world_to_cell(wx, wy);
@@ -158,7 +262,15 @@ class RunRecorder : public runtime::Node {
     }
     for (const auto& p : paths_)
       for (const auto& q : p.poses()) put(q.pose().position().x(), q.pose().position().y(), 40, 90, 230);
-    for (const auto& [x, y] : track_) put(x, y, 220, 20, 20);
+    // Dropped obstacles: obstacles of the final true world that the world file does not have.
+    if (truth_.same_geometry(static_truth_))
+      for (std::size_t i = 0; i < truth_.size(); ++i)
+        if (truth_.cells[i] == planner_core::cost::kLethal && static_truth_.cells[i] != planner_core::cost::kLethal) {
+          double wx, wy;
+          truth_.cell_to_world(truth_.cell_of(i), wx, wy);
+          put(wx, wy, 200, 0, 200);
+        }
+    for (const auto& p : track_) put(p.x, p.y, 220, 20, 20);
     // Small worlds are drawn bigger (nearest neighbour) so the picture is readable.
     const int f = std::max(1, 400 / std::max(img.width, img.height));
     map_io::RgbImage big{img.width * f, img.height * f,
@@ -176,18 +288,24 @@ class RunRecorder : public runtime::Node {
     map_io::write_png(output_dir_ + "/run.png", big);
   }
 
-  planner_core::Costmap truth_;
+  planner_core::Costmap truth_, static_truth_;
   std::string output_dir_;
+  double camera_hfov_ = 1.52, camera_range_ = 3.0;
   double start_ = 0, distance_ = 0;
   mutable std::mutex m_;
+  std::condition_variable cv_;
   std::optional<nav_msgs::msg::OccupancyGrid> costmap_;
   std::vector<nav_msgs::msg::Path> paths_;
-  std::vector<std::pair<double, double>> track_;
-  std::map<std::string, ReasonStats> reasons_;
+  std::vector<planner_core::ViewPose> track_;  // ground truth
+  std::vector<alphanav_msgs::msg::PlannerStats> plans_;
+  std::optional<alphanav_msgs::msg::CostmapStats> costmap_stats_;
+  std::optional<alphanav_msgs::msg::NavigationResult> result_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::OccupancyGrid>> costmap_sub_, world_sub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::Path>> path_sub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::Odometry>> truth_sub_;
   std::shared_ptr<runtime::Subscription<alphanav_msgs::msg::PlannerStats>> stats_sub_;
+  std::shared_ptr<runtime::Subscription<alphanav_msgs::msg::CostmapStats>> costmap_stats_sub_;
+  std::shared_ptr<runtime::Subscription<alphanav_msgs::msg::NavigationResult>> result_sub_;
 };
 
 }  // namespace alphanav::components

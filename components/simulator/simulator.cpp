@@ -6,10 +6,23 @@
 // are in the loop. Publishes ground truth on /tf (map → odom → base_link),
 // base_link → camera on /tf_static, and a simulated D435 depth stream exactly
 // as realsense-ros does (16UC1 mm + CameraInfo, same topics, frame, QoS), with
-// noise growing with z², dropouts and the minimum range. Real time only.
+// noise growing with z², dropouts and the minimum range.
+//
+// Odometry drifts as configured (odometry.*): odom → base_link integrates the
+// true motion through scale and heading errors, and map → odom cancels the
+// drift as a localizer would (or, with odometry.localization false, stays at
+// the start pose, so the robot navigates on dead reckoning alone).
+//
+// Time: everything runs on the node clock (runtime/clock.hpp). With the
+// launch file's time_scale > 1 physics, camera and every other component of
+// the process run that much faster than the wall clock; the simulator
+// publishes the node time on /clock for processes and ROS 2 tools that use
+// sim time. Physics integrates in substeps of at most 5 ms of node time, so a
+// CPU that falls behind slows the camera rate, never the physics' accuracy.
 #include <geometry_msgs/msg/TransformStamped.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
+#include <rosgraph_msgs/msg/Clock.h>
 #include <sensor_msgs/msg/CameraInfo.h>
 #include <sensor_msgs/msg/Image.h>
 #include <tf2_msgs/msg/TFMessage.h>
@@ -29,6 +42,7 @@
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "odometry_drift.hpp"
 
 namespace alphanav::components {
 
@@ -64,6 +78,17 @@ class Simulator : public runtime::Node {
         declare_parameter<std::vector<double>>("obstacles.appear_after", {}, {"[s] per box (< 0: never)"});
     const auto near = declare_parameter<std::vector<double>>(
         "obstacles.trigger_distance", {}, {"[m] per box: appear when the robot is this close (0: off)"});
+    OdometryErrors odom_errors;
+    odom_errors.linear_scale = declare_parameter("odometry.linear_scale_error", 0.0,
+                                                 {"odom distance = (1 + e) x true distance", -0.5, 0.5, {}});
+    odom_errors.angular_scale = declare_parameter("odometry.angular_scale_error", 0.0,
+                                                  {"odom rotation = (1 + e) x true rotation", -0.5, 0.5, {}});
+    odom_errors.yaw_per_metre =
+        declare_parameter("odometry.yaw_drift", 0.0, {"[rad/m] heading creep per metre driven", -1.0, 1.0, {}});
+    localization_ = declare_parameter(
+        "odometry.localization", true,
+        {"publish map -> odom that cancels the drift (a perfect localizer); false: dead reckoning only"});
+    odometry_ = DriftingOdometry(odom_errors);
     if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
     if (pose.size() != 3 || mount.size() != 3)
       throw runtime::ParameterError("node " + fqn() + ": initial_pose and camera.mount_xyz need 3 numbers");
@@ -89,6 +114,7 @@ class Simulator : public runtime::Node {
 
     tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
     tf_static_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf_static", runtime::QoS::latched());
+    clock_pub_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", runtime::QoS::clock());
     truth_pub_ = create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile());
     world_pub_ = create_publisher<nav_msgs::msg::OccupancyGrid>("sim/world", runtime::QoS::latched());
     depth_pub_ = create_publisher<sensor_msgs::msg::Image>("/camera/camera/depth/image_rect_raw",
@@ -97,7 +123,8 @@ class Simulator : public runtime::Node {
                                                                runtime::QoS::realsense_default());
     publish_static();
     publish_world();
-    start_ = last_ = std::chrono::steady_clock::now();
+    start_ = last_ = runtime::node_clock::now_s();
+    start_pose_ = {x_, y_, yaw_};
     physics_timer_ = create_timer(std::chrono::duration<double>(1.0 / physics_rate), [this] { step_physics(); });
     camera_thread_ = std::thread([this] { camera_loop(); });
     logger().info("world " + world + ": " + std::to_string(truth_.width) + " x " + std::to_string(truth_.height) +
@@ -142,23 +169,13 @@ class Simulator : public runtime::Node {
   }
 
   void step_physics() {
-    const auto now = std::chrono::steady_clock::now();
-    const double dt = std::chrono::duration<double>(now - last_).count();
+    const double now = runtime::node_clock::now_s();
+    const double elapsed = now - last_;
     last_ = now;
-    const double t = std::chrono::duration<double>(now - start_).count();
-    robot_.motors->advance(dt);
-    double l, r;
-    robot_.motors->wheel_speeds(l, r);
-    const double v = (l + r) / 2, w = (r - l) / wheel_separation_;
+    const double t = now - start_;
     std::lock_guard<std::mutex> lock(mutex_);
-    const double nx = x_ + v * dt * std::cos(yaw_ + w * dt / 2), ny = y_ + v * dt * std::sin(yaw_ + w * dt / 2);
-    if (!blocked(nx, ny)) {
-      x_ = nx;
-      y_ = ny;
-    } else if (v != 0) {
-      ++collisions_;
-    }
-    yaw_ = std::remainder(yaw_ + w * dt, 2 * M_PI);
+    const int substeps = std::max(1, static_cast<int>(std::ceil(elapsed / kMaxSubstep)));
+    for (int i = 0; i < substeps; ++i) integrate(elapsed / substeps);
     for (auto& d : pending_) {
       if (d.done) continue;
       const double dist = std::hypot((d.x0 + d.x1) / 2 - x_, (d.y0 + d.y1) / 2 - y_);
@@ -176,9 +193,32 @@ class Simulator : public runtime::Node {
     if (++ticks_ % 4 == 0) publish_pose();
   }
 
+  // One substep of `dt` [s] node time; the caller holds the mutex.
+  void integrate(double dt) {
+    robot_.motors->advance(dt);
+    double l, r;
+    robot_.motors->wheel_speeds(l, r);
+    const double v = (l + r) / 2, w = (r - l) / wheel_separation_;
+    const double nx = x_ + v * dt * std::cos(yaw_ + w * dt / 2), ny = y_ + v * dt * std::sin(yaw_ + w * dt / 2);
+    if (!blocked(nx, ny)) {
+      x_ = nx;
+      y_ = ny;
+    } else if (v != 0) {
+      ++collisions_;
+    }
+    yaw_ = std::remainder(yaw_ + w * dt, 2 * M_PI);
+    odometry_.advance(v * dt, w * dt);  // the wheels turn even against a wall: odometry does not know
+  }
+
   void publish_pose() {
     const auto stamp = ros_conversions::now();
-    tf_pub_->publish(ros_conversions::planar_pose_tf(stamp, x_, y_, yaw_));
+    rosgraph_msgs::msg::Clock clock;
+    clock.clock(stamp);
+    clock_pub_->publish(clock);
+    const PlanarPose& odom = odometry_.pose();
+    const PlanarPose map_odom = localization_ ? map_to_odom({x_, y_, yaw_}, odom) : start_pose_;
+    tf_pub_->publish(
+        ros_conversions::planar_pose_tf(stamp, {map_odom.x, map_odom.y, map_odom.yaw}, {odom.x, odom.y, odom.yaw}));
     nav_msgs::msg::Odometry o;
     o.header().frame_id("map");
     o.header().stamp(stamp);
@@ -228,8 +268,7 @@ class Simulator : public runtime::Node {
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::vector<float> depth;
     auto next = std::chrono::steady_clock::now();
-    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(1.0 / camera_rate_));
+    const auto period = runtime::node_clock::to_wall(std::chrono::duration<double>(1.0 / camera_rate_));
     while (true) {
       {
         std::unique_lock<std::mutex> lock(mutex_);
@@ -237,8 +276,7 @@ class Simulator : public runtime::Node {
       }
       next += period;
       if (std::chrono::steady_clock::now() > next) next = std::chrono::steady_clock::now() + period;
-      if (camera_stop_after_ > 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > camera_stop_after_) {
+      if (camera_stop_after_ > 0 && runtime::node_clock::now_s() - start_ > camera_stop_after_) {
         std::lock_guard<std::mutex> lock(mutex_);
         logger().warn("camera stopped (failure injection) with the robot at (" + std::to_string(x_) + ", " +
                       std::to_string(y_) + ")");
@@ -297,13 +335,18 @@ class Simulator : public runtime::Node {
   planner_core::PinholeIntrinsics k_;
   double camera_rate_ = 15, min_range_ = 0.2, max_range_ = 6, dropout_ = 0.01, camera_stop_after_ = 0;
   bool noise_ = true;
-  std::chrono::steady_clock::time_point start_, last_;
+  static constexpr double kMaxSubstep = 0.005;  // [s] node time
+  double start_ = 0, last_ = 0;                 // [s] node time
+  DriftingOdometry odometry_;
+  PlanarPose start_pose_;
+  bool localization_ = true;
   std::mutex mutex_;
   std::condition_variable cv_;
   bool running_ = true;
   std::thread camera_thread_;
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_, tf_static_pub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> truth_pub_;
+  std::shared_ptr<runtime::Publisher<rosgraph_msgs::msg::Clock>> clock_pub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::OccupancyGrid>> world_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> depth_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;

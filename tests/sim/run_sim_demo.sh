@@ -9,8 +9,11 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 work="$(mktemp -d)"
 log="$work/log"
 trap 'rm -rf "$work"' EXIT
-(cd "$work" && timeout 170 "$alphanav" run "$launch" >"$log" 2>&1)
+# At twice real time: the run checks the node clock too (every component on it).
+t0=$(date +%s.%N)
+(cd "$work" && timeout 170 "$alphanav" run "$launch" --time-scale 2 >"$log" 2>&1)
 rc=$?
+wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 fail=0
 check() { if grep -qE -- "$1" "$log"; then echo "ok: $2"; else echo "FAIL: $2"; fail=1; fi; }
 [ $rc -eq 0 ] && echo "ok: exit 0" || { echo "FAIL: exit $rc"; fail=1; }
@@ -25,10 +28,23 @@ check "collisions 0" "no collisions"
 report="$work/run_report.json"
 if [ -s "$report" ] && [ -s "$work/run.png" ]; then
   echo "ok: run_report.json and run.png written"
-  rep=$(grep -o '"replan":{"count":[0-9]*' "$report" | grep -o '[0-9]*$')
+  num() { grep -o "\"$1\":[-0-9.e+]*" "$report" | head -1 | cut -d: -f2; }
+  rep=$(num replan); reu=$(num reuse); ini=$(num initial); dev=$(num deviation); err=$(num error)
   [ -n "$rep" ] && [ $(( rep - replans )) -le 1 ] && [ $(( replans - rep )) -le 1 ] &&
     echo "ok: report replans $rep ~ navigator $replans" || { echo "FAIL: report replans '$rep' vs $replans"; fail=1; }
-  grep -q '"true_obstacles_lethal":' "$report" && echo "ok: map accuracy reported" || { echo "FAIL: no map accuracy"; fail=1; }
+  grep -q '"reached":true' "$report" && echo "ok: report says reached" || { echo "FAIL: report not reached"; fail=1; }
+  listed=$(grep -o '"reason":"[a-z]*"' "$report" | wc -l)
+  [ "$listed" -eq $(( ini + rep + reu + dev + err )) ] && echo "ok: every request listed ($listed)" ||
+    { echo "FAIL: $listed requests listed, counts say $(( ini + rep + reu + dev + err ))"; fail=1; }
+  for k in duration_s distance_m planning_ms_total planning_ms_max cpu_s peak_rss_mb precision recall update_ms_mean; do
+    [ -n "$(num $k)" ] && echo "ok: $k = $(num $k)" || { echo "FAIL: no $k in the report"; fail=1; }
+  done
+  # Node time ran faster than the wall clock (2x asked; allow a loaded CI machine).
+  awk -v d="$(num duration_s)" -v w="$wall" 'BEGIN { exit !(d >= 1.3 * w) }' &&
+    echo "ok: $(num duration_s) s of node time in $wall s wall" || { echo "FAIL: $(num duration_s) s node time in $wall s wall"; fail=1; }
+  # The camera saw the dropped boxes: most true obstacles it observed are in the costmap.
+  awk -v r="$(num recall)" 'BEGIN { exit !(r >= 0.8) }' && echo "ok: recall $(num recall) >= 0.8" ||
+    { echo "FAIL: recall $(num recall)"; fail=1; }
   cat "$report"
 else
   echo "FAIL: no run_report.json / run.png"; fail=1
