@@ -10,37 +10,53 @@ arch="${ARCH:-amd64}"
 work="${WORK:-/var/tmp/alphanav-verify-$arch}"
 mkdir -p "$work"
 export DEBIAN_FRONTEND=noninteractive
+# binfmt_misc is left as found: installing qemu-user-static/binfmt-support
+# registers every qemu handler, so remember what was there before and, at
+# exit, remove every handler this run added (and unmount it if we mounted it).
+binfmt=/proc/sys/fs/binfmt_misc
+binfmt_mounted_by_us=0
+binfmt_before=""
+if [ "$arch" = arm64 ]; then
+  if ! mountpoint -q "$binfmt"; then mount -t binfmt_misc binfmt_misc "$binfmt"; binfmt_mounted_by_us=1; fi
+  binfmt_before="$(ls "$binfmt")"
+fi
+cleanup() {
+  [ "$arch" = arm64 ] || return 0
+  for entry in "$binfmt"/*; do
+    name="$(basename "$entry")"
+    case "$name" in register|status) continue ;; esac
+    grep -qx "$name" <<<"$binfmt_before" || echo -1 > "$entry" || true
+  done
+  [ $binfmt_mounted_by_us = 0 ] || umount "$binfmt" || true
+}
+trap cleanup EXIT
+
 need=(buildah mmdebstrap)
-[ "$arch" = arm64 ] && need+=(qemu-user-static binfmt-support)
+[ "$arch" = arm64 ] && need+=(qemu-user-static binfmt-support arch-test)
 missing=()
 for p in "${need[@]}"; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p"); done
 [ ${#missing[@]} -eq 0 ] || { apt-get update -qq && apt-get install -y -qq --no-install-recommends "${missing[@]}"; }
-
-binfmt_registered=0
-cleanup() {
-  if [ $binfmt_registered = 1 ] && [ -e /proc/sys/fs/binfmt_misc/qemu-aarch64 ]; then
-    echo -1 > /proc/sys/fs/binfmt_misc/qemu-aarch64 || true
-  fi
-}
-trap cleanup EXIT
-if [ "$arch" = arm64 ] && [ ! -e /proc/sys/fs/binfmt_misc/qemu-aarch64 ]; then
-  mountpoint -q /proc/sys/fs/binfmt_misc || mount -t binfmt_misc binfmt_misc /proc/sys/fs/binfmt_misc
-  update-binfmts --enable qemu-aarch64 && binfmt_registered=1
+if [ "$arch" = arm64 ]; then
+  [ -e "$binfmt/qemu-aarch64" ] || update-binfmts --enable qemu-aarch64
+  echo 1 > "$binfmt/qemu-aarch64"
 fi
 
 t0=$(date +%s)
 base="localhost/debian-bookworm-minbase-$arch"
-if ! buildah inspect --type image "$base" >/dev/null 2>&1; then
-  mmdebstrap --variant=minbase --architectures="$arch" --include=ca-certificates bookworm "$work/base.tar" \
-    http://deb.debian.org/debian
+# A base committed earlier for another architecture (buildah records the host's) is made anew.
+if [ "$(buildah inspect --type image --format '{{.OCIv1.Architecture}}' "$base" 2>/dev/null)" != "$arch" ]; then
+  buildah rmi "$base" >/dev/null 2>&1 || true
+  [ -s "$work/base.tar" ] ||
+    mmdebstrap --variant=minbase --architectures="$arch" --include=ca-certificates bookworm "$work/base.tar" \
+      http://deb.debian.org/debian
   # A rootfs tarball, not an image archive: unpack it into a scratch container and commit that.
   b=$(buildah from scratch)
   tar -xf "$work/base.tar" -C "$(buildah mount "$b")"
   buildah umount "$b" >/dev/null
-  buildah config --cmd /bin/bash "$b"
+  buildah config --arch "$arch" --os linux --cmd /bin/bash "$b"
   buildah commit --rm "$b" "$base"
 fi
-buildah bud --isolation chroot --arch "$arch" --build-arg BASE="$base" -f "$root/docker/Dockerfile" \
+buildah bud --isolation chroot --pull-never --arch "$arch" --build-arg BASE="$base" -f "$root/docker/Dockerfile" \
   -t "localhost/alphanav:$arch" "$root"
 t1=$(date +%s)
 echo "verify: built localhost/alphanav:$arch in $((t1 - t0)) s"
