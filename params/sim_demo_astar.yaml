@@ -19,13 +19,17 @@ components:
         # the second the way around the first.
         obstacles.boxes: [0.0, -0.35, 0.3, 0.15, 0.2,   0.8, 0.1, 1.0, 0.8, 0.2]
         obstacles.trigger_distance: [1.0, 1.0]
+        # Wheel odometry drifts (2 % scale, 0.02 rad per metre); map -> odom
+        # corrects it as a localizer would, so the TF tree is the robot's.
+        odometry.linear_scale_error: 0.02
+        odometry.yaw_drift: 0.02
   - type: motor_step_controller
     parameters:
       - {driver: sim, step_pause: 0.02, max_linear: 0.3}
   - type: costmap_builder
     parameters:
       - {publish_frequency: 2.0, robot_radius: 0.15, inflation_radius: 0.5, max_range: 3.0, window: 2.0,
-         depth_timeout: 1.0}
+         depth_timeout: 1.0, static_match_distance: 0.1}
   - type: planner_server
     parameters:
       - {algorithm: astar, policy: always, costmap_timeout: 1.0}

@@ -105,6 +105,12 @@ class CostmapBuilder : public runtime::Node {
     inf.cost_scaling_factor =
         declare_parameter("cost_scaling_factor", inf.cost_scaling_factor, {"[1/m]", 1e-6, 1e3, {}});
     lp.track_unknown_space = declare_parameter("track_unknown_space", true);
+    lp.static_match_distance = declare_parameter(
+        "static_match_distance", 0.0,
+        {"[m] depth points this close to a static obstacle are that obstacle (0: off; at most robot_radius)",
+         0.0,
+         1.0,
+         {}});
     const double frequency = declare_parameter("publish_frequency", 1.0, {"[Hz]", 0.01, 100.0, {}});
     depth_timeout_ = declare_parameter(
         "depth_timeout", 0.0,
@@ -117,6 +123,11 @@ class CostmapBuilder : public runtime::Node {
       throw runtime::ParameterError("node " + fqn() + ": min_range must be below max_range");
     if (ob.min_obstacle_height >= ob.max_obstacle_height)
       throw runtime::ParameterError("node " + fqn() + ": min_obstacle_height must be below max_obstacle_height");
+    if (lp.static_match_distance > inf.inscribed_radius)
+      throw runtime::ParameterError("node " + fqn() + ": static_match_distance " +
+                                    std::to_string(lp.static_match_distance) + " must be <= robot_radius " +
+                                    std::to_string(inf.inscribed_radius) +
+                                    " (only cells the robot cannot enter anyway may be explained away)");
     if (inf.inflation_radius < inf.inscribed_radius)
       throw runtime::ParameterError("node " + fqn() + ": inflation_radius must be >= robot_radius");
     params_ = lp;

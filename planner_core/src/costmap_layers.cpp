@@ -20,9 +20,30 @@ void CostmapLayers::set_static(const Costmap& static_map) {
   if (!params_.track_unknown_space)
     for (auto& c : static_.cells)
       if (c == cost::kUnknown) c = cost::kFree;
+  explain_static();
   combined_ = static_;
   combine({0, 0, static_.width - 1, static_.height - 1});
   inflator_.inflate(combined_, inflated_);
+}
+
+void CostmapLayers::explain_static() {
+  if (params_.static_match_distance <= 0) {
+    obstacles_.set_explained({});
+    return;
+  }
+  const double r = params_.static_match_distance / static_.resolution;  // [cells]
+  const int ri = static_cast<int>(std::floor(r + 1e-9));
+  std::vector<std::uint8_t> mask(static_.size(), 0);
+  for (int y = 0; y < static_.height; ++y)
+    for (int x = 0; x < static_.width; ++x) {
+      if (static_.at({x, y}) != cost::kLethal) continue;
+      for (int dy = -ri; dy <= ri; ++dy)
+        for (int dx = -ri; dx <= ri; ++dx) {
+          const Cell c{x + dx, y + dy};
+          if (static_.contains(c) && dx * dx + dy * dy <= r * r + 1e-9) mask[static_.index(c)] = 1;
+        }
+    }
+  obstacles_.set_explained(std::move(mask));
 }
 
 void CostmapLayers::combine(const CellBox& b) {

@@ -104,7 +104,9 @@ CellBox ObstacleLayer::update(const DepthImage& image, const PinholeIntrinsics& 
     const int px = static_cast<int>(std::floor((p.x() - grid_.origin_x) / res));
     const int py = static_cast<int>(std::floor((p.y() - grid_.origin_y) / res));
     const bool obstacle = !beyond && p.z() >= params_.min_obstacle_height && p.z() <= params_.max_obstacle_height;
-    if (obstacle && in_window(px, py)) {
+    if (obstacle && in_window(px, py) &&
+        (explained_.empty() || !explained_[static_cast<std::size_t>(py) * static_cast<std::size_t>(grid_.width) +
+                                           static_cast<std::size_t>(px)])) {
       ++stats_.obstacle_points;
       const std::size_t s = slot(px, py);
       if (hit_stamp_[s] != frame_) {

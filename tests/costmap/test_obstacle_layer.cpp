@@ -170,3 +170,33 @@ TEST_CASE("hysteresis: a cell needs mark_frames marking frames in a row to turn 
   seen(without);
   CHECK(layer.grid().at(face) == cost::kFree);  // three in a row
 }
+
+TEST_CASE("static_match_distance: points at a known wall mark nothing new, a new box still marks") {
+  // The wall's face at x = 2.5 m lies on a cell boundary, as the simulator's walls do; seen 2 mm
+  // short (depth rounding, noise), its points fall into the free cells in front of it.
+  Costmap static_map(200, 200, 0.05, -5.0, -5.0, cost::kFree);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 150; x < 154; ++x) static_map.at({x, y}) = cost::kLethal;
+  const auto k = d435();
+  const auto cam = camera_pose(0, 0, 0);
+  const Box wall{{2.498, -5.0, 0.0}, {2.7, 5.0, 0.5}}, box{{1.0, -0.1, 0.0}, {1.2, 0.1, 0.2}};
+  auto in_front_of_wall_marked = [&](const CostmapLayers& l) {
+    int n = 0;
+    for (int y = 0; y < 200; ++y) n += l.obstacles().grid().at({149, y}) == cost::kLethal;
+    return n;
+  };
+  const auto mm = render(k, cam, {wall, box});
+  LayersParams plain;
+  CostmapLayers without(static_map, plain);
+  without.add_depth(view(mm, k.width, k.height), k, cam, {0, 0});
+  LayersParams matched;
+  matched.static_match_distance = 0.05;
+  CostmapLayers with(static_map, matched);
+  with.add_depth(view(mm, k.width, k.height), k, cam, {0, 0});
+  // Without matching some wall points fall into the free cells in front of the face (rounding);
+  // with it none of those cells is marked, and the box is found as before.
+  CHECK(in_front_of_wall_marked(without) > 10);
+  CHECK(in_front_of_wall_marked(with) == 0);
+  CHECK(with.costmap().at(cell(static_map, 1.02, 0.0)) == cost::kLethal);
+  CHECK(without.costmap().at(cell(static_map, 1.02, 0.0)) == cost::kLethal);
+}

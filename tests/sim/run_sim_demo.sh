@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job end to end: params/sim_demo.yaml must reach its goal (exit 0)
 # with both obstacles dropped, the plan repaired because of them, requests
-# served by reuse too, and the robot never pushing into an obstacle.
+# served mostly by reuse, and the robot never pushing into an obstacle.
 set -u
 alphanav="$(realpath "$1")"
 launch="$(realpath "$2")"
@@ -39,6 +39,10 @@ if [ -s "$report" ] && [ -s "$work/run.png" ]; then
   for k in duration_s distance_m planning_ms_total planning_ms_max cpu_s peak_rss_mb precision recall update_ms_mean; do
     [ -n "$(num $k)" ] && echo "ok: $k = $(num $k)" || { echo "FAIL: no $k in the report"; fail=1; }
   done
+  # The paper's point: with the obstacles seen, most requests need no search at all.
+  total=$(( ini + rep + reu + dev + err ))
+  [ $(( 2 * reu )) -gt "$total" ] && echo "ok: $reu of $total requests served by reuse" ||
+    { echo "FAIL: only $reu of $total requests served by reuse"; fail=1; }
   # Node time ran faster than the wall clock (2x asked; allow a loaded CI machine).
   awk -v d="$(num duration_s)" -v w="$wall" 'BEGIN { exit !(d >= 1.3 * w) }' &&
     echo "ok: $(num duration_s) s of node time in $wall s wall" || { echo "FAIL: $(num duration_s) s node time in $wall s wall"; fail=1; }

@@ -21,6 +21,14 @@ struct LayersParams {
   InflationParams inflation;
   ObstacleParams obstacles;
   bool track_unknown_space = true;
+  /// [m] A depth point this close (cell centre to cell centre) to a static
+  /// lethal cell is taken to be that obstacle, seen again, and marks nothing.
+  /// Why: a wall face lies on a cell boundary, and depth quantisation and noise
+  /// put part of its points into the free cell in front, differently from every
+  /// viewpoint; each such flip re-inflates a disc of cells, so the costmap
+  /// 'changes' on every request of a robot driving along a wall. Keep it within
+  /// the inscribed radius (those cells are untraversable anyway). 0: off.
+  double static_match_distance = 0.0;
 };
 
 class CostmapLayers {
@@ -43,6 +51,7 @@ class CostmapLayers {
 
  private:
   void combine(const CellBox& box);
+  void explain_static();
   LayersParams params_;
   Costmap static_;
   ObstacleLayer obstacles_;

@@ -54,6 +54,10 @@ class ObstacleLayer {
   CellBox update(const DepthImage& image, const PinholeIntrinsics& k, const Eigen::Isometry3d& map_T_camera,
                  const Eigen::Vector2d& robot);
 
+  /// Cells (1) where depth points do not mark: observations already explained
+  /// by the static map (see LayersParams::static_match_distance). Empty: none.
+  void set_explained(std::vector<std::uint8_t> mask) { explained_ = std::move(mask); }
+
   const Costmap& grid() const { return grid_; }
   const ObstacleFrameStats& last_stats() const { return stats_; }
   const ObstacleParams& params() const { return params_; }
@@ -76,6 +80,7 @@ class ObstacleLayer {
   std::uint32_t frame_ = 0;
   // Per cell of the whole grid: frames in a row that marked / cleared it (saturating).
   std::vector<std::uint8_t> mark_run_, clear_run_;
+  std::vector<std::uint8_t> explained_;
   int win_w_ = 0, win_x0_ = 0, win_y0_ = 0;
 };
 
