@@ -21,6 +21,11 @@ PlannerClient::Result PlannerClient::plan(const geometry_msgs::msg::PoseStamped&
                                           const geometry_msgs::msg::PoseStamped& goal, float tolerance,
                                           std::chrono::milliseconds timeout) {
   const double called = ros_conversions::to_seconds(ros_conversions::now());
+  {
+    // Stats already here belong to earlier requests.
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_.clear();
+  }
   nav_msgs::srv::GetPlan::Request req;
   req.start(start);
   req.goal(goal);
@@ -32,7 +37,11 @@ PlannerClient::Result PlannerClient::plan(const geometry_msgs::msg::PoseStamped&
     std::unique_lock<std::mutex> lock(mutex_);
     auto newest = [&]() -> const alphanav_msgs::msg::PlannerStats* {
       for (auto it = stats_.rbegin(); it != stats_.rend(); ++it)
-        if (ros_conversions::to_seconds(it->header().stamp()) >= called - 0.05) return &*it;
+        // The slack allows for another machine's clock; the id check for the previous request's
+        // stats arriving late (its reply came first: different topics).
+        if (ros_conversions::to_seconds(it->header().stamp()) >= called - 0.05 &&
+            !(last_request_id_ && it->request_id() == *last_request_id_))
+          return &*it;
       return nullptr;
     };
     // Only an alphanav planner publishes stats: without a matched stats writer
@@ -43,6 +52,7 @@ PlannerClient::Result PlannerClient::plan(const geometry_msgs::msg::PoseStamped&
     if (const auto* s = newest()) {
       out.stats = *s;
       out.has_stats = true;
+      last_request_id_ = s->request_id();
     }
   }
   if (out.path.poses().empty())

@@ -15,6 +15,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,7 @@ class PlannerClient {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<alphanav_msgs::msg::PlannerStats> stats_;
+  std::optional<std::uint64_t> last_request_id_;  // of the stats the last plan() returned
 };
 
 }  // namespace alphanav::components
