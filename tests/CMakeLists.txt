@@ -94,7 +94,7 @@ alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/
 alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.cpp LIBS alphanav_components alphanav_hardware)
 
 # --- simulation -------------------------------------------------------------------
-alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_odometry_drift.cpp
+alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_odometry_drift.cpp sim/test_obstacle_schedule.cpp
   LIBS alphanav_components)
 target_include_directories(test_simulator PRIVATE ${PROJECT_SOURCE_DIR}/components)
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 // simulator: the robot and its world without hardware. The world is a
 // map_server map (lethal cells become walls `wall_height` high) plus boxes that
-// drop in at given times or when the robot comes near them. The robot is a
+// drop in at given times or when the robot comes near them, vanish at given
+// times and move at a constant velocity while there (obstacle_schedule.hpp). The robot is a
 // differential drive moved by the simulated motors the motor_step_controller
 // drives (hardware::sim_robot: same process), so its deadband and trim errors
 // are in the loop. Publishes ground truth on /tf (map → odom → base_link),
@@ -33,6 +34,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -42,6 +44,7 @@
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "obstacle_schedule.hpp"
 #include "odometry_drift.hpp"
 
 namespace alphanav::components {
@@ -78,6 +81,10 @@ class Simulator : public runtime::Node {
         declare_parameter<std::vector<double>>("obstacles.appear_after", {}, {"[s] per box (< 0: never)"});
     const auto near = declare_parameter<std::vector<double>>(
         "obstacles.trigger_distance", {}, {"[m] per box: appear when the robot is this close (0: off)"});
+    const auto gone =
+        declare_parameter<std::vector<double>>("obstacles.disappear_after", {}, {"[s] per box (< 0: never)"});
+    const auto velocity = declare_parameter<std::vector<double>>(
+        "obstacles.velocity", {}, {"vx vy [m/s] per box: moves while present (empty: all still)"});
     OdometryErrors odom_errors;
     odom_errors.linear_scale = declare_parameter("odometry.linear_scale_error", 0.0,
                                                  {"odom distance = (1 + e) x true distance", -0.5, 0.5, {}});
@@ -92,20 +99,45 @@ class Simulator : public runtime::Node {
     if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
     if (pose.size() != 3 || mount.size() != 3)
       throw runtime::ParameterError("node " + fqn() + ": initial_pose and camera.mount_xyz need 3 numbers");
-    if (boxes.size() % 5 != 0 || (!after.empty() && after.size() != boxes.size() / 5) ||
-        (!near.empty() && near.size() != boxes.size() / 5))
-      throw runtime::ParameterError(
-          "node " + fqn() + ": obstacles.boxes needs 5 numbers per box, appear_after/trigger_distance one per box");
+    const std::size_t n_boxes = boxes.size() / 5;
+    auto check_per_box = [&](const char* key, const std::vector<double>& v, std::size_t per) {
+      if (!v.empty() && v.size() != per * n_boxes)
+        throw runtime::ParameterError("node " + fqn() + ": obstacles." + key + " has " + std::to_string(v.size()) +
+                                      " numbers; " + std::to_string(per) + " per box of obstacles.boxes (" +
+                                      std::to_string(n_boxes) + " boxes) or none");
+    };
+    if (boxes.size() % 5 != 0)
+      throw runtime::ParameterError("node " + fqn() + ": obstacles.boxes has " + std::to_string(boxes.size()) +
+                                    " numbers; it needs 5 per box (x0 y0 x1 y1 height)");
+    check_per_box("appear_after", after, 1);
+    check_per_box("trigger_distance", near, 1);
+    check_per_box("disappear_after", gone, 1);
+    check_per_box("velocity", velocity, 2);
     try {
       truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
     }
-    world_ = planner_core::HeightMap(truth_, wall_height);
+    base_world_ = world_ = planner_core::HeightMap(truth_, wall_height);
     camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
-    for (std::size_t i = 0; i < boxes.size() / 5; ++i)
-      pending_.push_back({boxes[5 * i], boxes[5 * i + 1], boxes[5 * i + 2], boxes[5 * i + 3], boxes[5 * i + 4],
-                          after.empty() ? -1.0 : after[i], near.empty() ? 0.0 : near[i], false});
+    std::vector<ScheduledBox> scheduled;
+    for (std::size_t i = 0; i < n_boxes; ++i) {
+      ScheduledBox b;
+      b.x0 = std::min(boxes[5 * i], boxes[5 * i + 2]);
+      b.y0 = std::min(boxes[5 * i + 1], boxes[5 * i + 3]);
+      b.x1 = std::max(boxes[5 * i], boxes[5 * i + 2]);
+      b.y1 = std::max(boxes[5 * i + 1], boxes[5 * i + 3]);
+      b.height = boxes[5 * i + 4];
+      b.appear_after = after.empty() ? -1.0 : after[i];
+      b.trigger_distance = near.empty() ? 0.0 : near[i];
+      b.disappear_after = gone.empty() ? -1.0 : gone[i];
+      if (!velocity.empty()) {
+        b.vx = velocity[2 * i];
+        b.vy = velocity[2 * i + 1];
+      }
+      scheduled.push_back(b);
+    }
+    obstacles_.emplace(std::move(scheduled), truth_.resolution / 2);
     x_ = pose[0];
     y_ = pose[1];
     yaw_ = pose[2];
@@ -128,7 +160,7 @@ class Simulator : public runtime::Node {
     physics_timer_ = create_timer(std::chrono::duration<double>(1.0 / physics_rate), [this] { step_physics(); });
     camera_thread_ = std::thread([this] { camera_loop(); });
     logger().info("world " + world + ": " + std::to_string(truth_.width) + " x " + std::to_string(truth_.height) +
-                  " cells, " + std::to_string(pending_.size()) + " dropping obstacle(s)");
+                  " cells, " + std::to_string(obstacles_->size()) + " scheduled obstacle(s)");
   }
 
   ~Simulator() override { stop_camera(); }
@@ -141,11 +173,6 @@ class Simulator : public runtime::Node {
   }
 
  private:
-  struct Drop {
-    double x0, y0, x1, y1, h, after, near;
-    bool done;
-  };
-
   void stop_camera() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -176,18 +203,17 @@ class Simulator : public runtime::Node {
     std::lock_guard<std::mutex> lock(mutex_);
     const int substeps = std::max(1, static_cast<int>(std::ceil(elapsed / kMaxSubstep)));
     for (int i = 0; i < substeps; ++i) integrate(elapsed / substeps);
-    for (auto& d : pending_) {
-      if (d.done) continue;
-      const double dist = std::hypot((d.x0 + d.x1) / 2 - x_, (d.y0 + d.y1) / 2 - y_);
-      if ((d.after >= 0 && t >= d.after) || (d.near > 0 && dist <= d.near)) {
-        world_.add_box(d.x0, d.y0, d.x1, d.y1, d.h);
-        camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
-        d.done = true;
-        publish_world();
-        logger().info("obstacle dropped at (" + std::to_string((d.x0 + d.x1) / 2) + ", " +
-                      std::to_string((d.y0 + d.y1) / 2) + ") t = " + std::to_string(t) + " s");
-      }
+    events_.clear();
+    if (obstacles_->advance(t, elapsed, x_, y_, events_)) {
+      world_ = base_world_;
+      obstacles_->for_each_present(
+          [&](double x0, double y0, double x1, double y1, double h) { world_.add_box(x0, y0, x1, y1, h); });
+      camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
+      publish_world();
     }
+    for (const auto& e : events_)
+      logger().info(std::string(e.appeared ? "obstacle dropped" : "obstacle removed") + " at (" + std::to_string(e.x) +
+                    ", " + std::to_string(e.y) + ") t = " + std::to_string(t) + " s");
     // The IR sensors: something within 5 cm of the front.
     robot_.ir->set(blocked(x_ + 0.05 * std::cos(yaw_), y_ + 0.05 * std::sin(yaw_)));
     if (++ticks_ % 4 == 0) publish_pose();
@@ -325,9 +351,10 @@ class Simulator : public runtime::Node {
   }
 
   planner_core::Costmap truth_;
-  planner_core::HeightMap world_;
+  planner_core::HeightMap base_world_, world_;                   // the walls; walls + present boxes
   std::shared_ptr<const planner_core::HeightMap> camera_world_;  // what the camera renders, replaced on drops
-  std::vector<Drop> pending_;
+  std::optional<ObstacleSchedule> obstacles_;
+  std::vector<ObstacleSchedule::Event> events_;
   double x_ = 0, y_ = 0, yaw_ = 0, wheel_separation_ = 0.088, robot_radius_ = 0.1;
   std::size_t collisions_ = 0, ticks_ = 0;
   Eigen::Vector3d mount_;
