@@ -23,7 +23,7 @@ int bench_replan(const Args& args) {
   const Options o(args,
                   {"--map", "--events", "--pairs", "--threshold", "--runs", "--robot-radius", "--inflation-radius",
                    "--cost-scaling-factor"},
-                  {"--json"});
+                  {"--json", "--split"});
   const std::string map_path = o.require("--map");
   const std::string events_path = o.require("--events");
   EpisodeOptions eo;
@@ -85,6 +85,11 @@ int bench_replan(const Args& args) {
             .field("us", r.us)
             .field("expanded", r.expanded)
             .field("changed_cells", r.changed_cells)
+            .field("updated", r.updated)
+            .field("diff_us", r.diff_us)
+            .field("update_us", r.update_us)
+            .field("search_us", r.search_us)
+            .field("extract_us", r.extract_us)
             .field("cost", r.cost);
         if (std::isnan(r.opt_cost))
           j.key("opt_cost").null();
@@ -121,6 +126,18 @@ int bench_replan(const Args& args) {
       } else {
         std::printf("  %-12s n=%-3zu %10.1f / %10.1f / %10.1f   exp %9.0f   mismatches %zu\n", kind, us.size(),
                     quantile(us, 0.5), quantile(us, 0.95), quantile(us, 1.0), quantile(exp, 0.5), mm);
+        if (o.has("--split")) {
+          std::vector<double> d, u, s, x;
+          for (const auto& r : results[run])
+            if (r.kind == kind) {
+              d.push_back(r.diff_us);
+              u.push_back(r.update_us);
+              s.push_back(r.search_us);
+              x.push_back(r.extract_us);
+            }
+          std::printf("      p50 split: diff %.1f, update %.1f, search %.1f, extract %.1f us\n", quantile(d, 0.5),
+                      quantile(u, 0.5), quantile(s, 0.5), quantile(x, 0.5));
+        }
       }
     }
     const auto totals = episode_totals(run);

@@ -54,6 +54,11 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
       q.kind = kind;
       q.reason = reason_name(r.stats.reason);
       q.expanded = r.stats.expanded;
+      q.updated = r.stats.updated;
+      q.diff_us = r.stats.diff_us;
+      q.update_us = r.stats.update_us;
+      q.search_us = r.stats.search_us;
+      q.extract_us = r.stats.extract_us;
       q.changed_cells = r.stats.changed_cells;
       q.cost = r.path.cost;
       q.opt_cost = opt;

@@ -25,7 +25,8 @@ struct EpisodeRequest {
   std::string kind;    ///< initial | reuse | noise | event1 | event2 | goal_change
   std::string reason;  ///< what the policy decided
   double us = 0;       ///< wall time of the request [µs]
-  std::size_t expanded = 0, changed_cells = 0;
+  std::size_t expanded = 0, updated = 0, changed_cells = 0;
+  double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< the policy's own split [µs]
   double cost = 0;
   double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests
   std::string error;
