@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# A split run at twice real time: the planner_server in one process with
+# use_sim_time, the world (simulator, costmap, navigator ...) in another
+# started 3 s later at --time-scale 2. Without following /clock the planner's
+# node time would run 3 s ahead of the world's and every costmap would look
+# 3 s old to it (costmap_timeout 1 s): the robot would never get a plan.
+# Following /clock, the run completes.
+set -u
+alphanav="$(realpath "$1")"
+dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+work="$(mktemp -d)"
+trap 'kill -9 $planner 2>/dev/null; kill -9 $world 2>/dev/null; rm -rf "$work"' EXIT
+cd "$work"
+planner_launch="${2:-$dir/split_planner_sim_time.yaml}"  # split_planner.yaml shows the failure
+"$alphanav" run "$planner_launch" --time-scale 2 >planner.log 2>&1 &
+planner=$!
+sleep 3
+"$alphanav" run "$dir/split_world.yaml" --time-scale 2 >world.log 2>&1 &
+world=$!
+wait $world
+rc=$?
+kill -INT $planner; wait $planner
+fail=0
+[ $rc -eq 0 ] && grep -q "goal reached" world.log && echo "ok: goal reached" || { echo "FAIL: world exit $rc"; fail=1; }
+grep -q "following /clock" planner.log && echo "ok: the planner followed /clock" ||
+  { echo "FAIL: the planner did not follow /clock"; fail=1; }
+grep -q "s old (costmap_timeout" planner.log && { echo "FAIL: the planner saw stale costmaps"; grep -m3 "costmap_timeout" planner.log; fail=1; } ||
+  echo "ok: no stale costmap"
+[ $fail -eq 0 ] || { tail -30 world.log; tail -30 planner.log; }
+exit $fail
