@@ -204,7 +204,8 @@ class Navigator : public runtime::Node {
     cmd_pub_->publish(cmd);
   }
 
-  void follow(double x, double y, double yaw, geometry_msgs::msg::Twist& cmd) {
+  // The path pose closest to (x, y) and its distance [m]; the caller holds the mutex.
+  std::pair<std::size_t, double> closest_pose(double x, double y) const {
     const auto& p = path_->poses();
     std::size_t closest = 0;
     double best = INFINITY;
@@ -215,6 +216,12 @@ class Navigator : public runtime::Node {
         closest = i;
       }
     }
+    return {closest, best};
+  }
+
+  void follow(double x, double y, double yaw, geometry_msgs::msg::Twist& cmd) {
+    const auto& p = path_->poses();
+    const std::size_t closest = closest_pose(x, y).first;
     std::size_t target = closest;
     while (target + 1 < p.size() &&
            std::hypot(p[target].pose().position().x() - x, p[target].pose().position().y() - y) < lookahead_)
@@ -247,15 +254,7 @@ class Navigator : public runtime::Node {
   // Path length [m] from the path point closest to (x, y) to its end; the caller holds the mutex.
   double remaining_path(double x, double y) const {
     const auto& p = path_->poses();
-    std::size_t closest = 0;
-    double best = INFINITY;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double d = std::hypot(p[i].pose().position().x() - x, p[i].pose().position().y() - y);
-      if (d < best) {
-        best = d;
-        closest = i;
-      }
-    }
+    const auto [closest, best] = closest_pose(x, y);
     double len = best;
     for (std::size_t i = closest + 1; i < p.size(); ++i)
       len += std::hypot(p[i].pose().position().x() - p[i - 1].pose().position().x(),

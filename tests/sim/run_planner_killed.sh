@@ -4,12 +4,7 @@
 # about a second; started again, it must pick up the latched costmap and the
 # robot must go on to the goal.
 set -u
-alphanav="$(realpath "$1")"
-dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-work="$(mktemp -d)"
-trap 'kill -9 $planner 2>/dev/null; kill -9 $world 2>/dev/null; rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/sim_test_env.sh"
 "$alphanav" run "$dir/split_world.yaml" >world.log 2>&1 &
 world=$!
 "$alphanav" run "$dir/split_planner.yaml" >planner1.log 2>&1 &

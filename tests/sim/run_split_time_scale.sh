@@ -6,12 +6,7 @@
 # 3 s old to it (costmap_timeout 1 s): the robot would never get a plan.
 # Following /clock, the run completes.
 set -u
-alphanav="$(realpath "$1")"
-dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-work="$(mktemp -d)"
-trap 'kill -9 $planner 2>/dev/null; kill -9 $world 2>/dev/null; rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/sim_test_env.sh"
 planner_launch="${2:-$dir/split_planner_sim_time.yaml}"  # split_planner.yaml shows the failure
 "$alphanav" run "$planner_launch" --time-scale 2 >planner.log 2>&1 &
 planner=$!
