@@ -5,6 +5,7 @@
 set -u
 alphanav="$(realpath "$1")"
 launch="$(realpath "$2")"
+drops="${3:-2}"  # obstacles the launch file drops onto the path
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 work="$(mktemp -d)"
 log="$work/log"
@@ -18,7 +19,7 @@ fail=0
 check() { if grep -qE -- "$1" "$log"; then echo "ok: $2"; else echo "FAIL: $2"; fail=1; fi; }
 [ $rc -eq 0 ] && echo "ok: exit 0" || { echo "FAIL: exit $rc"; fail=1; }
 check "navigator\]: goal reached" "goal reached"
-[ "$(grep -c 'obstacle dropped' "$log")" -ge 2 ] && echo "ok: two obstacles dropped" || { echo "FAIL: obstacles"; fail=1; }
+[ "$(grep -c 'obstacle dropped' "$log")" -ge "$drops" ] && echo "ok: $drops obstacle(s) dropped" || { echo "FAIL: obstacles"; fail=1; }
 replans=$(grep -o 'replan [0-9]*' "$log" | tail -1 | awk '{print $2}')
 reuses=$(grep -o 'reuse [0-9]*' "$log" | tail -1 | awk '{print $2}')
 [ "${replans:-0}" -ge 2 ] && echo "ok: $replans replans" || { echo "FAIL: replans ${replans:-0}"; fail=1; }
