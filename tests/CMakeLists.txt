@@ -97,6 +97,7 @@ alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.
 alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_odometry_drift.cpp sim/test_obstacle_schedule.cpp
   LIBS alphanav_components)
 target_include_directories(test_simulator PRIVATE ${PROJECT_SOURCE_DIR}/components)
+alphanav_add_catch_test(test_navigator SOURCES sim/test_navigator.cpp LIBS alphanav_components)
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)

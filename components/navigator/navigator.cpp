@@ -63,11 +63,7 @@ class Navigator : public runtime::Node {
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf_static", runtime::QoS::latched(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, true); });
     goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
-        "goal_pose", runtime::QoS::default_profile(), [this](const geometry_msgs::msg::PoseStamped& g) {
-          set_goal(g.pose().position().x(), g.pose().position().y(),
-                   ros_conversions::yaw_from_quaternion(g.pose().orientation()));
-          logger().info("new goal from goal_pose");
-        });
+        "goal_pose", runtime::QoS::default_profile(), [this](const geometry_msgs::msg::PoseStamped& g) { on_goal(g); });
     client_ = std::make_unique<PlannerClient>(*this);
     control_timer_ = create_timer(std::chrono::duration<double>(1.0 / control_frequency), [this] { control(); });
     planning_ = std::thread([this] { planning_loop(); });
@@ -81,6 +77,33 @@ class Navigator : public runtime::Node {
 
  private:
   static double now() { return ros_conversions::to_seconds(ros_conversions::now()); }
+
+  // A goal in another frame (odom, base_link: "1 m ahead") is brought into the
+  // global frame with the latest transform; without one it is refused, loudly.
+  void on_goal(const geometry_msgs::msg::PoseStamped& g) {
+    const std::string frame = g.header().frame_id().empty() ? global_frame_ : g.header().frame_id();
+    const auto& p = g.pose().position();
+    const double yaw = ros_conversions::yaw_from_quaternion(g.pose().orientation());
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(yaw)) {
+      logger().warn("ignoring a goal_pose that is not finite");
+      return;
+    }
+    if (frame == global_frame_) {
+      set_goal(p.x(), p.y(), yaw);
+      logger().info("new goal from goal_pose: (" + fixed(p.x()) + ", " + fixed(p.y()) + ", yaw " + fixed(yaw) + ")");
+      return;
+    }
+    try {
+      const Eigen::Isometry3d t = tf_.lookup(global_frame_, frame, now(), pose_timeout_);
+      const Eigen::Vector3d q = t * Eigen::Vector3d(p.x(), p.y(), p.z());
+      const double gyaw = yaw + std::atan2(t.linear()(1, 0), t.linear()(0, 0));
+      set_goal(q.x(), q.y(), std::remainder(gyaw, 2 * M_PI));
+      logger().info("new goal from goal_pose in " + frame + ": (" + fixed(q.x()) + ", " + fixed(q.y()) + ", yaw " +
+                    fixed(gyaw) + ") in " + global_frame_);
+    } catch (const tf_buffer::TransformError& e) {
+      logger().warn("ignoring a goal_pose in frame '" + frame + "': " + e.what());
+    }
+  }
 
   void set_goal(double x, double y, double yaw) {
     std::lock_guard<std::mutex> lock(mutex_);
