@@ -84,7 +84,6 @@ struct World {
     navigator = runtime::ComponentRegistry::instance().create("navigator", n);
     planner->start();
     navigator->start();
-    std::this_thread::sleep_for(500ms);  // discovery
   }
   ~World() {
     navigator->stop();
@@ -94,6 +93,7 @@ struct World {
     node.stop();
   }
   void send_goal(const std::string& frame, double x, double y, double yaw) {
+    REQUIRE(goal->wait_for_matched(1, 5000ms));  // goal_pose is volatile: a goal sent unmatched is lost
     geometry_msgs::msg::PoseStamped g;
     g.header().frame_id(frame);
     g.header().stamp(ros_conversions::now());
