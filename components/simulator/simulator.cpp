@@ -198,8 +198,8 @@ class Simulator : public runtime::Node {
   void step_physics() {
     const double now = runtime::node_clock::now_s();
     const double elapsed = now - last_;
-    if (elapsed <= 0) return;  // the node clock stepped back (a /clock source restarted): wait for it
     last_ = now;
+    if (elapsed <= 0) return;  // the node clock stepped back (a /clock source restarted): start from here
     const double t = now - start_;
     std::lock_guard<std::mutex> lock(mutex_);
     const int substeps = std::max(1, static_cast<int>(std::ceil(elapsed / kMaxSubstep)));
