@@ -35,6 +35,10 @@ find_package(Threads REQUIRED)
 add_library(alphanav_warnings INTERFACE)
 target_compile_options(alphanav_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
+  # GCC's note that the pair-passing ABI changed in GCC 10: about other compilers' objects, not ours.
+  target_compile_options(alphanav_warnings INTERFACE -Wno-psabi)
+endif()
 
 add_subdirectory(idl)
 add_subdirectory(planner_core)
