@@ -10,8 +10,12 @@ RUN /src/scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . /src
 WORKDIR /src
 RUN rm -rf build && scripts/build.sh
-# The tests that need no network namespace and no ../shared data (they skip it).
-RUN cd build && ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ctest --output-on-failure -j2 -E "interop_cyclone"
+# The tests that need no network namespace and no ../shared data (they skip it). An emulated
+# build (docker/verify.sh ARCH=arm64, qemu-user) also leaves out the tests with more than one DDS
+# participant: qemu-user 7.2 refuses setsockopt(IP_MULTICAST_IF), so Fast DDS cannot open its UDP
+# output sockets there (a plain two-participant Fast DDS program never discovers its peer either).
+ARG CTEST_EXCLUDE=interop_cyclone
+RUN cd build && ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ctest --output-on-failure -j2 -E "${CTEST_EXCLUDE}"
 
 FROM ${BASE} AS runtime
 RUN apt-get update \

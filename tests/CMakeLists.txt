@@ -29,6 +29,7 @@ function(alphanav_add_catch_test name)
   # One ENVIRONMENT value only: catch_discover_tests flattens list values.
   # ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST is set by catch_main.cpp (and scripts/test.sh).
   catch_discover_tests(${name} TEST_PREFIX "${name}: "
+    EXTRA_ARGS --warn NoTests  # a filter that matches nothing (e.g. a name cut at a ";") fails
     PROPERTIES ENVIRONMENT "ROS_DOMAIN_ID=${domain}" RESOURCE_LOCK ${name} TIMEOUT 120)
 endfunction()
 

@@ -39,7 +39,7 @@ std::string yaml(const std::string& extra, const std::string& mode = "") {
 }
 }  // namespace
 
-TEST_CASE("trinary maps threshold occupancy; row 0 of the image is the top") {
+TEST_CASE("trinary maps threshold occupancy, and row 0 of the image is the top") {
   TempDir d;
   d.write("m.pgm", pgm());
   const auto m = io::load_occupancy_map(d.write("m.yaml", yaml("negate: 0\n")));

@@ -45,7 +45,7 @@ nav_msgs::msg::OccupancyGrid receive(const std::string& topic) {
 }
 }  // namespace
 
-TEST_CASE("map_server publishes the map latched; through it and inflation, Nav2's reference costmap") {
+TEST_CASE("map_server publishes the map latched, and through it and inflation, Nav2's reference costmap") {
   REQUIRE_SHARED("benchmarks/nav2_maps/tb3_sandbox.yaml");
   auto server = runtime::ComponentRegistry::instance().create(
       "map_server", options(shared_path("benchmarks/nav2_maps/tb3_sandbox.yaml"), "test_map"));

@@ -112,7 +112,7 @@ TEST_CASE("watchdog: a stale command stops the motors within one tick of cmd_tim
     if (e.t > 0.501) CHECK(e.left == 0.0);
 }
 
-TEST_CASE("a zero Twist stops at once; NaN is rejected; the newest command wins") {
+TEST_CASE("a zero Twist stops at once, NaN is rejected, the newest command wins") {
   Rig r;
   r.run_until(0.05, 0.2, 0.0);
   REQUIRE(r.c->moving());

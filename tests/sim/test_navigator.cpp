@@ -111,7 +111,7 @@ struct World {
 
 }  // namespace
 
-TEST_CASE("navigator: a goal in odom is planned to in map; a goal in an unknown frame is refused") {
+TEST_CASE("navigator: a goal in odom is planned to in map, a goal in an unknown frame is refused") {
   World w;
   w.send_goal("nowhere", 1.0, 0.0, 0.0);
   CHECK_FALSE(w.wait([&] { return w.path.has_value(); }, 1500ms));  // no plan for it

@@ -16,7 +16,7 @@
 using namespace alphanav;
 using namespace std::chrono_literals;
 
-TEST_CASE("simulator: the motor controller drives the simulated robot; the camera sees a dropped box") {
+TEST_CASE("simulator: the motor controller drives the simulated robot, and the camera sees a dropped box") {
   auto& registry = runtime::ComponentRegistry::instance();
   runtime::NodeOptions so{"simulator", "/", {}, {}, nullptr};
   so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
