@@ -59,7 +59,7 @@ fi
 exclude=interop_cyclone
 # Under qemu-user, DDS between participants does not work (see the Dockerfile): single-process tests
 # only, and not the real-time e2e runs (the sim demo itself runs in the image below).
-[ "$arch" = amd64 ] || exclude="$exclude|test_dds|test_costmap_builder|test_costmap_demo|test_planner_server|test_motor_component|test_navigator|^cli$|planner_two_process|sim_"
+[ "$arch" = amd64 ] || exclude="$exclude|test_dds|test_costmap_builder|test_costmap_demo|test_planner_server|test_motor_component|test_navigator|test_simulator:simulator:|^cli$|planner_two_process|sim_"
 buildah bud --isolation chroot --pull-never --arch "$arch" --build-arg BASE="$base" --build-arg CTEST_EXCLUDE="$exclude" \
   -f "$root/docker/Dockerfile" -t "localhost/alphanav:$arch" "$root"
 t1=$(date +%s)
