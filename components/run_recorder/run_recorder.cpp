@@ -110,6 +110,11 @@ class RunRecorder : public runtime::Node {
   }
 
  private:
+  // [s] the navigator's time to its goal, else (a run stopped by a signal) since this node started.
+  double duration_s() const {
+    return result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_;
+  }
+
   static double total_us(const alphanav_msgs::msg::PlannerStats& s) {
     return s.diff_us() + s.update_us() + s.search_us() + s.extract_us();
   }
@@ -158,8 +163,7 @@ class RunRecorder : public runtime::Node {
       j.value(result_->outcome());
     else
       j.null();
-    j.field("duration_s",
-            result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_);
+    j.field("duration_s", duration_s());
     j.field("distance_m", distance_);
     j.key("remaining_m");
     if (result_)
@@ -227,10 +231,8 @@ class RunRecorder : public runtime::Node {
                   "run summary: reached %s, %.1f s, %.2f m driven; plan requests: %s (%zu replans needed no "
                   "search); planning %.2f ms total, %.2f ms max; costmap update %.2f ms mean, %.2f ms max; map "
                   "precision %.3f, recall %.3f",
-                  result_ && result_->reached() ? "yes" : "no",
-                  result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_,
-                  distance_, reasons.c_str(), no_search, total_us / 1000, max_us / 1000,
-                  costmap_stats_ ? costmap_stats_->update_ms_mean() : 0.0,
+                  result_ && result_->reached() ? "yes" : "no", duration_s(), distance_, reasons.c_str(), no_search,
+                  total_us / 1000, max_us / 1000, costmap_stats_ ? costmap_stats_->update_ms_mean() : 0.0,
                   costmap_stats_ ? costmap_stats_->update_ms_max() : 0.0, acc.precision, acc.recall);
     logger().info(buf);
   }

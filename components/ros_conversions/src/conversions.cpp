@@ -7,20 +7,21 @@
 
 namespace alphanav::ros_conversions {
 
-builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t) {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+namespace {
+builtin_interfaces::msg::Time time_from_ns(std::int64_t ns) {
   builtin_interfaces::msg::Time out;
   out.sec(static_cast<std::int32_t>(ns / 1000000000));
   out.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
   return out;
 }
+}  // namespace
+
+builtin_interfaces::msg::Time to_time(std::chrono::system_clock::time_point t) {
+  return time_from_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count());
+}
 
 builtin_interfaces::msg::Time now() {
-  const std::int64_t ns = runtime::node_clock::now_ns();
-  builtin_interfaces::msg::Time out;
-  out.sec(static_cast<std::int32_t>(ns / 1000000000));
-  out.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
-  return out;
+  return time_from_ns(runtime::node_clock::now_ns());
 }
 
 double to_seconds(const builtin_interfaces::msg::Time& t) {
