@@ -18,3 +18,7 @@ target_link_libraries(alphanav_planner_core PUBLIC Eigen3::Eigen)
 target_compile_features(alphanav_planner_core PUBLIC cxx_std_17)
 set_target_properties(alphanav_planner_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(alphanav_planner_core PRIVATE alphanav_warnings)
+# D* Lite relies on one double per exact cost (equal costs, equal bits); a
+# fused multiply-add at some call sites and not others would break that on
+# targets with FMA (aarch64).
+target_compile_options(alphanav_planner_core PRIVATE -ffp-contract=off)

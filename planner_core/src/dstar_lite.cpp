@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "alphanav/planner_core/grid_moves.hpp"
 
@@ -12,21 +13,87 @@ namespace {
 std::string cell_text(Cell c) {
   return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
 }
+
+// A value's a and b stay below 2^31, so adding two never carries between them.
+constexpr std::uint64_t kTopBits = 0x8000000080000000ULL;
+// Largest step weight [1/scale units]: leaves room for ≥ 2048 steps of it.
+constexpr std::uint32_t kMaxUnits = 1u << 20;
+
+bool is_integer(double v) {
+  return std::abs(v - std::round(v)) <= 1e-9 * std::max(1.0, std::abs(v));
+}
 }  // namespace
 
-DStarLite::DStarLite(CostModel model) : Planner(model) {}
+DStarLite::DStarLite(CostModel model) : Planner(model) {
+  int scale = 0;
+  for (int s = 1; s <= 1000 && scale == 0; ++s)
+    if (is_integer(s * model.neutral_cost) && is_integer(s * model.cost_factor)) scale = s;
+  if (scale == 0)
+    throw std::invalid_argument("D* Lite needs neutral_cost and cost_factor that are multiples of 1/1000 (got " +
+                                std::to_string(model.neutral_cost) + " and " + std::to_string(model.cost_factor) + ")");
+  scale_ = scale;
+  const double neutral = std::round(scale * model.neutral_cost);
+  const double factor = std::round(scale * model.cost_factor);
+  if (neutral < 1.0) throw std::invalid_argument("D* Lite needs neutral_cost > 0");
+  for (int c = 0; c < 256; ++c) {
+    const double w = weights_[static_cast<std::size_t>(c)];
+    double units = 0.0;
+    if (w != INFINITY) {
+      const int eff = c == cost::kUnknown ? cost::kInscribed : c;
+      units = neutral + factor * eff;
+      if (units > kMaxUnits)
+        throw std::invalid_argument("D* Lite: step weight " + std::to_string(w) +
+                                    " is too large for exact costs (neutral_cost + cost_factor·253 must be ≤ " +
+                                    std::to_string(kMaxUnits / static_cast<std::uint32_t>(scale)) + ")");
+    }
+    units_[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(units);
+  }
+  neutral_units_ = static_cast<std::uint32_t>(neutral);
+}
+
+double DStarLite::value(Value v) {
+  if (v == kInf) return INFINITY;
+  return static_cast<double>(static_cast<std::uint32_t>(v)) + static_cast<double>(v >> 32) * kSqrt2;
+}
+
+DStarLite::Value DStarLite::add(Value a, Value b) const {
+  if (a == kInf || b == kInf) return kInf;
+  const Value sum = a + b;
+  if ((sum & kTopBits) != 0)
+    throw InvalidMap("path costs on this map exceed D* Lite's exact range (2^31 units of 1/" +
+                     std::to_string(static_cast<int>(scale_)) + ")");
+  return sum;
+}
+
+DStarLite::Value DStarLite::step(std::uint32_t into, bool diagonal) const {
+  const Value w = units_[map_.cells[into]];
+  return diagonal ? w << 32 : w;
+}
+
+DStarLite::Value DStarLite::heuristic(Cell a, Cell b) const {
+  const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+  const auto mn = static_cast<Value>(std::min(dx, dy)), mx = static_cast<Value>(std::max(dx, dy));
+  return neutral_units_ * (mx - mn) + ((neutral_units_ * mn) << 32);
+}
 
 Key DStarLite::key(const Node& n, int x, int y) const {
-  const double m = n.stamp == search_id_ ? std::min(n.g, n.rhs) : INFINITY;
-  return {m + model_.heuristic(start_, {x, y}) + km_, m};
+  Value m = kInf;
+  if (n.stamp == search_id_) m = value(n.g) <= value(n.rhs) ? n.g : n.rhs;
+  if (m == kInf) return {INFINITY, INFINITY};
+  const Value h = heuristic(start_, {x, y});
+  // k1 rounds once, from exact integers: equal sums give equal keys.
+  const std::int64_t a =
+      static_cast<std::int64_t>(m & 0xffffffffu) + static_cast<std::int64_t>(h & 0xffffffffu) + km_a_;
+  const std::int64_t b = static_cast<std::int64_t>(m >> 32) + static_cast<std::int64_t>(h >> 32) + km_b_;
+  return {static_cast<double>(a) + static_cast<double>(b) * kSqrt2, value(m)};
 }
 
 DStarLite::Node& DStarLite::touch(std::uint32_t s) {
   Node& n = nodes_[s];
   if (n.stamp != search_id_) {
     n.stamp = search_id_;
-    n.g = INFINITY;
-    n.rhs = INFINITY;
+    n.g = kInf;
+    n.rhs = kInf;
   }
   return n;
 }
@@ -39,12 +106,73 @@ void DStarLite::update_vertex(std::uint32_t s, const Node& n, int x, int y) {
     open_.remove(s);
 }
 
-double DStarLite::min_successor(std::uint32_t s, int x, int y) const {
+DStarLite::Value DStarLite::min_successor(std::uint32_t s, int x, int y) const {
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
-  double best = INFINITY;
-  detail::for_each_successor(view, s, x, y,
-                             [&](std::uint32_t v, double c, int, int) { best = std::min(best, c + g(v)); });
+  Value best = kInf;
+  double best_v = INFINITY;
+  detail::for_each_successor(view, s, x, y, [&](std::uint32_t v, double, int vx, int vy) {
+    const Value gv = g(v);
+    if (gv == kInf) return;
+    const Value total = add(step(v, vx != x && vy != y), gv);
+    const double tv = value(total);
+    if (tv < best_v) {
+      best_v = tv;
+      best = total;
+    }
+  });
   return best;
+}
+
+double DStarLite::raise_bound() const {
+  const Node& n = nodes_[s_start_];
+  return n.stamp == search_id_ ? key(n, start_.x, start_.y).k1 : INFINITY;
+}
+
+void DStarLite::invalidate(std::uint32_t u, double bound) {
+  const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
+  const auto W = static_cast<std::uint32_t>(map_.width);
+  Node& nu = nodes_[u];
+  raise_stack_.push_back({u, nu.g});
+  invalidated_.push_back(u);
+  nu.g = kInf;
+  ++stats_.updated;
+  while (!raise_stack_.empty()) {
+    const auto [x, gx] = raise_stack_.back();
+    raise_stack_.pop_back();
+    const int xx = static_cast<int>(x % W), xy = static_cast<int>(x / W);
+    const Value into_x = units_[map_.cells[x]];
+    detail::for_each_predecessor(view, x, xx, xy, [&](std::uint32_t p, double, int px, int py) {
+      if (p == s_goal_) return;
+      Node& np = touch(p);
+      // Only a predecessor whose rhs came through x lost its support.
+      const Value via_x = add(px != xx && py != xy ? into_x << 32 : into_x, gx);
+      if (np.rhs != via_x) return;
+      np.rhs = min_successor(p, px, py);
+      if (np.g != kInf && value(np.g) < value(np.rhs)) {
+        if (key(np, px, py).k1 > bound) {  // out of focus: raised lazily, if ever
+          update_vertex(p, np, px, py);
+          return;
+        }
+        raise_stack_.push_back({p, np.g});
+        invalidated_.push_back(p);
+        np.g = kInf;
+        ++stats_.updated;
+      } else {
+        update_vertex(p, np, px, py);
+      }
+    });
+  }
+}
+
+void DStarLite::requeue_invalidated() {
+  const auto W = static_cast<std::uint32_t>(map_.width);
+  for (const std::uint32_t x : invalidated_) {
+    Node& n = nodes_[x];
+    const int xx = static_cast<int>(x % W), xy = static_cast<int>(x / W);
+    if (x != s_goal_) n.rhs = min_successor(x, xx, xy);
+    update_vertex(x, n, xx, xy);
+  }
+  invalidated_.clear();
 }
 
 void DStarLite::compute_shortest_path() {
@@ -54,18 +182,10 @@ void DStarLite::compute_shortest_path() {
                                              std::chrono::duration<double>(limits_.max_seconds));
   const std::size_t first = stats_.expanded;
   const auto W = static_cast<std::uint32_t>(map_.width);
-  // Keys are sums of irrational step costs, so a vertex on an optimal path
-  // can round to a first key a few ulps above the start's. Processing every
-  // vertex up to key(start) + a relative slack (and until the start itself is
-  // consistent, not only "not overconsistent") keeps all of them exact, so
-  // the argmin(c + g) walk of path() only ever meets consistent vertices.
   auto must_continue = [&] {
     if (open_.empty()) return false;
-    const Node& s = nodes_[s_start_];
     if (rhs(s_start_) != g(s_start_)) return true;
-    const Key ks = key(s, start_.x, start_.y);
-    const double slack = 1e-9 * std::max(1.0, std::abs(ks.k1));
-    return open_.top_key().k1 <= ks.k1 + slack;
+    return open_.top_key() < key(nodes_[s_start_], start_.x, start_.y);
   };
   while (must_continue()) {
     const std::uint32_t u = open_.top();
@@ -77,37 +197,30 @@ void DStarLite::compute_shortest_path() {
       open_.update(u, k_new);
       continue;
     }
-    ++stats_.expanded;
-    if (limits_.max_expansions != 0 && stats_.expanded - first > limits_.max_expansions)
+    if (limits_.max_expansions != 0 && stats_.expanded - first >= limits_.max_expansions)
       throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
     if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
       throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
-    if (nu.g > nu.rhs) {  // overconsistent: settle it, as Dijkstra would
+    if (value(nu.g) > value(nu.rhs)) {  // overconsistent: settle it, as Dijkstra would
+      ++stats_.expanded;
       nu.g = nu.rhs;
       open_.remove(u);
-      const double gu = nu.g;
-      detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double c, int px, int py) {
+      const Value gu = nu.g;
+      const Value into_u = units_[map_.cells[u]];
+      detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double, int px, int py) {
         if (p == s_goal_) return;
         Node& np = touch(p);
-        const double via = c + gu;
-        if (via < np.rhs) {
+        const Value via = add(px != ux && py != uy ? into_u << 32 : into_u, gu);
+        if (value(via) < value(np.rhs)) {
           np.rhs = via;
           update_vertex(p, np, px, py);
         }
       });
-    } else {  // underconsistent: its cost went up; re-derive what leaned on it
-      const double g_old = nu.g;
-      nu.g = INFINITY;
-      detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double c, int px, int py) {
-        if (p == s_goal_) return;
-        Node& np = touch(p);
-        if (np.rhs == c + g_old) {
-          np.rhs = min_successor(p, px, py);
-          update_vertex(p, np, px, py);
-        }
-      });
-      if (u != s_goal_) nu.rhs = min_successor(u, ux, uy);
-      update_vertex(u, nu, ux, uy);
+    } else {
+      // Underconsistent: one apply() left for later, as its key was beyond the
+      // start's then. Its subtree goes now, up to the start's key now.
+      invalidate(u, raise_bound());
+      requeue_invalidated();
     }
   }
 }
@@ -117,7 +230,7 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   stats_ = {};
   if (nodes_.size() != map.size()) {
     open_.clear();
-    nodes_.assign(map.size(), Node{INFINITY, INFINITY, 0});
+    nodes_.assign(map.size(), Node{kInf, kInf, 0});
     pos_.assign(map.size(), IndexedHeap::kNotInHeap);
     open_.rebind({pos_.data(), 1});
     mark_.assign(map.size(), 0);
@@ -134,10 +247,10 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   goal_ = goal;
   s_start_ = static_cast<std::uint32_t>(map_.index(start));
   s_goal_ = static_cast<std::uint32_t>(map_.index(goal));
-  km_ = 0.0;
+  km_a_ = km_b_ = 0;
   planned_ = true;
   Node& ng = touch(s_goal_);
-  ng.rhs = 0.0;
+  ng.rhs = 0;
   open_.push(s_goal_, key(ng, goal.x, goal.y));
   compute_shortest_path();
   return path();
@@ -153,7 +266,9 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   if (!planned_) throw NoPath("D* Lite update() before plan()");
   if (!map_.contains(new_start)) throw StartOutsideMap("start cell " + cell_text(new_start) + " is outside the map");
   stats_ = {};
-  km_ += model_.heuristic(last_, new_start);
+  const Value moved = heuristic(last_, new_start);
+  km_a_ += static_cast<std::int64_t>(moved & 0xffffffffu);
+  km_b_ += static_cast<std::int64_t>(moved >> 32);
   last_ = new_start;
   start_ = new_start;
   s_start_ = static_cast<std::uint32_t>(map_.index(new_start));
@@ -174,47 +289,64 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
       }
     });
   const auto W = static_cast<std::uint32_t>(map_.width);
+  // Vertices keyed beyond the start's key before the change are raised lazily
+  // (queued underconsistent): the repair reaches them only if the start's cost
+  // rises past them, and invalidating them now would be work out of focus.
+  const double bound = raise_bound();
   for (const std::uint32_t u : affected_) {
     if (u == s_goal_) continue;
     const int ux = static_cast<int>(u % W), uy = static_cast<int>(u / W);
     Node& n = touch(u);
     n.rhs = min_successor(u, ux, uy);
-    update_vertex(u, n, ux, uy);
+    if (n.g != kInf && value(n.g) < value(n.rhs) && key(n, ux, uy).k1 <= bound)
+      invalidate(u, bound);
+    else
+      update_vertex(u, n, ux, uy);
   }
+  requeue_invalidated();
   if (weights_[map_.cells[s_goal_]] == INFINITY)
     throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(map_.cells[s_goal_]) + ")");
 }
 
+double DStarLite::potential(Cell c) const {
+  if (!map_.contains(c)) throw std::out_of_range("cell " + cell_text(c) + " is outside the map");
+  return value(g(static_cast<std::uint32_t>(map_.index(c)))) / scale_;
+}
+
 GridPath DStarLite::path() const {
-  if (g(s_start_) == INFINITY) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
+  if (g(s_start_) == kInf) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
   GridPath out;
   std::uint32_t s = s_start_;
   int x = start_.x, y = start_.y;
   out.cells.push_back(start_);
+  Value walked = 0;
   const std::size_t max_steps = map_.size();
-  for (std::size_t step = 0; s != s_goal_; ++step) {
-    if (step >= max_steps) throw NoPath("path extraction did not reach the goal (inconsistent search)");
-    double best = INFINITY, best_c = 0.0;
+  for (std::size_t n = 0; s != s_goal_; ++n) {
+    if (n >= max_steps) throw NoPath("path extraction did not reach the goal (inconsistent search)");
+    double best = INFINITY;
+    Value best_step = 0;
     std::uint32_t next = s;
     int nx = x, ny = y;
-    detail::for_each_successor(view, s, x, y, [&](std::uint32_t v, double c, int vx, int vy) {
-      const double total = c + g(v);
+    detail::for_each_successor(view, s, x, y, [&](std::uint32_t v, double, int vx, int vy) {
+      const Value c = step(v, vx != x && vy != y);
+      const double total = value(add(c, g(v)));
       if (total < best) {
         best = total;
-        best_c = c;
+        best_step = c;
         next = v;
         nx = vx;
         ny = vy;
       }
     });
     if (best == INFINITY) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
-    out.cost += best_c;
+    walked = add(walked, best_step);
     s = next;
     x = nx;
     y = ny;
     out.cells.push_back({x, y});
   }
+  out.cost = value(walked) / scale_;
   return out;
 }
 

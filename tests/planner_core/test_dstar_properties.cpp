@@ -10,6 +10,7 @@
 
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/planner_core/dstar_lite.hpp"
+#include "alphanav/planner_core/inflation.hpp"
 
 using namespace alphanav::planner_core;
 
@@ -122,4 +123,70 @@ TEST_CASE("A* and Dijkstra equal the reference on random maps") {
     CHECK(k.cost == Approx(expected).epsilon(1e-9));
     CHECK(path_cost(m, model, a.cells) == Approx(a.cost).epsilon(1e-9));
   }
+}
+
+// Exact costs make equal-cost paths bit-equal, so the search never re-settles
+// a vertex over rounding noise, and eager raises keep a repair from raising
+// and re-lowering the same vertex round after round. On an inflated map (cost
+// gradients near obstacles, ties in the open) every settled vertex holds a
+// finite potential, so a plan that settles each once expands exactly as many
+// vertices as hold one; a repair settles no more than hold one afterwards.
+TEST_CASE("D* Lite settles each vertex once on an inflated map, and repairs without re-settling") {
+  std::mt19937 rng(7);
+  Costmap obstacles(240, 200, 0.05), m(240, 200, 0.05);
+  std::uniform_int_distribution<int> xd(0, 229), yd(0, 189), sd(1, 8);
+  for (int k = 0; k < 40; ++k) {
+    const int x0 = xd(rng), y0 = yd(rng), s = sd(rng);
+    for (int y = y0; y < y0 + s; ++y)
+      for (int x = x0; x < x0 + s; ++x) obstacles.at({x, y}) = cost::kLethal;
+  }
+  Inflator inflator({0.1, 0.6, 3.0}, 0.05);
+  inflator.inflate(obstacles, m);
+  const CostModel model;
+  auto settled = [&](const DStarLite& d) {
+    std::size_t n = 0;
+    for (int y = 0; y < m.height; ++y)
+      for (int x = 0; x < m.width; ++x) n += d.potential({x, y}) != INFINITY;
+    return n;
+  };
+  Cell start = random_free(rng, m, model), goal = random_free(rng, m, model);
+  DStarLite d(model);
+  const GridPath first = d.plan(m, start, goal);
+  REQUIRE(first.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
+  CHECK(d.stats().expanded == settled(d));
+
+  // A box dropped on the middle of the path, the robot a few cells along.
+  const Cell mid = first.cells[first.cells.size() / 2];
+  for (int y = mid.y - 4; y <= mid.y + 4; ++y)
+    for (int x = mid.x - 4; x <= mid.x + 4; ++x)
+      if (obstacles.contains({x, y}) && Cell{x, y} != goal) obstacles.at({x, y}) = cost::kLethal;
+  Costmap after = m;
+  inflator.inflate(obstacles, after);
+  std::vector<CellChange> changes;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (after.cells[i] != m.cells[i]) changes.push_back({static_cast<std::uint32_t>(i), after.cells[i]});
+  m = after;
+  start = first.cells[std::min<std::size_t>(5, first.cells.size() - 1)];
+  const double expected = cost_to_goal(m, model, goal)[m.index(start)];
+  if (expected == INFINITY) {
+    CHECK_THROWS_AS(d.update(changes, start), NoPath);
+    return;
+  }
+  const GridPath repaired = d.update(changes, start);
+  CHECK(repaired.cost == Approx(expected).epsilon(1e-12));
+  CHECK(d.stats().expanded <= settled(d));
+}
+
+TEST_CASE("D* Lite refuses a cost model it cannot represent exactly, naming the values") {
+  CostModel model;
+  model.neutral_cost = 50.0;
+  model.cost_factor = 0.8;
+  CHECK_NOTHROW(DStarLite(model));
+  model.cost_factor = 0.123;  // a multiple of 1/1000
+  CHECK_NOTHROW(DStarLite(model));
+  model.cost_factor = M_PI;
+  CHECK_THROWS_WITH(DStarLite(model), Catch::Contains("cost_factor") && Catch::Contains("3.14"));
+  model.cost_factor = 0.8;
+  model.neutral_cost = 1e6;  // 1e6 + 0.8·253 units per step leaves too little range
+  CHECK_THROWS_WITH(DStarLite(model), Catch::Contains("too large"));
 }

@@ -7,9 +7,32 @@
 //   path()                       argmin(c + g) from the start, ≤ cells steps
 //
 // Keys are [min(g, rhs) + h(start, s) + km; min(g, rhs)], km accumulating the
-// heuristic distance the start moved. Infinity saturates (IEEE inf + c = inf).
+// heuristic distance the start moved.
+//
+// Two departures from the paper, both for speed without giving up exactness:
+// - Exact costs. Every step weight is an integer number of 1/scale units
+//   (scale 5 for NavFn's 50 + 0.8·c), so a cost is a + b·√2 with integers a
+//   (cardinal steps) and b (diagonal steps), packed in one uint64. Two paths
+//   of equal cost then have bit-equal values: no rounding noise for the
+//   search to re-expand on, or for a repair to mistake for a cost increase
+//   and propagate. Values are ordered by double(a) + double(b)·√2, which
+//   orders distinct values correctly while a, b < 2^24 (their gap,
+//   ≥ 1/(2√2·b), dwarfs one rounding) and to within a rounding beyond.
+// - Eager raises. When a vertex's cost-to-goal goes up (underconsistent),
+//   its dependent subtree is invalidated at once (g = ∞) before any lowering.
+//   The paper raises one vertex per heap pop, interleaved with lowering in
+//   key order; with a focusing heuristic a vertex near the robot is then
+//   re-lowered from a neighbour whose own raise has not been queued yet, and
+//   raised again: measured on the warehouse events, up to 25 raise/lower
+//   rounds per vertex. Invalidating is a stack walk without heap operations;
+//   then one lowering wave settles each vertex once. LPA*'s invariants (rhs
+//   is the one-step lookahead, the heap holds exactly the inconsistent
+//   vertices) hold from any g-values, so this stays exact. Dependents keyed
+//   beyond the start's key before the change are queued underconsistent as in
+//   the paper instead (out of focus: raised, eagerly, only if popped).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -27,15 +50,19 @@ struct CellChange {
 
 class DStarLite : public Planner {
  public:
+  /// Throws std::invalid_argument if the model's neutral_cost and cost_factor
+  /// are not both multiples of 1/1000 (exact costs need integer weights).
   explicit DStarLite(CostModel model = {});
   Algorithm algorithm() const override { return Algorithm::kDStarLite; }
 
   GridPath plan(const Costmap& map, Cell start, Cell goal) override;
   /// Repairs after `changes` (new costs) and a start move; requires a previous
-  /// plan(). Throws StartOutsideMap, NoPath, Timeout; stats() counts this repair.
+  /// plan(). Throws StartOutsideMap, NoPath, Timeout; stats() counts this repair
+  /// (an invalidated vertex counts as an update, a settled one as an expansion).
   GridPath update(const std::vector<CellChange>& changes, Cell new_start);
   /// update() in its two phases, for callers that time them separately:
-  /// apply() records the changes and the start move, repair() searches.
+  /// apply() records the changes and the start move and invalidates what the
+  /// increases undermined, repair() searches.
   void apply(const std::vector<CellChange>& changes, Cell new_start);
   void repair() { compute_shortest_path(); }
   /// Extracts the path from the current start; throws NoPath.
@@ -44,14 +71,21 @@ class DStarLite : public Planner {
   bool has_plan() const { return planned_; }
   Cell goal() const { return goal_; }
   Cell start() const { return start_; }
+  /// The cost-to-goal [CostModel units] the search holds for cell c: exact
+  /// where the last search settled it, ∞ where it did not (NavFn's point
+  /// potential). Throws std::out_of_range outside the map.
+  double potential(Cell c) const;
   /// The costs the current search is consistent with.
   const Costmap& costs() const { return map_; }
 
  private:
+  /// a + b·√2 in 1/scale units: a in the low, b in the high 32 bits.
+  using Value = std::uint64_t;
+
   // One record per cell: what an expansion reads and writes sits together.
   struct Node {
-    double g;
-    double rhs;
+    Value g;
+    Value rhs;
     std::uint32_t stamp;  // == search_id_: g/rhs valid, else both infinity
   };
   static_assert(sizeof(Node) == 24, "Node must pack to 24 bytes");
@@ -62,22 +96,41 @@ class DStarLite : public Planner {
   Key key(const Node& n, int x, int y) const;
   Node& touch(std::uint32_t s);
   void update_vertex(std::uint32_t s, const Node& n, int x, int y);
-  double min_successor(std::uint32_t s, int x, int y) const;
+  Value min_successor(std::uint32_t s, int x, int y) const;
+  /// u's g is no longer supported: sets it, and every g that leaned on it, to
+  /// ∞; dependents keyed beyond `bound` are queued underconsistent instead.
+  void invalidate(std::uint32_t u, double bound);
+  /// The start's key (k1) now: where a raise stops being eager.
+  double raise_bound() const;
+  /// Re-derives rhs of everything invalidate() reached and queues it.
+  void requeue_invalidated();
   void compute_shortest_path();
-  double g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : INFINITY; }
-  double rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : INFINITY; }
+  Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
+  Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
+  Value step(std::uint32_t into, bool diagonal) const;
+  Value add(Value a, Value b) const;
+  static double value(Value v);
+  Value heuristic(Cell a, Cell b) const;
+
+  static constexpr Value kInf = ~Value{0};
+
+  std::array<std::uint32_t, 256> units_{};  // entry weight in 1/scale units by cost value
+  double scale_ = 1.0;
+  std::uint32_t neutral_units_ = 0;
 
   Costmap map_;
   Cell start_, goal_;
   std::uint32_t s_start_ = 0, s_goal_ = 0;
   Cell last_;
-  double km_ = 0.0;
+  std::int64_t km_a_ = 0, km_b_ = 0;  // km, exact, as the a and b of a + b·√2
   bool planned_ = false;
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> mark_;  // dedup of affected vertices per update
   std::uint32_t search_id_ = 0, mark_id_ = 0;
   IndexedHeap open_;
   std::vector<std::uint32_t> affected_;
+  std::vector<std::pair<std::uint32_t, Value>> raise_stack_;  // (vertex, its g before the raise)
+  std::vector<std::uint32_t> invalidated_;
 };
 
 }  // namespace alphanav::planner_core
