@@ -86,6 +86,8 @@ class ReplanningPolicy {
   /// Cells differing by more than `threshold` from the used costs.
   void diff(const Costmap& map, int threshold, std::vector<CellChange>& out) const;
   void finish(PolicyResult& result, double resolution);
+  /// Keeps `path` as the one to reuse, with its cost from every waypoint on.
+  void remember(const GridPath& path);
 
   PolicyConfig config_;
   std::unique_ptr<Planner> planner_;
@@ -94,6 +96,7 @@ class ReplanningPolicy {
   Costmap used_;
   Cell goal_{};
   GridPath previous_;
+  std::vector<double> remaining_cost_;  // cost from previous_.cells[i] to the goal
   std::size_t progress_ = 0;            // index in previous_ the robot was last matched to
   std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
