@@ -7,6 +7,10 @@
 
 #include "alphanav/planner_core/grid_moves.hpp"
 
+// The per-edge helpers are private to this file; inlined into the loops
+// (GCC declined on its own: each was a call per edge in the profile).
+#define ALPHANAV_HOT [[gnu::always_inline]] inline
+
 namespace alphanav::planner_core {
 
 namespace {
@@ -18,6 +22,11 @@ std::string cell_text(Cell c) {
 constexpr std::uint64_t kTopBits = 0x8000000080000000ULL;
 // Largest step weight [1/scale units]: leaves room for ≥ 2048 steps of it.
 constexpr std::uint32_t kMaxUnits = 1u << 20;
+
+[[noreturn]] void throw_overflow(double scale) {
+  throw InvalidMap("path costs on this map exceed D* Lite's exact range (2^31 units of 1/" +
+                   std::to_string(static_cast<int>(scale)) + ")");
+}
 
 bool is_integer(double v) {
   return std::abs(v - std::round(v)) <= 1e-9 * std::max(1.0, std::abs(v));
@@ -51,32 +60,30 @@ DStarLite::DStarLite(CostModel model) : Planner(model) {
   neutral_units_ = static_cast<std::uint32_t>(neutral);
 }
 
-double DStarLite::value(Value v) {
+ALPHANAV_HOT double DStarLite::value(Value v) {
   if (v == kInf) return INFINITY;
   return static_cast<double>(static_cast<std::uint32_t>(v)) + static_cast<double>(v >> 32) * kSqrt2;
 }
 
-DStarLite::Value DStarLite::add(Value a, Value b) const {
+ALPHANAV_HOT DStarLite::Value DStarLite::add(Value a, Value b) const {
   if (a == kInf || b == kInf) return kInf;
   const Value sum = a + b;
-  if ((sum & kTopBits) != 0)
-    throw InvalidMap("path costs on this map exceed D* Lite's exact range (2^31 units of 1/" +
-                     std::to_string(static_cast<int>(scale_)) + ")");
+  if ((sum & kTopBits) != 0) throw_overflow(scale_);
   return sum;
 }
 
-DStarLite::Value DStarLite::step(std::uint32_t into, bool diagonal) const {
+ALPHANAV_HOT DStarLite::Value DStarLite::step(std::uint32_t into, bool diagonal) const {
   const Value w = units_[map_.cells[into]];
   return diagonal ? w << 32 : w;
 }
 
-DStarLite::Value DStarLite::heuristic(Cell a, Cell b) const {
+ALPHANAV_HOT DStarLite::Value DStarLite::heuristic(Cell a, Cell b) const {
   const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
   const auto mn = static_cast<Value>(std::min(dx, dy)), mx = static_cast<Value>(std::max(dx, dy));
   return neutral_units_ * (mx - mn) + ((neutral_units_ * mn) << 32);
 }
 
-Key DStarLite::key(const Node& n, int x, int y) const {
+ALPHANAV_HOT Key DStarLite::key(const Node& n, int x, int y) const {
   Value m = kInf;
   if (n.stamp == search_id_) m = value(n.g) <= value(n.rhs) ? n.g : n.rhs;
   if (m == kInf) return {INFINITY, INFINITY};
@@ -88,7 +95,7 @@ Key DStarLite::key(const Node& n, int x, int y) const {
   return {static_cast<double>(a) + static_cast<double>(b) * kSqrt2, value(m)};
 }
 
-DStarLite::Node& DStarLite::touch(std::uint32_t s) {
+ALPHANAV_HOT DStarLite::Node& DStarLite::touch(std::uint32_t s) {
   Node& n = nodes_[s];
   if (n.stamp != search_id_) {
     n.stamp = search_id_;
@@ -98,7 +105,7 @@ DStarLite::Node& DStarLite::touch(std::uint32_t s) {
   return n;
 }
 
-void DStarLite::update_vertex(std::uint32_t s, const Node& n, int x, int y) {
+ALPHANAV_HOT void DStarLite::update_vertex(std::uint32_t s, const Node& n, int x, int y) {
   ++stats_.updated;
   if (n.g != n.rhs)
     open_.push_or_update(s, key(n, x, y));
@@ -106,7 +113,7 @@ void DStarLite::update_vertex(std::uint32_t s, const Node& n, int x, int y) {
     open_.remove(s);
 }
 
-DStarLite::Value DStarLite::min_successor(std::uint32_t s, int x, int y) const {
+ALPHANAV_HOT DStarLite::Value DStarLite::min_successor(std::uint32_t s, int x, int y) const {
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
   Value best = kInf;
   double best_v = INFINITY;
