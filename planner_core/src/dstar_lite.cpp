@@ -147,12 +147,11 @@ void DStarLite::invalidate(std::uint32_t u, double bound) {
     const auto [x, gx] = raise_stack_.back();
     raise_stack_.pop_back();
     const int xx = static_cast<int>(x % W), xy = static_cast<int>(x / W);
-    const Value into_x = units_[map_.cells[x]];
     detail::for_each_predecessor(view, x, xx, xy, [&](std::uint32_t p, double, int px, int py) {
       if (p == s_goal_) return;
       Node& np = touch(p);
       // Only a predecessor whose rhs came through x lost its support.
-      const Value via_x = add(px != xx && py != xy ? into_x << 32 : into_x, gx);
+      const Value via_x = add(step(x, px != xx && py != xy), gx);
       if (np.rhs != via_x) return;
       np.rhs = min_successor(p, px, py);
       if (np.g != kInf && value(np.g) < value(np.rhs)) {
@@ -213,11 +212,10 @@ void DStarLite::compute_shortest_path() {
       nu.g = nu.rhs;
       open_.remove(u);
       const Value gu = nu.g;
-      const Value into_u = units_[map_.cells[u]];
       detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double, int px, int py) {
         if (p == s_goal_) return;
         Node& np = touch(p);
-        const Value via = add(px != ux && py != uy ? into_u << 32 : into_u, gu);
+        const Value via = add(step(u, px != ux && py != uy), gu);
         if (value(via) < value(np.rhs)) {
           np.rhs = via;
           update_vertex(p, np, px, py);
