@@ -203,12 +203,15 @@ void DStarLite::compute_shortest_path() {
       open_.update(u, k_new);
       continue;
     }
-    if (limits_.max_expansions != 0 && stats_.expanded - first >= limits_.max_expansions)
-      throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
-    if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
-      throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
     if (value(nu.g) > value(nu.rhs)) {  // overconsistent: settle it, as Dijkstra would
       ++stats_.expanded;
+      // Checked once per settle (the clock once per 1024): stale-key pops and
+      // lazy raises do not advance the count, so checking them would read the
+      // clock on every such pop while the count sits on a multiple of 1024.
+      if (limits_.max_expansions != 0 && stats_.expanded - first > limits_.max_expansions)
+        throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
+      if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
+        throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
       nu.g = nu.rhs;
       open_.remove(u);
       const Value gu = nu.g;
