@@ -68,7 +68,10 @@ int run_command(const Args& args) {
                                   ? ", time_scale " + std::to_string(runtime::node_clock::time_scale())
                                   : std::string()) +
                              (launch.use_sim_time ? ", use_sim_time" : "") + ")");
-    container.start();
+    // use_sim_time: no component runs before the first /clock (ROS 2's "time
+    // not valid yet"), else a process started before the simulator would run
+    // on its own clock until then and see the simulator's stamps as old.
+    if (!follower || follower->wait_first()) container.start();
     const auto [reason, code] = runtime::wait_for_shutdown();
     runtime::log_message(runtime::LogLevel::Info, "alphanav", "shutdown: " + reason);
     exit_code = code;
