@@ -5,6 +5,7 @@ add_library(alphanav_planner_core STATIC
   src/planner.cpp
   src/astar.cpp
   src/dstar_lite.cpp
+  src/dstar_lite_guided.cpp
   src/replanning_policy.cpp
   src/depth_image.cpp
   src/obstacle_layer.cpp

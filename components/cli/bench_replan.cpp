@@ -33,7 +33,8 @@ int bench_replan(const Args& args) {
   const Costmap source = map_io::to_costmap(map_io::load_occupancy_map(map_path));
   const auto events = map_io::load_replan_events(events_path, source.height);
 
-  std::vector<std::string> runs = {"dstar_lite", "astar_diff", "astar_always", "dijkstra_diff", "dijkstra_always"};
+  std::vector<std::string> runs = {"dstar_lite",   "dstar_lite_repair", "astar_diff",
+                                   "astar_always", "dijkstra_diff",     "dijkstra_always"};
   if (o.has("--runs")) {
     runs.clear();
     std::string list = o.get("--runs", "");
@@ -86,6 +87,8 @@ int bench_replan(const Args& args) {
             .field("expanded", r.expanded)
             .field("changed_cells", r.changed_cells)
             .field("updated", r.updated)
+            .field("guided", r.guided)
+            .field("fallback", r.fallback)
             .field("diff_us", r.diff_us)
             .field("update_us", r.update_us)
             .field("search_us", r.search_us)
@@ -146,36 +149,42 @@ int bench_replan(const Args& args) {
     else
       std::printf("  episode total p50 %.1f us, max %.1f us\n", quantile(totals, 0.5), quantile(totals, 1.0));
   }
-  // Speed-ups of D* Lite's repair over A* from scratch on the same events.
-  if (results.count("dstar_lite") && results.count("astar_always")) {
+  // Speed-ups of D* Lite over A* from scratch on the same events: as run (the
+  // guided search for raised costs) and with D* Lite's own repair only.
+  auto speedup = [&](const std::string& run, const char* json_key, const char* label) {
+    if (!results.count(run) || !results.count("astar_always")) return;
     std::vector<double> ratios;
     std::map<std::pair<int, std::string>, double> astar;
     for (const auto& r : results["astar_always"]) astar[{r.pair, r.kind}] = r.us;
     std::vector<double> d_ev, a_ev;
-    for (const auto& r : results["dstar_lite"])
+    std::size_t guided = 0;
+    for (const auto& r : results[run])
       if (r.kind == "event1" || r.kind == "event2") {
         const double a = astar[{r.pair, r.kind}];
         ratios.push_back(a / std::max(r.us, 1e-3));
         d_ev.push_back(r.us);
         a_ev.push_back(a);
+        guided += r.guided ? 1 : 0;
       }
     const double r50 = quantile(a_ev, 0.5) / std::max(quantile(d_ev, 0.5), 1e-3);
     const double r90 = quantile(a_ev, 0.9) / std::max(quantile(d_ev, 0.9), 1e-3);
     if (o.has("--json")) {
-      j.key("event_speedup_vs_astar")
+      j.key(json_key)
           .begin_object()
           .field("p50_time_ratio", r50)
           .field("p90_time_ratio", r90)
           .field("per_event_ratio_p10", quantile(ratios, 0.1))
           .field("per_event_ratio_p50", quantile(ratios, 0.5))
           .field("per_event_ratio_p90", quantile(ratios, 0.9))
+          .field("events_guided", guided)
           .end_object();
     } else {
-      std::printf(
-          "event replans, A* from scratch / D* Lite: p50 %.1fx, p90 %.1fx (per event p10/p50/p90 %.1f/%.1f/%.1fx)\n",
-          r50, r90, quantile(ratios, 0.1), quantile(ratios, 0.5), quantile(ratios, 0.9));
+      std::printf("event replans, A* from scratch / %s: p50 %.1fx, p90 %.1fx (per event p10/p50/p90 %.1f/%.1f/%.1fx)\n",
+                  label, r50, r90, quantile(ratios, 0.1), quantile(ratios, 0.5), quantile(ratios, 0.9));
     }
-  }
+  };
+  speedup("dstar_lite", "event_speedup_vs_astar", "D* Lite");
+  speedup("dstar_lite_repair", "event_speedup_vs_astar_repair_only", "D* Lite repair only");
   if (o.has("--json")) {
     j.field("mismatches", all_mismatches).end_object().end_object();
     std::cout << "\n";

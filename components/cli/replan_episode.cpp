@@ -13,8 +13,9 @@ using namespace planner_core;
 PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
   PolicyConfig c;
   c.diff_threshold = o.diff_threshold;
-  if (run == "dstar_lite") {
+  if (run == "dstar_lite" || run == "dstar_lite_repair") {
     c.algorithm = Algorithm::kDStarLite;
+    c.guided_repair = run == "dstar_lite";
   } else if (run == "astar_diff" || run == "astar_always") {
     c.algorithm = Algorithm::kAStar;
     c.always_plan = run == "astar_always";
@@ -22,8 +23,9 @@ PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
     c.algorithm = Algorithm::kDijkstra;
     c.always_plan = run == "dijkstra_always";
   } else {
-    throw UsageError("unknown run '" + run +
-                     "' (expected dstar_lite, astar_diff, astar_always, dijkstra_diff, dijkstra_always)");
+    throw UsageError(
+        "unknown run '" + run +
+        "' (expected dstar_lite, dstar_lite_repair, astar_diff, astar_always, dijkstra_diff, dijkstra_always)");
   }
   return c;
 }
@@ -55,6 +57,8 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
       q.reason = reason_name(r.stats.reason);
       q.expanded = r.stats.expanded;
       q.updated = r.stats.updated;
+      q.guided = r.stats.guided;
+      q.fallback = r.stats.fallback;
       q.diff_us = r.stats.diff_us;
       q.update_us = r.stats.update_us;
       q.search_us = r.stats.search_us;

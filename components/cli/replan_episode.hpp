@@ -26,6 +26,8 @@ struct EpisodeRequest {
   std::string reason;  ///< what the policy decided
   double us = 0;       ///< wall time of the request [µs]
   std::size_t expanded = 0, updated = 0, changed_cells = 0;
+  bool guided = false;    ///< D* Lite answered with its guided search
+  bool fallback = false;  ///< the repair went over budget and a new plan replaced it
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< the policy's own split [µs]
   double cost = 0;
   double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests
@@ -39,7 +41,8 @@ inline bool meets_optimum(const EpisodeRequest& r) {
   return std::isnan(r.opt_cost) || std::abs(r.cost - r.opt_cost) <= std::max(0.051, 1e-5 * r.opt_cost);
 }
 
-/// "dstar_lite" | "astar_diff" | "astar_always" | "dijkstra_diff" | "dijkstra_always".
+/// "dstar_lite" | "dstar_lite_repair" (guided repair off) | "astar_diff" | "astar_always" | "dijkstra_diff" |
+/// "dijkstra_always".
 planner_core::PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o);
 
 std::vector<EpisodeRequest> run_episodes(planner_core::ReplanningPolicy& policy, const planner_core::Costmap& source,

@@ -6,10 +6,7 @@
 #include <stdexcept>
 
 #include "alphanav/planner_core/grid_moves.hpp"
-
-// The per-edge helpers are private to this file; inlined into the loops
-// (GCC declined on its own: each was a call per edge in the profile).
-#define ALPHANAV_HOT [[gnu::always_inline]] inline
+#include "dstar_lite_inline.hpp"
 
 namespace alphanav::planner_core {
 
@@ -18,15 +15,8 @@ std::string cell_text(Cell c) {
   return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
 }
 
-// A value's a and b stay below 2^31, so adding two never carries between them.
-constexpr std::uint64_t kTopBits = 0x8000000080000000ULL;
 // Largest step weight [1/scale units]: leaves room for ≥ 2048 steps of it.
 constexpr std::uint32_t kMaxUnits = 1u << 20;
-
-[[noreturn]] void throw_overflow(double scale) {
-  throw InvalidMap("path costs on this map exceed D* Lite's exact range (2^31 units of 1/" +
-                   std::to_string(static_cast<int>(scale)) + ")");
-}
 
 bool is_integer(double v) {
   return std::abs(v - std::round(v)) <= 1e-9 * std::max(1.0, std::abs(v));
@@ -58,41 +48,6 @@ DStarLite::DStarLite(CostModel model) : Planner(model) {
     units_[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(units);
   }
   neutral_units_ = static_cast<std::uint32_t>(neutral);
-}
-
-ALPHANAV_HOT double DStarLite::value(Value v) {
-  if (v == kInf) return INFINITY;
-  return static_cast<double>(static_cast<std::uint32_t>(v)) + static_cast<double>(v >> 32) * kSqrt2;
-}
-
-ALPHANAV_HOT DStarLite::Value DStarLite::add(Value a, Value b) const {
-  if (a == kInf || b == kInf) return kInf;
-  const Value sum = a + b;
-  if ((sum & kTopBits) != 0) throw_overflow(scale_);
-  return sum;
-}
-
-ALPHANAV_HOT DStarLite::Value DStarLite::step(std::uint32_t into, bool diagonal) const {
-  const Value w = units_[map_.cells[into]];
-  return diagonal ? w << 32 : w;
-}
-
-ALPHANAV_HOT DStarLite::Value DStarLite::heuristic(Cell a, Cell b) const {
-  const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
-  const auto mn = static_cast<Value>(std::min(dx, dy)), mx = static_cast<Value>(std::max(dx, dy));
-  return neutral_units_ * (mx - mn) + ((neutral_units_ * mn) << 32);
-}
-
-ALPHANAV_HOT Key DStarLite::key(const Node& n, int x, int y) const {
-  Value m = kInf;
-  if (n.stamp == search_id_) m = value(n.g) <= value(n.rhs) ? n.g : n.rhs;
-  if (m == kInf) return {INFINITY, INFINITY};
-  const Value h = heuristic(start_, {x, y});
-  // k1 rounds once, from exact integers: equal sums give equal keys.
-  const std::int64_t a =
-      static_cast<std::int64_t>(m & 0xffffffffu) + static_cast<std::int64_t>(h & 0xffffffffu) + km_a_;
-  const std::int64_t b = static_cast<std::int64_t>(m >> 32) + static_cast<std::int64_t>(h >> 32) + km_b_;
-  return {static_cast<double>(a) + static_cast<double>(b) * kSqrt2, value(m)};
 }
 
 ALPHANAV_HOT DStarLite::Node& DStarLite::touch(std::uint32_t s) {
@@ -247,11 +202,15 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   }
   open_.clear();
   map_ = map;
+  current_ = map;
+  deferred_.clear();
+  guided_next_ = guided_answer_ = false;
+  if (guided_enabled_) prepare_guided();  // allocated with the plan, not in the first repair
   if (++search_id_ == 0) {
     for (auto& n : nodes_) n.stamp = 0;
     search_id_ = 1;
   }
-  start_ = last_ = start;
+  start_ = last_ = request_start_ = start;
   goal_ = goal;
   s_start_ = static_cast<std::uint32_t>(map_.index(start));
   s_goal_ = static_cast<std::uint32_t>(map_.index(goal));
@@ -266,14 +225,52 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
 
 GridPath DStarLite::update(const std::vector<CellChange>& changes, Cell new_start) {
   apply(changes, new_start);
-  compute_shortest_path();
+  repair();
   return path();
+}
+
+void DStarLite::repair() {
+  if (guided_next_) {
+    guided_answer_ = true;
+    guided_path_.cells.clear();  // path() says NoPath unless the search completes
+    guided_search();
+  } else {
+    compute_shortest_path();
+  }
 }
 
 void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   if (!planned_) throw NoPath("D* Lite update() before plan()");
   if (!map_.contains(new_start)) throw StartOutsideMap("start cell " + cell_text(new_start) + " is outside the map");
   stats_ = {};
+  guided_next_ = guided_answer_ = false;
+  request_start_ = new_start;
+  for (const auto& ch : changes) current_.cells[ch.index] = ch.cost;
+  if (weights_[current_.cells[s_goal_]] == INFINITY)
+    throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(current_.cells[s_goal_]) + ")");
+  if (guided_enabled_) {
+    // Nothing cheaper than the field has it: the field stays a lower bound.
+    const bool raises_only = std::all_of(changes.begin(), changes.end(), [&](const CellChange& ch) {
+      return weights_[ch.cost] >= weights_[map_.cells[ch.index]];
+    });
+    if (raises_only) {
+      for (const auto& ch : changes)
+        if (current_.cells[ch.index] != map_.cells[ch.index]) deferred_.push_back(ch.index);
+      guided_next_ = true;
+      return;
+    }
+  }
+  // The field catches up with every deferred cell and this change.
+  flush_.clear();
+  auto take = [&](std::uint32_t i) {
+    if (map_.cells[i] == current_.cells[i]) return;  // also drops repeats
+    map_.cells[i] = current_.cells[i];
+    flush_.push_back(i);
+  };
+  for (const std::uint32_t i : deferred_) take(i);
+  for (const auto& ch : changes) take(ch.index);
+  deferred_.clear();
+
   const Value moved = heuristic(last_, new_start);
   km_a_ += static_cast<std::int64_t>(moved & 0xffffffffu);
   km_b_ += static_cast<std::int64_t>(moved >> 32);
@@ -288,9 +285,8 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
     mark_id_ = 1;
   }
   affected_.clear();
-  for (const auto& ch : changes) map_.cells[ch.index] = ch.cost;
-  for (const auto& ch : changes)
-    detail::for_each_neighbour(map_.width, map_.height, ch.index, [&](std::uint32_t n) {
+  for (const std::uint32_t c : flush_)
+    detail::for_each_neighbour(map_.width, map_.height, c, [&](std::uint32_t n) {
       if (mark_[n] != mark_id_) {
         mark_[n] = mark_id_;
         affected_.push_back(n);
@@ -312,8 +308,6 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
       update_vertex(u, n, ux, uy);
   }
   requeue_invalidated();
-  if (weights_[map_.cells[s_goal_]] == INFINITY)
-    throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(map_.cells[s_goal_]) + ")");
 }
 
 double DStarLite::potential(Cell c) const {
@@ -321,9 +315,28 @@ double DStarLite::potential(Cell c) const {
   return value(g(static_cast<std::uint32_t>(map_.index(c)))) / scale_;
 }
 
-GridPath DStarLite::path() const {
-  if (g(s_start_) == kInf) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
+bool DStarLite::field_next(std::uint32_t s, int x, int y, std::uint32_t& v, int& vx, int& vy) const {
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
+  double best = INFINITY;
+  detail::for_each_successor(view, s, x, y, [&](std::uint32_t n, double, int nx, int ny) {
+    const double total = value(add(step(n, nx != x && ny != y), g(n)));
+    if (total < best) {
+      best = total;
+      v = n;
+      vx = nx;
+      vy = ny;
+    }
+  });
+  return best != INFINITY;
+}
+
+GridPath DStarLite::path() const {
+  if (guided_answer_) {
+    if (guided_path_.cells.empty())
+      throw NoPath("no path from " + cell_text(request_start_) + " to " + cell_text(goal_));
+    return guided_path_;
+  }
+  if (g(s_start_) == kInf) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
   GridPath out;
   std::uint32_t s = s_start_;
   int x = start_.x, y = start_.y;
@@ -332,23 +345,11 @@ GridPath DStarLite::path() const {
   const std::size_t max_steps = map_.size();
   for (std::size_t n = 0; s != s_goal_; ++n) {
     if (n >= max_steps) throw NoPath("path extraction did not reach the goal (inconsistent search)");
-    double best = INFINITY;
-    Value best_step = 0;
     std::uint32_t next = s;
     int nx = x, ny = y;
-    detail::for_each_successor(view, s, x, y, [&](std::uint32_t v, double, int vx, int vy) {
-      const Value c = step(v, vx != x && vy != y);
-      const double total = value(add(c, g(v)));
-      if (total < best) {
-        best = total;
-        best_step = c;
-        next = v;
-        nx = vx;
-        ny = vy;
-      }
-    });
-    if (best == INFINITY) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
-    walked = add(walked, best_step);
+    if (!field_next(s, x, y, next, nx, ny))
+      throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
+    walked = add(walked, step(next, nx != x && ny != y));
     s = next;
     x = nx;
     y = ny;

@@ -36,6 +36,7 @@ const char* reason_name(Reason r) {
 ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
   if (config_.algorithm == Algorithm::kDStarLite) {
     auto d = std::make_unique<DStarLite>(config_.model);
+    d->set_guided_repair(config_.guided_repair);
     dstar_ = d.get();
     planner_ = std::move(d);
   } else {
@@ -177,6 +178,7 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
       return plan_from_scratch(used_, start, goal, reason, stats);
     }
     stats.search_us = us_since(t0);
+    stats.guided = dstar_->last_repair_guided();
     t0 = Clock::now();
     result.path = dstar_->path();
     stats.extract_us = us_since(t0);

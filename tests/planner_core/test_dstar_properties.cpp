@@ -2,6 +2,7 @@
 // path costs exactly what a from-scratch Dijkstra says, and is a legal path.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -61,6 +62,8 @@ void check_against_dijkstra(const Costmap& m, const CostModel& model, Cell start
 TEST_CASE("D* Lite repairs equal from-scratch Dijkstra over random changes and moves") {
   const char* env = std::getenv("ALPHANAV_PROPERTY_SEEDS");
   const std::uint32_t seeds = env ? static_cast<std::uint32_t>(std::stoul(env)) : 60;
+  const bool guided = GENERATE(true, false);
+  INFO("guided repair " << guided);
   for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
     std::mt19937 rng(seed);
     CostModel model;
@@ -71,6 +74,7 @@ TEST_CASE("D* Lite repairs equal from-scratch Dijkstra over random changes and m
     Cell goal = random_free(rng, m, model);
     Cell start = random_free(rng, m, model);
     DStarLite d(model);
+    d.set_guided_repair(guided);
     INFO("seed " << seed);
     bool planned = true;
     check_against_dijkstra(m, model, start, goal, d, [&] { return d.plan(m, start, goal); });
@@ -151,6 +155,7 @@ TEST_CASE("D* Lite settles each vertex once on an inflated map, and repairs with
   };
   Cell start = random_free(rng, m, model), goal = random_free(rng, m, model);
   DStarLite d(model);
+  d.set_guided_repair(false);  // this is about D* Lite's own repair
   const GridPath first = d.plan(m, start, goal);
   REQUIRE(first.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
   CHECK(d.stats().expanded == settled(d));
@@ -175,6 +180,84 @@ TEST_CASE("D* Lite settles each vertex once on an inflated map, and repairs with
   const GridPath repaired = d.update(changes, start);
   CHECK(repaired.cost == Approx(expected).epsilon(1e-12));
   CHECK(d.stats().expanded <= settled(d));
+}
+
+// Raised costs leave the field a lower bound: the guided search answers them
+// without touching it, and the first lowered cost feeds the field everything.
+TEST_CASE("D* Lite's guided repair of raised costs equals from-scratch Dijkstra, and hands over on a lowered one") {
+  const char* env = std::getenv("ALPHANAV_PROPERTY_SEEDS");
+  const std::uint32_t seeds = env ? static_cast<std::uint32_t>(std::stoul(env)) : 60;
+  for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
+    std::mt19937 rng(1000 + seed);
+    CostModel model;
+    model.allow_unknown = seed % 3 != 0;
+    const int w = 25 + static_cast<int>(seed % 4) * 10, h = 20 + static_cast<int>(seed % 5) * 6;
+    Costmap m = random_map(rng, w, h);
+    // Fewer walls than random_map's, so raised costs reroute rather than cut off.
+    for (auto& c : m.cells)
+      if (c == cost::kLethal && rng() % 2 == 0) c = 0;
+    const Cell goal = random_free(rng, m, model);
+    Cell start = random_free(rng, m, model);
+    DStarLite d(model);
+    INFO("seed " << seed);
+    check_against_dijkstra(m, model, start, goal, d, [&] { return d.plan(m, start, goal); });
+    std::uniform_int_distribution<int> xd(0, w - 1), yd(0, h - 1), nchg(1, 25), cd(0, 255), step(-1, 1);
+    for (int round = 0; round < 12; ++round) {
+      const bool lower = round % 4 == 3;
+      std::vector<CellChange> changes;
+      const int n = nchg(rng);
+      for (int k = 0; k < n; ++k) {
+        const Cell c{xd(rng), yd(rng)};
+        if (c == goal) continue;
+        const int old = m.at(c);
+        const int v = lower ? (k == 0 ? 0 : cd(rng)) : std::max(old, cd(rng) < 40 ? int{cost::kLethal} : cd(rng));
+        m.at(c) = static_cast<std::uint8_t>(v);
+        changes.push_back({static_cast<std::uint32_t>(m.index(c)), static_cast<std::uint8_t>(v)});
+      }
+      const auto w_of = model.weights();
+      const bool raises_only = std::all_of(changes.begin(), changes.end(), [&](const CellChange& ch) {
+        return w_of[ch.cost] >= w_of[d.field_costs().cells[ch.index]];
+      });
+      start = {std::clamp(start.x + step(rng), 0, w - 1), std::clamp(start.y + step(rng), 0, h - 1)};
+      INFO("round " << round << (raises_only ? " (raises only)" : " (some lowered)"));
+      check_against_dijkstra(m, model, start, goal, d, [&] { return d.update(changes, start); });
+      CHECK(d.last_repair_guided() == raises_only);
+      if (!raises_only) CHECK(d.field_costs().cells == m.cells);
+    }
+  }
+}
+
+TEST_CASE("D* Lite's guided repair answers a change off the path without an expansion") {
+  Costmap m(60, 40, 0.05);
+  for (int y = 0; y < 30; ++y) m.at({30, y}) = cost::kLethal;  // a wall with a gap at the top
+  const CostModel model;
+  DStarLite d(model);
+  const Cell start{5, 5}, goal{55, 5};
+  const GridPath first = d.plan(m, start, goal);
+  // An obstacle far below the route over the wall, and the robot a step along.
+  std::vector<CellChange> changes;
+  for (int x = 10; x < 20; ++x) {
+    m.at({x, 1}) = cost::kLethal;
+    changes.push_back({static_cast<std::uint32_t>(m.index({x, 1})), cost::kLethal});
+  }
+  const Cell moved = first.cells[3];
+  const GridPath p = d.update(changes, moved);
+  CHECK(d.last_repair_guided());
+  CHECK(d.stats().expanded == 0);
+  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(moved)]).epsilon(1e-12));
+  CHECK(p.cells.front() == moved);
+  // Now onto the route itself: the guided search reroutes, still exact.
+  changes.clear();
+  const Cell on = first.cells[first.cells.size() / 2];
+  for (int dx = -1; dx <= 1; ++dx) {
+    m.at({on.x + dx, on.y}) = cost::kLethal;
+    changes.push_back({static_cast<std::uint32_t>(m.index({on.x + dx, on.y})), cost::kLethal});
+  }
+  const GridPath q = d.update(changes, moved);
+  CHECK(d.last_repair_guided());
+  CHECK(d.stats().expanded > 0);
+  CHECK(q.cost == Approx(cost_to_goal(m, model, goal)[m.index(moved)]).epsilon(1e-12));
+  CHECK(path_cost(m, model, q.cells) == Approx(q.cost).epsilon(1e-12));
 }
 
 TEST_CASE("D* Lite refuses a cost model it cannot represent exactly, naming the values") {

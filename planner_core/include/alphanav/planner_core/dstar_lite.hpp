@@ -30,6 +30,18 @@
 //   vertices) hold from any g-values, so this stays exact. Dependents keyed
 //   beyond the start's key before the change are queued underconsistent as in
 //   the paper instead (out of focus: raised, eagerly, only if popped).
+//
+// And one addition (guided repair, on by default): a change that only raises
+// costs leaves the field's cost-to-goal a lower bound on the new one, and a
+// consistent one (Adaptive A*'s observation, Koenig & Likhachev 2005). Such a
+// change is not fed to the field at all: a forward A* from the robot on the
+// current costs, with the field as its heuristic, finds the optimal path, and
+// stops at the first vertex whose field path to the goal no change touched.
+// Its heuristic is the field's g where the field is provably exact (consistent,
+// keyed below the open list's top) and, elsewhere, the bound that the open
+// list's top key gives every vertex not yet exact (see dstar_lite_guided.cpp).
+// The deferred cells are fed to the field, with D* Lite's own repair, on the
+// first change that lowers any cost below what the field holds.
 #pragma once
 
 #include <array>
@@ -64,19 +76,29 @@ class DStarLite : public Planner {
   /// apply() records the changes and the start move and invalidates what the
   /// increases undermined, repair() searches.
   void apply(const std::vector<CellChange>& changes, Cell new_start);
-  void repair() { compute_shortest_path(); }
-  /// Extracts the path from the current start; throws NoPath.
+  void repair();
+  /// The path from the current start (the one the last repair found); throws NoPath.
   GridPath path() const;
+
+  /// Guided repair of cost increases (see above); on by default. Off, every
+  /// change goes through D* Lite's own repair.
+  void set_guided_repair(bool on) { guided_enabled_ = on; }
+  bool guided_repair() const { return guided_enabled_; }
+  /// Whether the last repair was the guided search (the field left as it was).
+  bool last_repair_guided() const { return guided_answer_; }
 
   bool has_plan() const { return planned_; }
   Cell goal() const { return goal_; }
-  Cell start() const { return start_; }
-  /// The cost-to-goal [CostModel units] the search holds for cell c: exact
-  /// where the last search settled it, ∞ where it did not (NavFn's point
-  /// potential). Throws std::out_of_range outside the map.
+  Cell start() const { return request_start_; }
+  /// The field's cost-to-goal [CostModel units] for cell c: exact where the
+  /// last D* Lite search settled it, ∞ where it did not (NavFn's point
+  /// potential). While increases are deferred it is of field_costs(), a lower
+  /// bound on the current costs'. Throws std::out_of_range outside the map.
   double potential(Cell c) const;
-  /// The costs the current search is consistent with.
-  const Costmap& costs() const { return map_; }
+  /// The current costs: every change applied; paths are optimal on these.
+  const Costmap& costs() const { return current_; }
+  /// The costs the field is consistent with (costs() but for deferred increases).
+  const Costmap& field_costs() const { return map_; }
 
  private:
   /// a + b·√2 in 1/scale units: a in the low, b in the high 32 bits.
@@ -105,6 +127,22 @@ class DStarLite : public Planner {
   /// Re-derives rhs of everything invalidate() reached and queues it.
   void requeue_invalidated();
   void compute_shortest_path();
+  // The guided search (dstar_lite_guided.cpp).
+  struct GuidedNode {
+    Value g;  // from the request's start, on current_
+    std::uint32_t parent;
+    std::uint32_t stamp;  // (search id << 3) | flags
+  };
+  static_assert(sizeof(GuidedNode) == 16, "GuidedNode must pack to 16 bytes");
+  void prepare_guided();
+  GuidedNode& guided_touch(std::uint32_t s);
+  bool exact(std::uint32_t s, int x, int y, const Key& top) const;
+  /// The field's next step from s: argmin over successors of step + g on map_.
+  bool field_next(std::uint32_t s, int x, int y, std::uint32_t& v, int& vx, int& vy) const;
+  /// Whether the field's path from the exact vertex s reaches the goal over
+  /// cells no deferred change touched (then it is optimal on current_ too).
+  bool intact(std::uint32_t s, int x, int y);
+  void guided_search();
   Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
   Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
   Value step(std::uint32_t into, bool diagonal) const;
@@ -118,8 +156,19 @@ class DStarLite : public Planner {
   double scale_ = 1.0;
   std::uint32_t neutral_units_ = 0;
 
-  Costmap map_;
-  Cell start_, goal_;
+  Costmap map_;                          // the field's costs: what g and rhs are consistent with
+  Costmap current_;                      // map_ plus the deferred increases
+  std::vector<std::uint32_t> deferred_;  // cells where current_ may differ from map_
+  std::vector<std::uint32_t> flush_;
+  bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
+  Cell request_start_;
+  GridPath guided_path_;
+  std::vector<GuidedNode> gnodes_;
+  std::vector<std::int32_t> gpos_;
+  IndexedHeap gopen_;
+  std::uint32_t gsearch_id_ = 0;
+  std::vector<std::uint32_t> chain_;
+  Cell start_, goal_;  // start_: where the field's keys are measured from
   std::uint32_t s_start_ = 0, s_goal_ = 0;
   Cell last_;
   std::int64_t km_a_ = 0, km_b_ = 0;  // km, exact, as the a and b of a + b·√2

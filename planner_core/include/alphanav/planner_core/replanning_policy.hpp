@@ -5,7 +5,8 @@
 //   goal changed / map geometry changed / first request / policy "always"
 //       → plan from scratch                                  (reason kInitial)
 //   cells with |new − used| > diff_threshold
-//       → D* Lite: feed exactly those cells, move start, repair (kReplan)
+//       → D* Lite: feed exactly those cells, move start, repair (kReplan);
+//         a change that only raised costs is answered by its guided search
 //         A*/Dijkstra: plan from scratch on the updated costs (kReplan)
 //   nothing changed, robot within path_deviation_tolerance of the path
 //       → the previous path from the waypoint closest to the robot (kReuse)
@@ -43,6 +44,9 @@ struct PolicyConfig {
   /// expands more than this many times the vertices of the last from-scratch
   /// plan is abandoned for a new plan (0: never), bounding the worst case.
   double repair_budget = 1.0;
+  /// D* Lite answers a change that only raises costs with its guided search
+  /// (a forward A* on the field's cost-to-goal) instead of repairing the field.
+  bool guided_repair = true;
   CostModel model;
   SearchLimits limits;
 };
@@ -54,6 +58,7 @@ struct PolicyStats {
   std::size_t changed_cells = 0;  ///< cells with |new − used| > diff_threshold
   std::size_t fed_cells = 0;      ///< cells given to the planner (≥ changed_cells with catch-up)
   bool fallback = false;          ///< the repair exceeded repair_budget and was replaced by a new plan
+  bool guided = false;            ///< D* Lite answered with its guided search (DStarLite::last_repair_guided)
   std::size_t expanded = 0;
   std::size_t updated = 0;
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< [µs]

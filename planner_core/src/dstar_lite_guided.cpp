@@ -1,0 +1,192 @@
+// The guided search: D* Lite's answer to a change that only raised costs.
+//
+// Let g* be the exact cost-to-goal on the field's costs (map_) and s, km the
+// start and km its keys are measured with. The heuristic of a vertex u is
+//
+//   g(u)                                   if u is consistent and keyed below
+//                                          the open list's top key: then g(u) = g*(u)
+//   max(octile(u, goal), top.k1 − h(s, u) − km)   otherwise
+//
+// Why exact: were g(u) ≠ g*(u) with key(u) < top, following either rhs's
+// argmin (g too low) or an optimal path (g too high) from u reaches an
+// inconsistent vertex keyed at most key(u), below every key in the open list,
+// which holds every inconsistent vertex: a contradiction. The same argument
+// shows that a vertex with g*(u) + h(s, u) + km < top.k1 passes that test, so
+// the second line is a lower bound on g*(u) wherever it is used.
+//
+// Why consistent (so A* closes each vertex once): between exact vertices it
+// is g*, consistent; elsewhere a max of two consistent functions (h(s, ·) is
+// octile, never more than a step costs); from an exact u to a v that is not,
+// g*(u) ≤ top.k1 − h(s, u) − km ≤ top.k1 − h(s, v) − km + c(u, v); from such
+// a v to an exact u it never exceeds g*(v) ≤ c(v, u) + g*(u). Costs that only
+// rose since keep every g* a lower bound and every step at least as dear, so
+// all of this holds on current_, and the search is exact there.
+//
+// It stops at the first popped vertex that is exact and whose field path to
+// the goal crosses no deferred change: that path costs g*(u) on current_ too,
+// so g_forward(u) + g*(u) = f(u) ≤ every other f, the optimum.
+#include <chrono>
+#include <cmath>
+
+#include "alphanav/planner_core/dstar_lite.hpp"
+#include "alphanav/planner_core/grid_moves.hpp"
+#include "dstar_lite_inline.hpp"
+
+namespace alphanav::planner_core {
+
+namespace {
+constexpr std::uint32_t kClosed = 1, kChecked = 2, kIntact = 4, kFlagBits = 3;
+constexpr std::uint32_t kMaxSearchId = (1u << (32 - kFlagBits)) - 1;
+}  // namespace
+
+void DStarLite::prepare_guided() {
+  if (gnodes_.size() != map_.size()) {
+    gopen_.clear();
+    gnodes_.assign(map_.size(), GuidedNode{kInf, 0, 0});
+    gpos_.assign(map_.size(), IndexedHeap::kNotInHeap);
+    gopen_.rebind({gpos_.data(), 1});
+    gsearch_id_ = 0;
+  }
+  gopen_.clear();
+  if (++gsearch_id_ > kMaxSearchId) {  // wrapped: stamps are ambiguous, clear once
+    for (auto& n : gnodes_) n.stamp = 0;
+    gsearch_id_ = 1;
+  }
+}
+
+ALPHANAV_HOT DStarLite::GuidedNode& DStarLite::guided_touch(std::uint32_t s) {
+  GuidedNode& n = gnodes_[s];
+  if ((n.stamp >> kFlagBits) != gsearch_id_) {
+    n.stamp = gsearch_id_ << kFlagBits;
+    n.g = kInf;
+  }
+  return n;
+}
+
+ALPHANAV_HOT bool DStarLite::exact(std::uint32_t s, int x, int y, const Key& top) const {
+  const Node& n = nodes_[s];
+  return n.stamp == search_id_ && n.g == n.rhs && n.g != kInf && key(n, x, y) < top;
+}
+
+bool DStarLite::intact(std::uint32_t s, int x, int y) {
+  const auto current_free = [&](std::int64_t i) {
+    return weights_[current_.cells[static_cast<std::size_t>(i)]] != INFINITY;
+  };
+  const auto W = static_cast<std::int64_t>(map_.width);
+  chain_.clear();
+  bool ok = true;
+  for (;;) {
+    GuidedNode& n = guided_touch(s);
+    if ((n.stamp & kChecked) != 0) {
+      ok = (n.stamp & kIntact) != 0;
+      break;
+    }
+    chain_.push_back(s);
+    if (s == s_goal_) break;
+    std::uint32_t v = s;
+    int vx = x, vy = y;
+    if (!field_next(s, x, y, v, vx, vy) || current_.cells[v] != map_.cells[v]) {
+      ok = false;
+      break;
+    }
+    // A diagonal also needs its two corner cells free, on the current costs.
+    if (vx != x && vy != y && !(current_free(y * W + vx) && current_free(vy * W + x))) {
+      ok = false;
+      break;
+    }
+    s = v;
+    x = vx;
+    y = vy;
+  }
+  const std::uint32_t flags = kChecked | (ok ? kIntact : 0u);
+  for (const std::uint32_t c : chain_) gnodes_[c].stamp |= flags;
+  return ok;
+}
+
+void DStarLite::guided_search() {
+  prepare_guided();
+  const detail::GridView view{current_.cells.data(), weights_.data(), current_.width, current_.height};
+  const auto W = static_cast<std::uint32_t>(current_.width);
+  const Key top = open_.empty() ? Key{INFINITY, INFINITY} : open_.top_key();
+  const double km = static_cast<double>(km_a_) + static_cast<double>(km_b_) * kSqrt2;
+  // f of v reached at cost gv; ∞ when v cannot reach the goal even on the field.
+  auto f_of = [&](Value gv, std::uint32_t v, int x, int y) {
+    if (exact(v, x, y, top)) return value(add(gv, nodes_[v].g));  // one rounding: ties stay ties
+    const double bound = top.k1 - value(heuristic(start_, {x, y})) - km;
+    return value(gv) + std::max(bound, value(heuristic({x, y}, goal_)));
+  };
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(limits_.max_seconds));
+  const auto s = static_cast<std::uint32_t>(current_.index(request_start_));
+  auto no_path = [&] {
+    return NoPath("no path from (" + std::to_string(request_start_.x) + ", " + std::to_string(request_start_.y) +
+                  ") to (" + std::to_string(goal_.x) + ", " + std::to_string(goal_.y) + ")");
+  };
+  {
+    GuidedNode& ns = guided_touch(s);
+    ns.g = 0;
+    const double fs = f_of(0, s, request_start_.x, request_start_.y);
+    if (fs == INFINITY) throw no_path();
+    gopen_.push(s, {fs, 0.0});
+  }
+  std::uint32_t meet = 0;
+  bool met = false;
+  while (!gopen_.empty()) {
+    const std::uint32_t u = gopen_.pop();
+    const int ux = static_cast<int>(u % W), uy = static_cast<int>(u / W);
+    GuidedNode& nu = gnodes_[u];
+    nu.stamp |= kClosed;
+    if (u == s_goal_ || (exact(u, ux, uy, top) && intact(u, ux, uy))) {
+      meet = u;
+      met = true;
+      break;
+    }
+    ++stats_.expanded;
+    if (limits_.max_expansions != 0 && stats_.expanded > limits_.max_expansions)
+      throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
+    if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
+      throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
+    const Value gu = nu.g;
+    detail::for_each_successor(view, u, ux, uy, [&](std::uint32_t v, double, int vx, int vy) {
+      GuidedNode& nv = guided_touch(v);
+      if ((nv.stamp & kClosed) != 0) return;
+      const Value w = units_[current_.cells[v]];
+      const Value gv = add(gu, vx != ux && vy != uy ? w << 32 : w);
+      if (nv.g != kInf && value(gv) >= value(nv.g)) return;
+      const double fv = f_of(gv, v, vx, vy);
+      if (fv == INFINITY) return;
+      nv.g = gv;
+      nv.parent = u;
+      ++stats_.updated;
+      // Ties in f go to the larger g (deeper): along an unchanged stretch of
+      // the field's path every f is equal.
+      gopen_.push_or_update(v, {fv, -value(gv)});
+    });
+  }
+  if (!met) throw no_path();
+
+  guided_path_.cells.clear();
+  for (std::uint32_t i = meet;; i = gnodes_[i].parent) {
+    guided_path_.cells.push_back(current_.cell_of(i));
+    if (i == s) break;
+  }
+  std::reverse(guided_path_.cells.begin(), guided_path_.cells.end());
+  Value total = gnodes_[meet].g;
+  std::uint32_t i = meet;
+  Cell c = current_.cell_of(meet);
+  for (std::size_t n = 0; i != s_goal_; ++n) {
+    std::uint32_t v = i;
+    int vx = c.x, vy = c.y;
+    if (n >= current_.size() || !field_next(i, c.x, c.y, v, vx, vy))
+      throw NoPath("path extraction did not reach the goal (inconsistent search)");
+    const Value w = units_[current_.cells[v]];
+    total = add(total, vx != c.x && vy != c.y ? w << 32 : w);
+    i = v;
+    c = {vx, vy};
+    guided_path_.cells.push_back(c);
+  }
+  guided_path_.cost = value(total) / scale_;
+}
+
+}  // namespace alphanav::planner_core
