@@ -27,5 +27,5 @@ aarch64-linux-gnu-g++ -O3 -DNDEBUG -std=c++17 -ffp-contract=off -static \
   "$tests/catch_main.cpp" "$tests/planner_core/test_costmap.cpp" "$tests/planner_core/test_errors.cpp" \
   "$tests/planner_core/test_policy.cpp" "$tests/planner_core/test_dstar_properties.cpp" \
   "$src/costmap.cpp" "$src/inflation.cpp" "$src/planner.cpp" "$src/astar.cpp" "$src/dstar_lite.cpp" \
-  "$src/replanning_policy.cpp" -o "$out/test_planner_core"
+  "$src/dstar_lite_guided.cpp" "$src/replanning_policy.cpp" -o "$out/test_planner_core"
 qemu-aarch64 "$out/test_planner_core" "$@"

@@ -166,6 +166,11 @@ class PlannerServer : public runtime::Node {
       stats.update_us(r.stats.update_us);
       stats.search_us(r.stats.search_us);
       stats.extract_us(r.stats.extract_us);
+      if (r.stats.reason == Reason::kReplan)
+        stats.repair(r.stats.fallback             ? "new_plan"
+                     : r.stats.guided             ? "guided"
+                     : algorithm_ == "dstar_lite" ? "dstar_lite"
+                                                  : "search");
       if (r.stats.reason == Reason::kError) {
         fail(stats, {static_cast<std::uint8_t>(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
       } else {

@@ -206,6 +206,7 @@ class RunRecorder : public runtime::Node {
       j.field("t", ros_conversions::to_seconds(s.header().stamp()) - start_);
       j.field("request_id", static_cast<std::size_t>(s.request_id()));
       j.field("reason", s.reason()).field("algorithm", s.algorithm());
+      if (!s.repair().empty()) j.field("repair", s.repair());
       j.field("changed_cells", static_cast<std::size_t>(s.changed_cells()));
       j.field("expanded", static_cast<std::size_t>(s.expanded()));
       j.field("updated", static_cast<std::size_t>(s.updated()));

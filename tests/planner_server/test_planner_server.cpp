@@ -117,13 +117,15 @@ TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPla
   CHECK(h.stats_of(2).expanded() == 0);
   CHECK(reuse.plan().poses().size() < res.plan().poses().size());
 
-  // A wall appears across the straight line: D* Lite repairs.
+  // A wall appears across the straight line: costs only rose, so D* Lite's
+  // guided search answers.
   for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
   h.publish(costmap);
   std::this_thread::sleep_for(300ms);
   h.plan(mid.x(), mid.y(), 4.0, 2.0);
   s = h.stats_of(3);
   CHECK(s.reason() == "replan");
+  CHECK(s.repair() == "guided");
   CHECK(s.changed_cells() == 60);
   const auto mid_cell = *costmap.world_to_cell(mid.x(), mid.y());
   INFO("mid " << mid.x() << "," << mid.y() << " cell " << mid_cell.x << "," << mid_cell.y);
