@@ -197,12 +197,15 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
     pos_.assign(map.size(), IndexedHeap::kNotInHeap);
     open_.rebind({pos_.data(), 1});
     mark_.assign(map.size(), 0);
+    deferred_.clear();
+    is_deferred_.assign(map.size(), 0);
     search_id_ = 0;
     mark_id_ = 0;
   }
   open_.clear();
   map_ = map;
   current_ = map;
+  for (const std::uint32_t i : deferred_) is_deferred_[i] = 0;
   deferred_.clear();
   guided_next_ = guided_answer_ = false;
   if (guided_enabled_) prepare_guided();  // allocated with the plan, not in the first repair
@@ -245,30 +248,31 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   stats_ = {};
   guided_next_ = guided_answer_ = false;
   request_start_ = new_start;
-  for (const auto& ch : changes) current_.cells[ch.index] = ch.cost;
+  // Recorded before anything can throw: current_ and deferred_ stay in step.
+  for (const auto& ch : changes) {
+    current_.cells[ch.index] = ch.cost;
+    if (ch.cost != map_.cells[ch.index] && !is_deferred_[ch.index]) {
+      is_deferred_[ch.index] = 1;  // once: a cell that keeps changing is listed once
+      deferred_.push_back(ch.index);
+    }
+  }
   if (weights_[current_.cells[s_goal_]] == INFINITY)
     throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(current_.cells[s_goal_]) + ")");
   if (guided_enabled_) {
     // Nothing cheaper than the field has it: the field stays a lower bound.
-    const bool raises_only = std::all_of(changes.begin(), changes.end(), [&](const CellChange& ch) {
-      return weights_[ch.cost] >= weights_[map_.cells[ch.index]];
+    guided_next_ = std::all_of(changes.begin(), changes.end(), [&](const CellChange& ch) {
+      return weights_[current_.cells[ch.index]] >= weights_[map_.cells[ch.index]];
     });
-    if (raises_only) {
-      for (const auto& ch : changes)
-        if (current_.cells[ch.index] != map_.cells[ch.index]) deferred_.push_back(ch.index);
-      guided_next_ = true;
-      return;
-    }
+    if (guided_next_) return;
   }
-  // The field catches up with every deferred cell and this change.
+  // The field catches up with every deferred cell.
   flush_.clear();
-  auto take = [&](std::uint32_t i) {
-    if (map_.cells[i] == current_.cells[i]) return;  // also drops repeats
+  for (const std::uint32_t i : deferred_) {
+    is_deferred_[i] = 0;
+    if (map_.cells[i] == current_.cells[i]) continue;
     map_.cells[i] = current_.cells[i];
     flush_.push_back(i);
-  };
-  for (const std::uint32_t i : deferred_) take(i);
-  for (const auto& ch : changes) take(ch.index);
+  }
   deferred_.clear();
 
   const Value moved = heuristic(last_, new_start);

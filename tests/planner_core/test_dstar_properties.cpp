@@ -260,6 +260,35 @@ TEST_CASE("D* Lite's guided repair answers a change off the path without an expa
   CHECK(path_cost(m, model, q.cells) == Approx(q.cost).epsilon(1e-12));
 }
 
+TEST_CASE("D* Lite keeps every change through a GoalOccupied, and repeats of a cell, for its field") {
+  Costmap m(30, 20, 0.05);
+  m.at({20, 3}) = 200;
+  const CostModel model;
+  DStarLite d(model);
+  const Cell start{2, 10}, goal{27, 10};
+  d.plan(m, start, goal);
+  const auto at = [&](Cell c) { return static_cast<std::uint32_t>(m.index(c)); };
+  // A cell raised and raised again (answered by the guided search each time).
+  for (int k = 0; k < 3; ++k) {
+    d.update({{at({5, 5}), static_cast<std::uint8_t>(100 + k)}}, start);
+    CHECK(d.last_repair_guided());
+  }
+  // A wall across the middle arrives with the goal blocked: refused.
+  std::vector<CellChange> changes;
+  for (int y = 0; y < 18; ++y) changes.push_back({at({15, y}), cost::kLethal});
+  changes.push_back({at(goal), cost::kLethal});
+  CHECK_THROWS_AS(d.update(changes, start), GoalOccupied);
+  // The goal clears (back to what the field has) and a cost drops below the
+  // field's: the field gets the wall and the raised cell too.
+  const GridPath p = d.update({{at(goal), 0}, {at({20, 3}), 0}}, start);
+  for (int y = 0; y < 18; ++y) m.at({15, y}) = cost::kLethal;
+  m.at({5, 5}) = 102;
+  m.at({20, 3}) = 0;
+  CHECK_FALSE(d.last_repair_guided());
+  CHECK(d.field_costs().cells == m.cells);
+  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
+}
+
 TEST_CASE("D* Lite refuses a cost model it cannot represent exactly, naming the values") {
   CostModel model;
   model.neutral_cost = 50.0;

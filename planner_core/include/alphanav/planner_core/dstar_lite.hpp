@@ -156,9 +156,10 @@ class DStarLite : public Planner {
   double scale_ = 1.0;
   std::uint32_t neutral_units_ = 0;
 
-  Costmap map_;                          // the field's costs: what g and rhs are consistent with
-  Costmap current_;                      // map_ plus the deferred increases
-  std::vector<std::uint32_t> deferred_;  // cells where current_ may differ from map_
+  Costmap map_;                            // the field's costs: what g and rhs are consistent with
+  Costmap current_;                        // map_ plus the deferred increases
+  std::vector<std::uint32_t> deferred_;    // cells where current_ may differ from map_
+  std::vector<std::uint8_t> is_deferred_;  // per cell: listed in deferred_
   std::vector<std::uint32_t> flush_;
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
   Cell request_start_;
