@@ -16,6 +16,7 @@ PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
   if (run == "dstar_lite" || run == "dstar_lite_repair") {
     c.algorithm = Algorithm::kDStarLite;
     c.guided_repair = run == "dstar_lite";
+    c.field_margin = o.field_margin;
   } else if (run == "astar_diff" || run == "astar_always") {
     c.algorithm = Algorithm::kAStar;
     c.always_plan = run == "astar_always";

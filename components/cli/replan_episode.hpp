@@ -18,6 +18,7 @@ struct EpisodeOptions {
   int diff_threshold = 5;            ///< [cost units]
   int reuse_requests = 4;            ///< unchanged requests before the noise one
   double advance_per_request = 0.1;  ///< [m] 0.2 m/s at 2 Hz
+  double field_margin = 0.0;         ///< D* Lite's PolicyConfig::field_margin
 };
 
 struct EpisodeRequest {

@@ -56,6 +56,9 @@ class PlannerServer : public runtime::Node {
         declare_parameter("path_deviation_tolerance", 0.5, {"robot farther from the path replans [m]", 0.0, 100.0, {}});
     c.guided_repair = declare_parameter(
         "guided_repair", true, {"D* Lite answers raised costs with a forward search on its cost-to-goal field"});
+    c.field_margin =
+        declare_parameter("field_margin", 0.0,
+                          {"D* Lite's first plan covers paths this fraction dearer (faster repairs)", 0.0, 10.0, {}});
     c.model.neutral_cost = declare_parameter("neutral_cost", 50.0, {"cost per free cell length", 1e-3, 1e6, {}});
     c.model.cost_factor = declare_parameter("cost_factor", 0.8, {"extra cost per cost unit", 0.0, 1e4, {}});
     c.model.allow_unknown = declare_parameter("allow_unknown", true, {"plan through unknown space (as cost 253)"});

@@ -23,6 +23,12 @@ bool is_integer(double v) {
 }
 }  // namespace
 
+void DStarLite::set_field_margin(double margin) {
+  if (!(margin >= 0.0 && margin <= 10.0))
+    throw std::invalid_argument("D* Lite field_margin must be in [0, 10] (got " + std::to_string(margin) + ")");
+  field_margin_ = margin;
+}
+
 DStarLite::DStarLite(CostModel model) : Planner(model) {
   int scale = 0;
   for (int s = 1; s <= 1000 && scale == 0; ++s)
@@ -146,6 +152,7 @@ void DStarLite::compute_shortest_path() {
   auto must_continue = [&] {
     if (open_.empty()) return false;
     if (rhs(s_start_) != g(s_start_)) return true;
+    if (open_.top_key().k1 < extend_k1_) return true;
     return open_.top_key() < key(nodes_[s_start_], start_.x, start_.y);
   };
   while (must_continue()) {
@@ -223,6 +230,13 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   ng.rhs = 0;
   open_.push(s_goal_, key(ng, goal.x, goal.y));
   compute_shortest_path();
+  const double start_k1 = key(nodes_[s_start_], start_.x, start_.y).k1;
+  if (field_margin_ > 0.0 && start_k1 != INFINITY) {
+    // On past the start, in key order: the ellipse of paths within the margin.
+    extend_k1_ = (1.0 + field_margin_) * start_k1;
+    compute_shortest_path();
+    extend_k1_ = 0.0;
+  }
   return path();
 }
 

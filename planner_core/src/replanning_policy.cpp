@@ -37,6 +37,7 @@ ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
   if (config_.algorithm == Algorithm::kDStarLite) {
     auto d = std::make_unique<DStarLite>(config_.model);
     d->set_guided_repair(config_.guided_repair);
+    d->set_field_margin(config_.field_margin);
     dstar_ = d.get();
     planner_ = std::move(d);
   } else {

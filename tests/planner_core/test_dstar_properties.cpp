@@ -187,6 +187,8 @@ TEST_CASE("D* Lite settles each vertex once on an inflated map, and repairs with
 TEST_CASE("D* Lite's guided repair of raised costs equals from-scratch Dijkstra, and hands over on a lowered one") {
   const char* env = std::getenv("ALPHANAV_PROPERTY_SEEDS");
   const std::uint32_t seeds = env ? static_cast<std::uint32_t>(std::stoul(env)) : 60;
+  const double margin = GENERATE(0.0, 0.1);
+  INFO("field margin " << margin);
   for (std::uint32_t seed = 1; seed <= seeds; ++seed) {
     std::mt19937 rng(1000 + seed);
     CostModel model;
@@ -199,6 +201,7 @@ TEST_CASE("D* Lite's guided repair of raised costs equals from-scratch Dijkstra,
     const Cell goal = random_free(rng, m, model);
     Cell start = random_free(rng, m, model);
     DStarLite d(model);
+    d.set_field_margin(margin);
     INFO("seed " << seed);
     check_against_dijkstra(m, model, start, goal, d, [&] { return d.plan(m, start, goal); });
     std::uniform_int_distribution<int> xd(0, w - 1), yd(0, h - 1), nchg(1, 25), cd(0, 255), step(-1, 1);
@@ -287,6 +290,33 @@ TEST_CASE("D* Lite keeps every change through a GoalOccupied, and repeats of a c
   CHECK_FALSE(d.last_repair_guided());
   CHECK(d.field_costs().cells == m.cells);
   CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
+}
+
+TEST_CASE("D* Lite's field margin settles the paths within it, and refuses a bad margin") {
+  Costmap m(80, 60, 0.05);
+  for (int y = 10; y < 50; ++y) m.at({40, y}) = cost::kLethal;
+  const CostModel model;
+  const Cell start{10, 30}, goal{70, 30};
+  DStarLite plain(model), wide(model);
+  wide.set_field_margin(0.2);
+  const GridPath a = plain.plan(m, start, goal), b = wide.plan(m, start, goal);
+  CHECK(a.cost == b.cost);
+  CHECK(wide.stats().expanded > plain.stats().expanded);
+  // Every vertex on a path at most 20 % dearer than the optimum (by the
+  // heuristic) holds its exact cost-to-goal.
+  const auto ref = cost_to_goal(m, model, goal);
+  // Every free cell costs the same here, so the cost to the start is also the cost from it.
+  const auto from_start = cost_to_goal(m, model, start);
+  std::size_t inside = 0;
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      const std::size_t i = m.index({x, y});
+      if (ref[i] == INFINITY || from_start[i] + ref[i] >= 1.2 * a.cost * 0.999) continue;
+      ++inside;
+      CHECK(wide.potential({x, y}) == Approx(ref[i]).epsilon(1e-12));
+    }
+  CHECK(inside > 0);
+  CHECK_THROWS_WITH(wide.set_field_margin(-0.1), Catch::Contains("field_margin") && Catch::Contains("-0.1"));
 }
 
 TEST_CASE("D* Lite refuses a cost model it cannot represent exactly, naming the values") {

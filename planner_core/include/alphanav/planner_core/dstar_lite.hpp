@@ -84,6 +84,15 @@ class DStarLite : public Planner {
   /// change goes through D* Lite's own repair.
   void set_guided_repair(bool on) { guided_enabled_ = on; }
   bool guided_repair() const { return guided_enabled_; }
+  /// plan() goes on past the start until its field covers every vertex with
+  /// g + h(start, ·) < (1 + margin) · g(start): the cells a path up to that
+  /// much dearer (by the heuristic) could cross. A change then finds more of
+  /// the field exact, and the guided search's bound elsewhere higher; measured
+  /// on the shared events, 0.02 about halves the p90 event replan and costs
+  /// the first plan 30–100 % more. 0 (the default): stop at the start.
+  /// Throws std::invalid_argument outside [0, 10].
+  void set_field_margin(double margin);
+  double field_margin() const { return field_margin_; }
   /// Whether the last repair was the guided search (the field left as it was).
   bool last_repair_guided() const { return guided_answer_; }
 
@@ -162,6 +171,8 @@ class DStarLite : public Planner {
   std::vector<std::uint8_t> is_deferred_;  // per cell: listed in deferred_
   std::vector<std::uint32_t> flush_;
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
+  double field_margin_ = 0.0;
+  double extend_k1_ = 0.0;  // plan() past the start: settle while the top key is below this
   Cell request_start_;
   GridPath guided_path_;
   std::vector<GuidedNode> gnodes_;

@@ -47,6 +47,9 @@ struct PolicyConfig {
   /// D* Lite answers a change that only raises costs with its guided search
   /// (a forward A* on the field's cost-to-goal) instead of repairing the field.
   bool guided_repair = true;
+  /// D* Lite's first search covers paths up to this fraction dearer than the
+  /// optimum (DStarLite::set_field_margin): slower first plans, faster repairs.
+  double field_margin = 0.0;
   CostModel model;
   SearchLimits limits;
 };
