@@ -348,6 +348,21 @@ bool DStarLite::field_next(std::uint32_t s, int x, int y, std::uint32_t& v, int&
   return best != INFINITY;
 }
 
+DStarLite::Value DStarLite::walk_field(std::uint32_t s, Cell c, std::vector<Cell>& out) const {
+  Value walked = 0;
+  for (std::size_t n = 0; s != s_goal_; ++n) {
+    std::uint32_t next = s;
+    int nx = c.x, ny = c.y;
+    if (n >= map_.size() || !field_next(s, c.x, c.y, next, nx, ny))
+      throw NoPath("path extraction from " + cell_text(c) + " did not reach the goal (inconsistent search)");
+    walked = add(walked, step(next, nx != c.x && ny != c.y));
+    s = next;
+    c = {nx, ny};
+    out.push_back(c);
+  }
+  return walked;
+}
+
 GridPath DStarLite::path() const {
   if (guided_answer_) {
     if (guided_path_.cells.empty())
@@ -356,24 +371,8 @@ GridPath DStarLite::path() const {
   }
   if (g(s_start_) == kInf) throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
   GridPath out;
-  std::uint32_t s = s_start_;
-  int x = start_.x, y = start_.y;
   out.cells.push_back(start_);
-  Value walked = 0;
-  const std::size_t max_steps = map_.size();
-  for (std::size_t n = 0; s != s_goal_; ++n) {
-    if (n >= max_steps) throw NoPath("path extraction did not reach the goal (inconsistent search)");
-    std::uint32_t next = s;
-    int nx = x, ny = y;
-    if (!field_next(s, x, y, next, nx, ny))
-      throw NoPath("no path from " + cell_text(start_) + " to " + cell_text(goal_));
-    walked = add(walked, step(next, nx != x && ny != y));
-    s = next;
-    x = nx;
-    y = ny;
-    out.cells.push_back({x, y});
-  }
-  out.cost = value(walked) / scale_;
+  out.cost = value(walk_field(s_start_, start_, out.cells)) / scale_;
   return out;
 }
 

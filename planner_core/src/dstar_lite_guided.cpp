@@ -172,21 +172,9 @@ void DStarLite::guided_search() {
     if (i == s) break;
   }
   std::reverse(guided_path_.cells.begin(), guided_path_.cells.end());
-  Value total = gnodes_[meet].g;
-  std::uint32_t i = meet;
-  Cell c = current_.cell_of(meet);
-  for (std::size_t n = 0; i != s_goal_; ++n) {
-    std::uint32_t v = i;
-    int vx = c.x, vy = c.y;
-    if (n >= current_.size() || !field_next(i, c.x, c.y, v, vx, vy))
-      throw NoPath("path extraction did not reach the goal (inconsistent search)");
-    const Value w = units_[current_.cells[v]];
-    total = add(total, vx != c.x && vy != c.y ? w << 32 : w);
-    i = v;
-    c = {vx, vy};
-    guided_path_.cells.push_back(c);
-  }
-  guided_path_.cost = value(total) / scale_;
+  // The rest is the field's path, intact: it costs the same on current_.
+  const Value rest = walk_field(meet, current_.cell_of(meet), guided_path_.cells);
+  guided_path_.cost = value(add(gnodes_[meet].g, rest)) / scale_;
 }
 
 }  // namespace alphanav::planner_core

@@ -146,6 +146,8 @@ class DStarLite : public Planner {
   void prepare_guided();
   GuidedNode& guided_touch(std::uint32_t s);
   bool exact(std::uint32_t s, int x, int y, const Key& top) const;
+  /// Appends the field's path from s (at c) to the goal; returns its cost on map_.
+  Value walk_field(std::uint32_t s, Cell c, std::vector<Cell>& out) const;
   /// The field's next step from s: argmin over successors of step + g on map_.
   bool field_next(std::uint32_t s, int x, int y, std::uint32_t& v, int& vx, int& vy) const;
   /// Whether the field's path from the exact vertex s reaches the goal over
