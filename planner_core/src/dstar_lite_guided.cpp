@@ -151,8 +151,7 @@ void DStarLite::guided_search() {
     detail::for_each_successor(view, u, ux, uy, [&](std::uint32_t v, double, int vx, int vy) {
       GuidedNode& nv = guided_touch(v);
       if ((nv.stamp & kClosed) != 0) return;
-      const Value w = units_[current_.cells[v]];
-      const Value gv = add(gu, vx != ux && vy != uy ? w << 32 : w);
+      const Value gv = add(gu, step_now(v, vx != ux && vy != uy));
       if (nv.g != kInf && value(gv) >= value(nv.g)) return;
       const double fv = f_of(gv, v, vx, vy);
       if (fv == INFINITY) return;

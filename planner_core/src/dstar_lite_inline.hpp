@@ -42,6 +42,12 @@ ALPHANAV_HOT DStarLite::Value DStarLite::step(std::uint32_t into, bool diagonal)
   return diagonal ? w << 32 : w;
 }
 
+// The same step on the current costs (the guided search's).
+ALPHANAV_HOT DStarLite::Value DStarLite::step_now(std::uint32_t into, bool diagonal) const {
+  const Value w = units_[current_.cells[into]];
+  return diagonal ? w << 32 : w;
+}
+
 ALPHANAV_HOT DStarLite::Value DStarLite::heuristic(Cell a, Cell b) const {
   const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
   const auto mn = static_cast<Value>(std::min(dx, dy)), mx = static_cast<Value>(std::max(dx, dy));

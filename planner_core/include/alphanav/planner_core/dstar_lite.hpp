@@ -156,7 +156,8 @@ class DStarLite : public Planner {
   void guided_search();
   Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
   Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
-  Value step(std::uint32_t into, bool diagonal) const;
+  Value step(std::uint32_t into, bool diagonal) const;      // on map_
+  Value step_now(std::uint32_t into, bool diagonal) const;  // on current_
   Value add(Value a, Value b) const;
   static double value(Value v);
   Value heuristic(Cell a, Cell b) const;
