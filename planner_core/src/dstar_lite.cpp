@@ -10,11 +10,9 @@
 
 namespace alphanav::planner_core {
 
-namespace {
-std::string cell_text(Cell c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
-}
+using dstar_detail::cell_text;
 
+namespace {
 // Largest step weight [1/scale units]: leaves room for ≥ 2048 steps of it.
 constexpr std::uint32_t kMaxUnits = 1u << 20;
 

@@ -69,9 +69,7 @@ ALPHANAV_HOT bool DStarLite::exact(std::uint32_t s, int x, int y, const Key& top
 }
 
 bool DStarLite::intact(std::uint32_t s, int x, int y) {
-  const auto current_free = [&](std::int64_t i) {
-    return weights_[current_.cells[static_cast<std::size_t>(i)]] != INFINITY;
-  };
+  const detail::GridView now{current_.cells.data(), weights_.data(), current_.width, current_.height};
   const auto W = static_cast<std::int64_t>(map_.width);
   chain_.clear();
   bool ok = true;
@@ -90,7 +88,7 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
       break;
     }
     // A diagonal also needs its two corner cells free, on the current costs.
-    if (vx != x && vy != y && !(current_free(y * W + vx) && current_free(vy * W + x))) {
+    if (vx != x && vy != y && !(now.free(y * W + vx) && now.free(vy * W + x))) {
       ok = false;
       break;
     }
@@ -120,8 +118,7 @@ void DStarLite::guided_search() {
                                              std::chrono::duration<double>(limits_.max_seconds));
   const auto s = static_cast<std::uint32_t>(current_.index(request_start_));
   auto no_path = [&] {
-    return NoPath("no path from (" + std::to_string(request_start_.x) + ", " + std::to_string(request_start_.y) +
-                  ") to (" + std::to_string(goal_.x) + ", " + std::to_string(goal_.y) + ")");
+    return NoPath("no path from " + dstar_detail::cell_text(request_start_) + " to " + dstar_detail::cell_text(goal_));
   };
   {
     GuidedNode& ns = guided_touch(s);

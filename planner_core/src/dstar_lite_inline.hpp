@@ -23,6 +23,10 @@ inline constexpr std::uint64_t kTopBits = 0x8000000080000000ULL;
                    std::to_string(static_cast<int>(scale)) + ")");
 }
 
+inline std::string cell_text(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
+
 }  // namespace dstar_detail
 
 ALPHANAV_HOT double DStarLite::value(Value v) {
