@@ -1,5 +1,6 @@
 #include "alphanav/planner_core/replanning_policy.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -73,28 +74,43 @@ bool block_exceeds(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t th
 }
 }  // namespace
 
-void ReplanningPolicy::diff(const Costmap& map, int thr, std::vector<CellChange>& out) const {
+std::size_t ReplanningPolicy::diff(const Costmap& map, int thr, bool catch_up, std::vector<CellChange>& out) {
   out.clear();
+  diff_pages_.clear();
   const std::uint8_t* a = map.cells.data();
   const std::uint8_t* b = used_.cells.data();
   const std::size_t n = map.size();
-  // Most requests change nothing: one memcmp over the map runs at memory speed
-  // (≈ 3 µs for tb3's 147 k cells, where 64-byte memcmp calls took 10 µs).
-  // Otherwise: pages that differ at all, then 64-byte blocks whose largest
-  // difference passes the threshold, then their cells.
-  if (std::memcmp(a, b, n) == 0 || thr >= 255) return;
-  const auto t = static_cast<std::uint8_t>(std::max(thr, 0));
+  thr = std::clamp(thr, 0, 255);
+  // One pass over both maps, which are memory-bound (a second pass for the
+  // catch-up doubled an event's diff). Pages equal byte for byte are skipped
+  // by memcmp at memory speed; in the others, 64-byte blocks past the
+  // threshold give their cells. The pages that differ at all are remembered,
+  // so the catch-up revisits only those.
   constexpr std::size_t kPage = 4096, kBlock = 64;
-  for (std::size_t page = 0; page < n; page += kPage) {
+  auto push_cells = [&](std::size_t base, std::size_t len, int above) {
+    for (std::size_t i = base; i < base + len; ++i)
+      if (std::abs(int{a[i]} - int{b[i]}) > above) out.push_back({static_cast<std::uint32_t>(i), a[i]});
+  };
+  auto scan_page = [&](std::size_t page, int above) {
     const std::size_t page_end = std::min(page + kPage, n);
-    if (std::memcmp(a + page, b + page, page_end - page) == 0) continue;
+    const auto t = static_cast<std::uint8_t>(above);
     for (std::size_t base = page; base < page_end; base += kBlock) {
       const std::size_t len = std::min(kBlock, page_end - base);
       if (len == kBlock && !block_exceeds(a + base, b + base, t)) continue;
-      for (std::size_t i = base; i < base + len; ++i)
-        if (std::abs(int{a[i]} - int{b[i]}) > thr) out.push_back({static_cast<std::uint32_t>(i), a[i]});
+      push_cells(base, len, above);
     }
+  };
+  for (std::size_t page = 0; page < n; page += kPage) {
+    if (std::memcmp(a + page, b + page, std::min(kPage, n - page)) == 0) continue;
+    diff_pages_.push_back(page);
+    scan_page(page, thr);
   }
+  const std::size_t changed = out.size();
+  if (changed > 0 && catch_up && thr > 0) {
+    out.clear();
+    for (const std::size_t page : diff_pages_) scan_page(page, 0);
+  }
+  return changed;
 }
 
 void ReplanningPolicy::remember(const GridPath& path) {
@@ -218,9 +234,7 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
       return plan_from_scratch(map, start, goal, Reason::kInitial, stats);
 
     const auto t0 = Clock::now();
-    diff(map, config_.diff_threshold, changes_);
-    stats.changed_cells = changes_.size();
-    if (!changes_.empty() && config_.catch_up_below_threshold && config_.diff_threshold > 0) diff(map, 0, changes_);
+    stats.changed_cells = diff(map, config_.diff_threshold, config_.catch_up_below_threshold, changes_);
     stats.fed_cells = changes_.size();
     stats.diff_us = us_since(t0);
     if (stats.changed_cells > 0) return replan(start, Reason::kReplan, changes_, stats);

@@ -189,32 +189,40 @@ TEST_CASE("a D* Lite repair over its budget falls back to a new plan, still opti
   CHECK(r2.path.cost == Approx(optimum(m2, {2, 2}, goal)).epsilon(1e-9));
 }
 
-// The diff skips equal pages and blocks below the threshold wholesale; it must
-// still find exactly the cells a plain cell-by-cell comparison finds, at any
-// map size (partial pages and blocks) and threshold.
+// The diff skips equal pages and blocks below the threshold wholesale, and the
+// catch-up revisits only blocks that differ; it must still find exactly the
+// cells a plain cell-by-cell comparison finds, at any map size (partial pages
+// and blocks) and threshold.
 TEST_CASE("the costmap diff counts exactly the cells past the threshold") {
   std::mt19937 rng(11);
   for (const auto& [w, h] : {std::pair{37, 41}, std::pair{300, 211}, std::pair{64, 64}}) {
     for (const int thr : {0, 5, 40}) {
-      PolicyConfig c = config(Algorithm::kAStar, thr);
-      c.catch_up_below_threshold = false;
-      ReplanningPolicy policy(c);
-      Costmap m(w, h, 0.05);
-      std::uniform_int_distribution<int> cost(0, 200), pick(0, 99), delta(-60, 60);
-      for (auto& v : m.cells) v = static_cast<std::uint8_t>(cost(rng));
-      const Cell start{0, 0}, goal{w - 1, h - 1};
-      m.at(start) = m.at(goal) = 0;
-      REQUIRE(policy.request(m, start, goal).stats.reason == Reason::kInitial);
-      Costmap next = m;
-      std::size_t expected = 0;
-      for (std::size_t i = 0; i < next.size(); ++i) {
-        if (pick(rng) >= 7 || static_cast<int>(i) == static_cast<int>(next.index(goal))) continue;
-        const int v = std::clamp(int{next.cells[i]} + delta(rng), 0, 200);
-        next.cells[i] = static_cast<std::uint8_t>(v);
-        expected += std::abs(v - int{m.cells[i]}) > thr;
+      for (const bool catch_up : {false, true}) {
+        PolicyConfig c = config(Algorithm::kAStar, thr);
+        c.catch_up_below_threshold = catch_up;
+        ReplanningPolicy policy(c);
+        Costmap m(w, h, 0.05);
+        std::uniform_int_distribution<int> cost(0, 200), pick(0, 99), delta(-60, 60);
+        for (auto& v : m.cells) v = static_cast<std::uint8_t>(cost(rng));
+        const Cell start{0, 0}, goal{w - 1, h - 1};
+        m.at(start) = m.at(goal) = 0;
+        REQUIRE(policy.request(m, start, goal).stats.reason == Reason::kInitial);
+        Costmap next = m;
+        std::size_t expected = 0, differing = 0;
+        for (std::size_t i = 0; i < next.size(); ++i) {
+          if (pick(rng) >= 7 || static_cast<int>(i) == static_cast<int>(next.index(goal))) continue;
+          const int v = std::clamp(int{next.cells[i]} + delta(rng), 0, 200);
+          next.cells[i] = static_cast<std::uint8_t>(v);
+          expected += std::abs(v - int{m.cells[i]}) > thr;
+          differing += v != int{m.cells[i]};
+        }
+        INFO(w << "x" << h << " threshold " << thr << " catch-up " << catch_up);
+        REQUIRE(expected > 0);
+        const auto r = policy.request(next, start, goal);
+        CHECK(r.stats.changed_cells == expected);
+        CHECK(r.stats.fed_cells == (catch_up ? differing : expected));
+        if (catch_up) CHECK(policy.used().cells == next.cells);
       }
-      INFO(w << "x" << h << " threshold " << thr);
-      CHECK(policy.request(next, start, goal).stats.changed_cells == expected);
     }
   }
 }

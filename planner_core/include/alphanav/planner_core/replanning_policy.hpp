@@ -91,8 +91,10 @@ class ReplanningPolicy {
  private:
   PolicyResult plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason, PolicyStats stats);
   PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats);
-  /// Cells differing by more than `threshold` from the used costs.
-  void diff(const Costmap& map, int threshold, std::vector<CellChange>& out) const;
+  /// The number of cells differing by more than `threshold` from the used
+  /// costs; `out` gets those cells, or, with `catch_up` and any such cell,
+  /// every cell that differs at all.
+  std::size_t diff(const Costmap& map, int threshold, bool catch_up, std::vector<CellChange>& out);
   void finish(PolicyResult& result, double resolution);
   /// Keeps `path` as the one to reuse, with its cost from every waypoint on.
   void remember(const GridPath& path);
@@ -108,6 +110,7 @@ class ReplanningPolicy {
   std::size_t progress_ = 0;            // index in previous_ the robot was last matched to
   std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
+  std::vector<std::size_t> diff_pages_;  // first cells of the last diff's 4 KiB pages that differ at all
 };
 
 }  // namespace alphanav::planner_core
