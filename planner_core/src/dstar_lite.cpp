@@ -141,6 +141,7 @@ void DStarLite::requeue_invalidated() {
 }
 
 void DStarLite::compute_shortest_path() {
+  ++field_version_;
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -196,6 +197,7 @@ void DStarLite::compute_shortest_path() {
 GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   check_request(map, start, goal);
   stats_ = {};
+  ++field_version_;
   if (nodes_.size() != map.size()) {
     open_.clear();
     nodes_.assign(map.size(), Node{kInf, kInf, 0});
@@ -235,6 +237,7 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
     compute_shortest_path();
     extend_k1_ = 0.0;
   }
+  keep_field_path();  // the path, and what a guided search looks up later
   return path();
 }
 
@@ -251,6 +254,7 @@ void DStarLite::repair() {
     guided_search();
   } else {
     compute_shortest_path();
+    keep_field_path();
   }
 }
 
@@ -278,6 +282,7 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
     if (guided_next_) return;
   }
   // The field catches up with every deferred cell.
+  ++field_version_;
   flush_.clear();
   for (const std::uint32_t i : deferred_) {
     is_deferred_[i] = 0;
@@ -347,8 +352,18 @@ bool DStarLite::field_next(std::uint32_t s, int x, int y, std::uint32_t& v, int&
 }
 
 DStarLite::Value DStarLite::walk_field(std::uint32_t s, Cell c, std::vector<Cell>& out) const {
+  const FieldPath& fp = field_path_;
+  const bool cached = fp.version == field_version_ && !fp.cells.empty();
   Value walked = 0;
   for (std::size_t n = 0; s != s_goal_; ++n) {
+    if (cached) {
+      // The field's path from a vertex is a function of the field: from one
+      // on the kept path on, it is the kept path.
+      if (const auto it = fp.index.find(s); it != fp.index.end()) {
+        for (std::size_t i = it->second + 1; i < fp.cells.size(); ++i) out.push_back(map_.cell_of(fp.cells[i]));
+        return add(walked, fp.rest[it->second]);
+      }
+    }
     std::uint32_t next = s;
     int nx = c.x, ny = c.y;
     if (n >= map_.size() || !field_next(s, c.x, c.y, next, nx, ny))

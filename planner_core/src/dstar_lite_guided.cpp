@@ -68,12 +68,69 @@ ALPHANAV_HOT bool DStarLite::exact(std::uint32_t s, int x, int y, const Key& top
   return n.stamp == search_id_ && n.g == n.rhs && n.g != kInf && key(n, x, y) < top;
 }
 
+void DStarLite::keep_field_path() {
+  FieldPath& fp = field_path_;
+  if (fp.version != field_version_) {
+    fp.version = field_version_;
+    fp.cells.clear();
+    fp.rest.clear();
+    fp.index.clear();
+    std::vector<Cell> walked{start_};
+    if (g(s_start_) != kInf) {
+      try {
+        walk_field(s_start_, start_, walked);
+      } catch (const NoPath&) {
+        walked.clear();  // an inconsistent field: nothing to keep, every walk goes step by step
+      }
+    }
+    if (walked.size() > 1) {
+      const std::size_t n = walked.size();
+      fp.cells.resize(n);
+      fp.rest.assign(n, 0);
+      fp.index.reserve(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        fp.cells[i] = static_cast<std::uint32_t>(map_.index(walked[i]));
+        fp.index.emplace(fp.cells[i], static_cast<std::uint32_t>(i));
+      }
+      for (std::size_t i = n - 1; i-- > 0;) {
+        const bool diagonal = walked[i].x != walked[i + 1].x && walked[i].y != walked[i + 1].y;
+        fp.rest[i] = add(fp.rest[i + 1], step(fp.cells[i + 1], diagonal));
+      }
+    }
+  }
+}
+
+void DStarLite::prepare_field_path() {
+  keep_field_path();
+  FieldPath& fp = field_path_;
+  const detail::GridView now{current_.cells.data(), weights_.data(), current_.width, current_.height};
+  const auto W = static_cast<std::int64_t>(map_.width);
+  // The same test intact() makes step by step: a step into a deferred cell,
+  // or a diagonal past a corner blocked now, breaks the walk from any
+  // earlier vertex.
+  fp.intact_from = 0;
+  for (std::size_t k = fp.cells.size(); k-- > 1;) {
+    const std::uint32_t v = fp.cells[k], u = fp.cells[k - 1];
+    const std::int64_t ux = u % W, uy = u / W, vx = v % W, vy = v / W;
+    const bool corner_blocked = ux != vx && uy != vy && !(now.free(uy * W + vx) && now.free(vy * W + ux));
+    if (current_.cells[v] != map_.cells[v] || corner_blocked) {
+      fp.intact_from = k;
+      break;
+    }
+  }
+}
+
 bool DStarLite::intact(std::uint32_t s, int x, int y) {
   const detail::GridView now{current_.cells.data(), weights_.data(), current_.width, current_.height};
   const auto W = static_cast<std::int64_t>(map_.width);
+  const FieldPath& fp = field_path_;
   chain_.clear();
   bool ok = true;
   for (;;) {
+    if (const auto it = fp.index.find(s); it != fp.index.end()) {
+      ok = it->second >= fp.intact_from;
+      break;
+    }
     GuidedNode& n = guided_touch(s);
     if ((n.stamp & kChecked) != 0) {
       ok = (n.stamp & kIntact) != 0;
@@ -103,6 +160,7 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
 
 void DStarLite::guided_search() {
   prepare_guided();
+  prepare_field_path();
   const detail::GridView view{current_.cells.data(), weights_.data(), current_.width, current_.height};
   const auto W = static_cast<std::uint32_t>(current_.width);
   const Key top = open_.empty() ? Key{INFINITY, INFINITY} : open_.top_key();

@@ -46,6 +46,7 @@
 
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -95,6 +96,8 @@ class DStarLite : public Planner {
   double field_margin() const { return field_margin_; }
   /// Whether the last repair was the guided search (the field left as it was).
   bool last_repair_guided() const { return guided_answer_; }
+  /// Whether the repair() that follows apply() will be the guided search.
+  bool next_repair_guided() const { return guided_next_; }
 
   bool has_plan() const { return planned_; }
   Cell goal() const { return goal_; }
@@ -146,6 +149,10 @@ class DStarLite : public Planner {
   void prepare_guided();
   GuidedNode& guided_touch(std::uint32_t s);
   bool exact(std::uint32_t s, int x, int y, const Key& top) const;
+  /// Walks (once per field state) the field's path from the start to the goal.
+  void keep_field_path();
+  /// keep_field_path(), and finds how much of its end is intact on current_.
+  void prepare_field_path();
   /// Appends the field's path from s (at c) to the goal; returns its cost on map_.
   Value walk_field(std::uint32_t s, Cell c, std::vector<Cell>& out) const;
   /// The field's next step from s: argmin over successors of step + g on map_.
@@ -183,6 +190,19 @@ class DStarLite : public Planner {
   IndexedHeap gopen_;
   std::uint32_t gsearch_id_ = 0;
   std::vector<std::uint32_t> chain_;
+  // The field's path from s_start_, kept while the field stays as it was
+  // (field_version_ counts its changes): walking it costs a guided search
+  // that expands nothing 100–300 µs on the warehouse map, twice (the intact
+  // test and the path's tail); a lookup is a hash probe per step.
+  struct FieldPath {
+    std::uint64_t version = ~std::uint64_t{0};
+    std::vector<std::uint32_t> cells;                        // s_start_ … s_goal_
+    std::vector<Value> rest;                                 // cost on map_ from cells[i] to the goal
+    std::unordered_map<std::uint32_t, std::uint32_t> index;  // vertex → i
+    std::size_t intact_from = 0;  // this search's: the walk from cells[i] is intact iff i >= intact_from
+  };
+  FieldPath field_path_;
+  std::uint64_t field_version_ = 0;
   Cell start_, goal_;  // start_: where the field's keys are measured from
   std::uint32_t s_start_ = 0, s_goal_ = 0;
   Cell last_;
