@@ -22,13 +22,14 @@ using namespace planner_core;
 int bench_replan(const Args& args) {
   const Options o(args,
                   {"--map", "--events", "--pairs", "--threshold", "--runs", "--robot-radius", "--inflation-radius",
-                   "--cost-scaling-factor", "--field-margin"},
+                   "--cost-scaling-factor", "--field-margin", "--guided-budget"},
                   {"--json", "--split"});
   const std::string map_path = o.require("--map");
   const std::string events_path = o.require("--events");
   EpisodeOptions eo;
   eo.diff_threshold = static_cast<int>(o.integer("--threshold", 5));
   eo.field_margin = o.number("--field-margin", 0.0);
+  eo.guided_budget = o.number("--guided-budget", PolicyConfig{}.guided_budget);
   const long long max_pairs = o.integer("--pairs", 0);
   const auto params = inflation_from(o);
   const Costmap source = map_io::to_costmap(map_io::load_occupancy_map(map_path));
@@ -77,6 +78,7 @@ int bench_replan(const Args& args) {
   if (o.has("--json")) {
     j.begin_object().field("map", map_path).field("events", events_path).field("diff_threshold", eo.diff_threshold);
     j.field("field_margin", eo.field_margin);
+    j.field("guided_budget", eo.guided_budget);
     j.key("runs").begin_object();
     for (const auto& run : runs) {
       j.key(run).begin_array();

@@ -17,6 +17,7 @@ PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
     c.algorithm = Algorithm::kDStarLite;
     c.guided_repair = run == "dstar_lite";
     c.field_margin = o.field_margin;
+    c.guided_budget = o.guided_budget;
   } else if (run == "astar_diff" || run == "astar_always") {
     c.algorithm = Algorithm::kAStar;
     c.always_plan = run == "astar_always";

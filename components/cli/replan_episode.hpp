@@ -19,6 +19,7 @@ struct EpisodeOptions {
   int reuse_requests = 4;            ///< unchanged requests before the noise one
   double advance_per_request = 0.1;  ///< [m] 0.2 m/s at 2 Hz
   double field_margin = 0.0;         ///< D* Lite's PolicyConfig::field_margin
+  double guided_budget = 1.0;        ///< D* Lite's PolicyConfig::guided_budget
 };
 
 struct EpisodeRequest {

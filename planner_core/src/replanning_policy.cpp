@@ -173,10 +173,11 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     dstar_->apply(changes, start);
     stats.update_us = us_since(t0);
     t0 = Clock::now();
-    const auto budget = static_cast<std::size_t>(config_.repair_budget *
-                                                 static_cast<double>(std::max<std::size_t>(scratch_expansions_, 1000)));
+    const double mult = dstar_->next_repair_guided() ? config_.guided_budget : config_.repair_budget;
+    const auto budget =
+        static_cast<std::size_t>(mult * static_cast<double>(std::max<std::size_t>(scratch_expansions_, 1000)));
     SearchLimits limits = config_.limits;
-    const bool budgeted = config_.repair_budget > 0 && (limits.max_expansions == 0 || budget < limits.max_expansions);
+    const bool budgeted = mult > 0 && (limits.max_expansions == 0 || budget < limits.max_expansions);
     if (budgeted) limits.max_expansions = budget;
     dstar_->set_limits(limits);
     try {

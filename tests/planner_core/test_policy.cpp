@@ -189,6 +189,25 @@ TEST_CASE("a D* Lite repair over its budget falls back to a new plan, still opti
   CHECK(r2.path.cost == Approx(optimum(m2, {2, 2}, goal)).epsilon(1e-9));
 }
 
+TEST_CASE("the guided search has its own budget: over it a new plan, without one it finishes") {
+  const Cell goal{190, 140};
+  for (const double budget : {0.01, 0.0}) {
+    PolicyConfig c = config(Algorithm::kDStarLite);
+    c.repair_budget = 0.0;  // the guided one alone decides
+    c.guided_budget = budget;
+    ReplanningPolicy policy(c);
+    Costmap m(200, 150, 0.05);
+    REQUIRE(policy.request(m, {2, 2}, goal).stats.reason == Reason::kInitial);
+    for (int y = 0; y < 140; ++y) m.at({100, y}) = cost::kLethal;  // costs only rise
+    const auto r = policy.request(m, {2, 2}, goal);
+    INFO("guided_budget " << budget);
+    CHECK(r.stats.reason == Reason::kReplan);
+    CHECK(r.stats.fallback == (budget > 0));
+    CHECK(r.stats.guided == (budget == 0));
+    CHECK(r.path.cost == Approx(optimum(m, {2, 2}, goal)).epsilon(1e-9));
+  }
+}
+
 // The diff skips equal pages and blocks below the threshold wholesale, and the
 // catch-up revisits only blocks that differ; it must still find exactly the
 // cells a plain cell-by-cell comparison finds, at any map size (partial pages

@@ -47,6 +47,13 @@ struct PolicyConfig {
   /// D* Lite answers a change that only raises costs with its guided search
   /// (a forward A* on the field's cost-to-goal) instead of repairing the field.
   bool guided_repair = true;
+  /// repair_budget for the guided search. Its expansions stay below a new A*
+  /// search's (its heuristic dominates the octile one), so finishing it is
+  /// cheaper than the new plan; but the new plan renews the field, and the
+  /// next change then finds it exact. Measured on the shared events (bench
+  /// replan --guided-budget): 2 and 0 (never) cut the total event time on
+  /// warehouse and tb3 by a fifth to a third, 1 gives the better p50 and p90.
+  double guided_budget = 1.0;
   /// D* Lite's first search covers paths up to this fraction dearer than the
   /// optimum (DStarLite::set_field_margin): slower first plans, faster repairs.
   double field_margin = 0.0;
