@@ -7,6 +7,7 @@ add_library(alphanav_planner_core STATIC
   src/dstar_lite.cpp
   src/dstar_lite_guided.cpp
   src/replanning_policy.cpp
+  src/snapshot_history.cpp
   src/depth_image.cpp
   src/obstacle_layer.cpp
   src/costmap_layers.cpp

@@ -49,6 +49,7 @@ ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
 
 void ReplanningPolicy::reset() {
   has_previous_ = false;
+  exact_revision_.reset();
   previous_ = {};
   progress_ = 0;
 }
@@ -74,41 +75,52 @@ bool block_exceeds(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t th
 }
 }  // namespace
 
-std::size_t ReplanningPolicy::diff(const Costmap& map, int thr, bool catch_up, std::vector<CellChange>& out) {
+std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int thr, bool catch_up,
+                                   std::vector<CellChange>& out) {
   out.clear();
-  diff_pages_.clear();
+  diff_chunks_.clear();
   const std::uint8_t* a = map.cells.data();
   const std::uint8_t* b = used_.cells.data();
-  const std::size_t n = map.size();
   thr = std::clamp(thr, 0, 255);
   // One pass over both maps, which are memory-bound (a second pass for the
-  // catch-up doubled an event's diff). Pages equal byte for byte are skipped
-  // by memcmp at memory speed; in the others, 64-byte blocks past the
-  // threshold give their cells. The pages that differ at all are remembered,
-  // so the catch-up revisits only those.
-  constexpr std::size_t kPage = 4096, kBlock = 64;
-  auto push_cells = [&](std::size_t base, std::size_t len, int above) {
-    for (std::size_t i = base; i < base + len; ++i)
+  // catch-up doubled an event's diff). Chunks of 4 KiB equal byte for byte
+  // are skipped by memcmp at memory speed; in the others, 64-byte blocks past
+  // the threshold give their cells. The chunks that differ at all are
+  // remembered, so the catch-up revisits only those.
+  constexpr std::size_t kChunk = 4096, kBlock = 64;
+  auto push_cells = [&](std::size_t begin, std::size_t end, int above) {
+    for (std::size_t i = begin; i < end; ++i)
       if (std::abs(int{a[i]} - int{b[i]}) > above) out.push_back({static_cast<std::uint32_t>(i), a[i]});
   };
-  auto scan_page = [&](std::size_t page, int above) {
-    const std::size_t page_end = std::min(page + kPage, n);
+  auto scan_chunk = [&](std::size_t begin, std::size_t end, int above) {
     const auto t = static_cast<std::uint8_t>(above);
-    for (std::size_t base = page; base < page_end; base += kBlock) {
-      const std::size_t len = std::min(kBlock, page_end - base);
-      if (len == kBlock && !block_exceeds(a + base, b + base, t)) continue;
-      push_cells(base, len, above);
+    std::size_t i = begin;
+    for (; i + kBlock <= end; i += kBlock)
+      if (block_exceeds(a + i, b + i, t)) push_cells(i, i + kBlock, above);
+    push_cells(i, end, above);  // the ragged end, cell by cell
+  };
+  auto scan_range = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; c += kChunk) {
+      const std::size_t c_end = std::min(c + kChunk, end);
+      if (std::memcmp(a + c, b + c, c_end - c) == 0) continue;
+      diff_chunks_.emplace_back(c, c_end);
+      scan_chunk(c, c_end, thr);
     }
   };
-  for (std::size_t page = 0; page < n; page += kPage) {
-    if (std::memcmp(a + page, b + page, std::min(kPage, n - page)) == 0) continue;
-    diff_pages_.push_back(page);
-    scan_page(page, thr);
+  const auto w = static_cast<std::size_t>(map.width);
+  if (!box.empty()) {
+    const auto x0 = static_cast<std::size_t>(box.x0), x1 = static_cast<std::size_t>(box.x1);
+    const auto y0 = static_cast<std::size_t>(box.y0), y1 = static_cast<std::size_t>(box.y1);
+    if (x0 == 0 && x1 + 1 == w) {
+      scan_range(y0 * w, (y1 + 1) * w);  // whole rows: one range
+    } else {
+      for (std::size_t y = y0; y <= y1; ++y) scan_range(y * w + x0, y * w + x1 + 1);
+    }
   }
   const std::size_t changed = out.size();
   if (changed > 0 && catch_up && thr > 0) {
     out.clear();
-    for (const std::size_t page : diff_pages_) scan_page(page, 0);
+    for (const auto& [begin, end] : diff_chunks_) scan_chunk(begin, end, 0);
   }
   return changed;
 }
@@ -219,7 +231,8 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
   return result;
 }
 
-PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal_in, double goal_tolerance) {
+PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal_in, double goal_tolerance,
+                                       const SnapshotChange* change) {
   PolicyStats stats;
   try {
     if (!map.contains(start))
@@ -231,14 +244,39 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
                            ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) + " map");
     const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution);
 
-    if (config_.always_plan || !has_previous_ || goal != goal_ || !map.same_geometry(used_))
-      return plan_from_scratch(map, start, goal, Reason::kInitial, stats);
+    const std::optional<std::uint64_t> revision =
+        change != nullptr ? std::optional<std::uint64_t>(change->revision) : std::nullopt;
+    if (config_.always_plan || !has_previous_ || goal != goal_ || !map.same_geometry(used_)) {
+      auto result = plan_from_scratch(map, start, goal, Reason::kInitial, stats);
+      exact_revision_ = revision;
+      return result;
+    }
 
     const auto t0 = Clock::now();
-    stats.changed_cells = diff(map, config_.diff_threshold, config_.catch_up_below_threshold, changes_);
+    CellBox box{0, 0, map.width - 1, map.height - 1};
+    if (change != nullptr && exact_revision_ && *exact_revision_ == change->base_revision) {
+      // Outside the window the snapshot is the base, which used_ equals.
+      const CellBox& w = change->window;
+      box = w.empty() ? CellBox{}
+                      : CellBox{std::max(w.x0, 0), std::max(w.y0, 0), std::min(w.x1, map.width - 1),
+                                std::min(w.y1, map.height - 1)};
+    }
+    stats.compared_cells =
+        box.empty() ? 0 : static_cast<std::size_t>(box.x1 - box.x0 + 1) * static_cast<std::size_t>(box.y1 - box.y0 + 1);
+    stats.changed_cells = diff(map, box, config_.diff_threshold, config_.catch_up_below_threshold, changes_);
     stats.fed_cells = changes_.size();
     stats.diff_us = us_since(t0);
-    if (stats.changed_cells > 0) return replan(start, Reason::kReplan, changes_, stats);
+    if (stats.changed_cells > 0) {
+      // Fed every differing cell (the catch-up, or threshold 0): used_ is
+      // now the snapshot. Otherwise it is no snapshot at all.
+      const bool caught_up = config_.catch_up_below_threshold || config_.diff_threshold == 0;
+      auto result = replan(start, Reason::kReplan, changes_, stats);
+      exact_revision_ = caught_up ? revision : std::nullopt;
+      return result;
+    }
+    // Nothing differs at all (not merely below the threshold): used_ is this
+    // snapshot too, and a later window can be relative to it.
+    if (diff_chunks_.empty() && revision) exact_revision_ = revision;
 
     // Unchanged costs: the rest of the previous path, if the robot is on it.
     // Walk forward from where the robot was last matched to the first waypoint

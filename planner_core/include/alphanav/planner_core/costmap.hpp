@@ -29,6 +29,12 @@ struct Cell {
   friend bool operator!=(Cell a, Cell b) { return !(a == b); }
 };
 
+/// An inclusive cell box [x0..x1] × [y0..y1] [cells].
+struct CellBox {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x1 < x0 || y1 < y0; }
+};
+
 struct Costmap {
   int width = 0;                    ///< [cells]
   int height = 0;                   ///< [cells]

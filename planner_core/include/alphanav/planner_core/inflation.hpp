@@ -19,12 +19,6 @@ struct InflationParams {
   double cost_scaling_factor = 3.0;  ///< [1/m]
 };
 
-/// An inclusive cell box [x0..x1] × [y0..y1].
-struct CellBox {
-  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
-  bool empty() const { return x1 < x0 || y1 < y0; }
-};
-
 class Inflator {
  public:
   Inflator(InflationParams params, double resolution);

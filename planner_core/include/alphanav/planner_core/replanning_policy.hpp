@@ -17,11 +17,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "alphanav/planner_core/dstar_lite.hpp"
 #include "alphanav/planner_core/planner.hpp"
+#include "alphanav/planner_core/snapshot_history.hpp"
 
 namespace alphanav::planner_core {
 
@@ -65,10 +67,11 @@ struct PolicyStats {
   Reason reason = Reason::kInitial;
   ErrorCode error = ErrorCode::kNone;
   std::string error_message;
-  std::size_t changed_cells = 0;  ///< cells with |new − used| > diff_threshold
-  std::size_t fed_cells = 0;      ///< cells given to the planner (≥ changed_cells with catch-up)
-  bool fallback = false;          ///< the repair exceeded repair_budget and was replaced by a new plan
-  bool guided = false;            ///< D* Lite answered with its guided search (DStarLite::last_repair_guided)
+  std::size_t changed_cells = 0;   ///< cells with |new − used| > diff_threshold
+  std::size_t compared_cells = 0;  ///< cells the diff read: the map, or the window a SnapshotChange gave
+  std::size_t fed_cells = 0;       ///< cells given to the planner (≥ changed_cells with catch-up)
+  bool fallback = false;           ///< the repair exceeded repair_budget and was replaced by a new plan
+  bool guided = false;             ///< D* Lite answered with its guided search (DStarLite::last_repair_guided)
   std::size_t expanded = 0;
   std::size_t updated = 0;
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< [µs]
@@ -88,9 +91,21 @@ class ReplanningPolicy {
   /// One planning request on a costmap snapshot. `goal_tolerance` [m] as
   /// GetPlan's tolerance. Never throws PlannerError: errors come back in
   /// stats (reason kError) with an empty path, and the next request starts over.
-  PolicyResult request(const Costmap& map, Cell start, Cell goal, double goal_tolerance = 0.0);
+  ///
+  /// `change` (optional) is what the snapshot's producer knows: it is
+  /// revision change->revision and equals change->base_revision outside
+  /// change->window. When the base is exact_revision(), the used costs equal
+  /// the snapshot outside the window, and the diff reads only the window;
+  /// otherwise it reads the whole map. A wrong window is a wrong answer: it
+  /// must hold every cell that differs.
+  PolicyResult request(const Costmap& map, Cell start, Cell goal, double goal_tolerance = 0.0,
+                       const SnapshotChange* change = nullptr);
   /// Forgets the previous request (next one plans from scratch).
   void reset();
+  /// The revision of the snapshot the used costs equal byte for byte: the
+  /// last one planned on from scratch or caught up with (catch_up_below_threshold,
+  /// or threshold 0) that came with a SnapshotChange. nullopt when none.
+  std::optional<std::uint64_t> exact_revision() const { return exact_revision_; }
   const PolicyConfig& config() const { return config_; }
   /// The costs the last plan used (empty before the first).
   const Costmap& used() const { return used_; }
@@ -98,10 +113,10 @@ class ReplanningPolicy {
  private:
   PolicyResult plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason, PolicyStats stats);
   PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats);
-  /// The number of cells differing by more than `threshold` from the used
-  /// costs; `out` gets those cells, or, with `catch_up` and any such cell,
-  /// every cell that differs at all.
-  std::size_t diff(const Costmap& map, int threshold, bool catch_up, std::vector<CellChange>& out);
+  /// The number of cells in `box` differing by more than `threshold` from the
+  /// used costs; `out` gets those cells, or, with `catch_up` and any such
+  /// cell, every cell of the box that differs at all.
+  std::size_t diff(const Costmap& map, const CellBox& box, int threshold, bool catch_up, std::vector<CellChange>& out);
   void finish(PolicyResult& result, double resolution);
   /// Keeps `path` as the one to reuse, with its cost from every waypoint on.
   void remember(const GridPath& path);
@@ -117,7 +132,8 @@ class ReplanningPolicy {
   std::size_t progress_ = 0;            // index in previous_ the robot was last matched to
   std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
-  std::vector<std::size_t> diff_pages_;  // first cells of the last diff's 4 KiB pages that differ at all
+  std::vector<std::pair<std::size_t, std::size_t>> diff_chunks_;  // [begin, end) of the last diff's differing chunks
+  std::optional<std::uint64_t> exact_revision_;
 };
 
 }  // namespace alphanav::planner_core
