@@ -24,15 +24,21 @@ namespace {
 // Table III: a static world, a request every 0.5 s while the robot follows the
 // path at 0.2 m/s to the goal. Returns the total planning time [µs] and the
 // number of requests.
-std::pair<double, int> static_episode(ReplanningPolicy& policy, const Costmap& map, Cell start, Cell goal, int step) {
+// windows: each request says its snapshot is the one planned on (a costmap
+// producer that knows nothing changed); else every diff reads the whole map.
+std::pair<double, int> static_episode(ReplanningPolicy& policy, const Costmap& map, Cell start, Cell goal, int step,
+                                      bool windows) {
   policy.reset();
   double total = 0;
   int requests = 0;
   Cell robot = start;
   std::vector<Cell> route;
+  SnapshotHistory history;
+  history.add(1, {});
   for (int guard = 0; guard < 100000; ++guard) {
+    const SnapshotChange change = history.since(policy.exact_revision());
     const auto t0 = BenchClock::now();
-    const PolicyResult r = policy.request(map, robot, goal);
+    const PolicyResult r = policy.request(map, robot, goal, 0.0, windows ? &change : nullptr);
     total += micros(t0, BenchClock::now());
     ++requests;
     if (r.path.cells.empty()) throw std::runtime_error("static episode: " + r.stats.error_message);
@@ -88,6 +94,7 @@ int bench_paper(const Args& args) {
     Algorithm algo;
     double paper_with, paper_without;
     double with_s = 0, without_s = 0;
+    double with_full_diff_s = 0;  // with the diff, reading the whole map on every request
     int requests = 0;
   };
   Row3 table3[] = {{"Dijkstra", Algorithm::kDijkstra, 14.56, 37.43},
@@ -103,20 +110,24 @@ int bench_paper(const Args& args) {
     PolicyConfig without = with;
     without.always_plan = true;
     ReplanningPolicy pw(with), po(without);
-    std::vector<double> w, wo;
+    std::vector<double> w, wo, wf;
     int n = 0;
     for (const auto& p : pairs) {
       if (max_pairs > 0 && n >= max_pairs) break;
       ++n;
-      const auto [tw, rq] = static_episode(pw, map, p.start, p.goal, step);
-      const auto [to, rq2] = static_episode(po, map, p.start, p.goal, step);
+      const auto [tw, rq] = static_episode(pw, map, p.start, p.goal, step, true);
+      const auto [tf, rq1] = static_episode(pw, map, p.start, p.goal, step, false);
+      const auto [to, rq2] = static_episode(po, map, p.start, p.goal, step, true);
       w.push_back(tw * 1e-6);
+      wf.push_back(tf * 1e-6);
       wo.push_back(to * 1e-6);
+      (void)rq1;
       row.requests += rq;
       (void)rq2;
     }
     row.with_s = quantile(w, 0.5);
     row.without_s = quantile(wo, 0.5);
+    row.with_full_diff_s = quantile(wf, 0.5);
     row.requests /= std::max(1, n);
   }
 
@@ -138,6 +149,7 @@ int bench_paper(const Args& args) {
           .field("paper_without_s", r.paper_without)
           .field("ours_with_s", r.with_s)
           .field("ours_without_s", r.without_s)
+          .field("ours_with_full_diff_s", r.with_full_diff_s)
           .field("requests_per_episode", r.requests)
           .end_object();
     }
@@ -154,12 +166,15 @@ int bench_paper(const Args& args) {
                   r.paper[2], r.paper[3], r.ours[0] * 1e3, r.ours[1] * 1e3, r.ours[2] * 1e3, r.ours[3] * 1e3);
     std::printf("\nTable III (static world, requests at 2 Hz, robot at 0.2 m/s to the goal; medians over %zu pairs)\n",
                 pairs.size());
-    std::printf("%-9s | %-28s | %-40s\n", "", "paper: total planning [s]", "alphanav: total planning [ms]");
-    std::printf("%-9s | %13s %14s | %13s %14s %10s\n", "planner", "with diff", "without", "with diff", "without",
-                "requests");
+    std::printf("%-9s | %-28s | %-56s\n", "", "paper: total planning [s]", "alphanav: total planning [ms]");
+    std::printf("%-9s | %13s %14s | %13s %15s %14s %10s\n", "planner", "with diff", "without", "with diff",
+                "(whole-map diff)", "without", "requests");
     for (const auto& r : table3)
-      std::printf("%-9s | %13.2f %14.2f | %13.3f %14.3f %10d\n", r.name, r.paper_with, r.paper_without, r.with_s * 1e3,
-                  r.without_s * 1e3, r.requests);
+      std::printf("%-9s | %13.2f %14.2f | %13.3f %15.3f %14.3f %10d\n", r.name, r.paper_with, r.paper_without,
+                  r.with_s * 1e3, r.with_full_diff_s * 1e3, r.without_s * 1e3, r.requests);
+    std::printf(
+        "(with diff: each request says its snapshot is the one planned on, as a costmap producer that knows\n"
+        " nothing changed would; whole-map diff: no such word, every request compares the whole map)\n");
     std::printf("\npath costs vs the events' optimal costs: %zu mismatches\n", mismatches);
   }
   return mismatches == 0 ? 0 : 3;

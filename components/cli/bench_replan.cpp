@@ -23,13 +23,14 @@ int bench_replan(const Args& args) {
   const Options o(args,
                   {"--map", "--events", "--pairs", "--threshold", "--runs", "--robot-radius", "--inflation-radius",
                    "--cost-scaling-factor", "--field-margin", "--guided-budget"},
-                  {"--json", "--split"});
+                  {"--json", "--split", "--full-diff"});
   const std::string map_path = o.require("--map");
   const std::string events_path = o.require("--events");
   EpisodeOptions eo;
   eo.diff_threshold = static_cast<int>(o.integer("--threshold", 5));
   eo.field_margin = o.number("--field-margin", 0.0);
   eo.guided_budget = o.number("--guided-budget", PolicyConfig{}.guided_budget);
+  eo.snapshot_windows = !o.has("--full-diff");
   const long long max_pairs = o.integer("--pairs", 0);
   const auto params = inflation_from(o);
   const Costmap source = map_io::to_costmap(map_io::load_occupancy_map(map_path));
@@ -79,6 +80,7 @@ int bench_replan(const Args& args) {
     j.begin_object().field("map", map_path).field("events", events_path).field("diff_threshold", eo.diff_threshold);
     j.field("field_margin", eo.field_margin);
     j.field("guided_budget", eo.guided_budget);
+    j.field("snapshot_windows", eo.snapshot_windows);
     j.key("runs").begin_object();
     for (const auto& run : runs) {
       j.key(run).begin_array();
@@ -90,6 +92,7 @@ int bench_replan(const Args& args) {
             .field("us", r.us)
             .field("expanded", r.expanded)
             .field("changed_cells", r.changed_cells)
+            .field("compared_cells", r.compared_cells)
             .field("updated", r.updated)
             .field("guided", r.guided)
             .field("fallback", r.fallback)

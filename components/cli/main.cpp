@@ -28,8 +28,10 @@ commands:
                   drive a step pattern and print what to measure to fit the motor calibration
   bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
                   a planner against Moving AI optimal lengths (exit 3 on a mismatch)
-  bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--field-margin F] [--guided-budget B] [--json] [--split]
-                  the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra
+  bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--field-margin F]
+               [--guided-budget B] [--full-diff] [--json] [--split]
+                  the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra;
+                  --full-diff: no snapshot windows, every diff reads the whole map
   bench paper [--shared DIR] [--pairs N] [--json]
                   the seed paper's Tables II and III on tb3_sandbox
   bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]

@@ -40,6 +40,8 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
   Costmap base;
   inflator.inflate(source, base);
   std::mt19937 rng(42);
+  SnapshotHistory history;
+  std::uint64_t revision = 0;
   const int step = std::max(1, static_cast<int>(std::lround(o.advance_per_request / source.resolution)));
   int pairs = 0;
   for (std::size_t i = 0; i + 1 < events.size(); ++i) {
@@ -49,9 +51,18 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
     if (max_pairs > 0 && pairs >= max_pairs) break;
     ++pairs;
     policy.reset();
+    history.clear();
+    const Costmap* published = nullptr;
+    // A new snapshot (untimed: the producer's side): its revision, and where
+    // it differs from the one before.
+    auto publish = [&](const Costmap& snapshot) {
+      history.add(++revision, published ? differing_box(*published, snapshot) : CellBox{});
+      published = &snapshot;
+    };
     auto request = [&](const Costmap& map, Cell robot, Cell goal, const char* kind, double opt) {
+      const SnapshotChange change = history.since(policy.exact_revision());
       const auto t0 = BenchClock::now();
-      const PolicyResult r = policy.request(map, robot, goal);
+      const PolicyResult r = policy.request(map, robot, goal, 0.0, o.snapshot_windows ? &change : nullptr);
       EpisodeRequest q;
       q.us = micros(t0, BenchClock::now());
       q.pair = e1.id;
@@ -66,6 +77,7 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
       q.search_us = r.stats.search_us;
       q.extract_us = r.stats.extract_us;
       q.changed_cells = r.stats.changed_cells;
+      q.compared_cells = r.stats.compared_cells;
       q.cost = r.path.cost;
       q.opt_cost = opt;
       q.error = r.stats.error_message;
@@ -74,6 +86,7 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
     };
     // The episode starts where event 1's robot stands (its path is what the
     // obstacles are dropped onto).
+    publish(base);
     const PolicyResult first = request(base, e1.robot, e1.goal, "initial", e1.opt_cost_before);
     Cell robot = e1.robot;
     for (int k = 1; k <= o.reuse_requests && !first.path.cells.empty(); ++k) {
@@ -91,14 +104,20 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
       const int c = base.cells[k];
       if (c < 240) noisy.cells[k] = static_cast<std::uint8_t>(std::clamp(c + delta(rng), 0, 240));
     }
+    publish(noisy);
     request(noisy, robot, e1.goal, "noise", NAN);
-    Costmap src = source, costmap = base;
-    for (const auto* e : {&e1, &e2}) {
+    // Two buffers, so the producer can compare each snapshot with the last.
+    Costmap src = source, event_maps[2] = {base, base};
+    for (int k = 0; k < 2; ++k) {
+      const auto* e = k == 0 ? &e1 : &e2;
       for (int y = e->obstacle.y0; y <= e->obstacle.y1; ++y)
         for (int x = e->obstacle.x0; x <= e->obstacle.x1; ++x) src.at({x, y}) = cost::kLethal;
-      inflator.reinflate(src, e->obstacle, costmap);
-      request(costmap, e->robot, e->goal, e == &e1 ? "event1" : "event2", e->opt_cost_after);
+      if (k == 1) event_maps[1] = event_maps[0];
+      inflator.reinflate(src, e->obstacle, event_maps[k]);
+      publish(event_maps[k]);
+      request(event_maps[k], e->robot, e->goal, k == 0 ? "event1" : "event2", e->opt_cost_after);
     }
+    const Costmap& costmap = event_maps[1];
     request(costmap, e2.robot, e1.start, "goal_change", NAN);
   }
   return out;

@@ -1,6 +1,8 @@
 // One "two obstacles dropped onto the path" episode per event pair, at 2 Hz:
 // initial plan, unchanged requests while the robot advances 0.1 m per request
 // (0.2 m/s), a below-threshold noise request, event 1, event 2, goal change.
+// The snapshots are numbered as a producer would (base, noisy, event 1,
+// event 2), each with the box where it differs from the one before.
 #pragma once
 
 #include <algorithm>
@@ -20,6 +22,10 @@ struct EpisodeOptions {
   double advance_per_request = 0.1;  ///< [m] 0.2 m/s at 2 Hz
   double field_margin = 0.0;         ///< D* Lite's PolicyConfig::field_margin
   double guided_budget = 1.0;        ///< D* Lite's PolicyConfig::guided_budget
+  /// Each request says where its snapshot differs from the one the policy's
+  /// used costs equal (planner_core::SnapshotHistory), as a costmap producer
+  /// that knows what it changed does; false: every diff reads the whole map.
+  bool snapshot_windows = true;
 };
 
 struct EpisodeRequest {
@@ -28,8 +34,9 @@ struct EpisodeRequest {
   std::string reason;  ///< what the policy decided
   double us = 0;       ///< wall time of the request [µs]
   std::size_t expanded = 0, updated = 0, changed_cells = 0;
-  bool guided = false;    ///< D* Lite answered with its guided search
-  bool fallback = false;  ///< the repair went over budget and a new plan replaced it
+  std::size_t compared_cells = 0;  ///< cells the diff read
+  bool guided = false;             ///< D* Lite answered with its guided search
+  bool fallback = false;           ///< the repair went over budget and a new plan replaced it
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< the policy's own split [µs]
   double cost = 0;
   double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests

@@ -109,7 +109,16 @@ class PlannerServer : public runtime::Node {
       return;
     }
     try {
-      costmap_ = ros_conversions::to_costmap(g, encoding_);
+      Costmap next = ros_conversions::to_costmap(g, encoding_);
+      // Where this snapshot differs from the last, found here as it arrives,
+      // so a request's diff reads only that (SnapshotHistory).
+      if (costmap_ && costmap_->same_geometry(next)) {
+        snapshots_.add(++revision_, differing_box(*costmap_, next));
+      } else {
+        snapshots_.clear();
+        snapshots_.add(++revision_, {});
+      }
+      costmap_ = std::move(next);
       frame_ = g.header().frame_id();
       stamp_ = ros_conversions::to_seconds(g.header().stamp());
       costmap_error_.reset();
@@ -168,9 +177,11 @@ class PlannerServer : public runtime::Node {
     if (auto error = check(req, start, goal)) {
       fail(stats, *error);
     } else {
-      const PolicyResult r = policy_->request(*costmap_, start, goal, req.tolerance());
+      const SnapshotChange change = snapshots_.since(policy_->exact_revision());
+      const PolicyResult r = policy_->request(*costmap_, start, goal, req.tolerance(), &change);
       stats.reason(reason_name(r.stats.reason));
       stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
+      stats.compared_cells(static_cast<std::uint32_t>(r.stats.compared_cells));
       stats.expanded(r.stats.expanded);
       stats.updated(r.stats.updated);
       stats.diff_us(r.stats.diff_us);
@@ -247,6 +258,8 @@ class PlannerServer : public runtime::Node {
   double costmap_timeout_ = 5.0;
   ros_conversions::OccupancyEncoding encoding_ = ros_conversions::OccupancyEncoding::kNav2Costmap;
   std::optional<Costmap> costmap_;
+  SnapshotHistory snapshots_;  // of the costmaps received: where each differs from the last
+  std::uint64_t revision_ = 0;
   std::optional<RequestError> costmap_error_;
   std::string frame_ = "map";
   double stamp_ = 0;

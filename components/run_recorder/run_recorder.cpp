@@ -208,6 +208,7 @@ class RunRecorder : public runtime::Node {
       j.field("reason", s.reason()).field("algorithm", s.algorithm());
       if (!s.repair().empty()) j.field("repair", s.repair());
       j.field("changed_cells", static_cast<std::size_t>(s.changed_cells()));
+      j.field("compared_cells", static_cast<std::size_t>(s.compared_cells()));
       j.field("expanded", static_cast<std::size_t>(s.expanded()));
       j.field("updated", static_cast<std::size_t>(s.updated()));
       j.field("diff_us", s.diff_us()).field("update_us", s.update_us());

@@ -115,6 +115,7 @@ TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPla
   auto reuse = h.plan(mid.x(), mid.y(), 4.0, 2.0);
   CHECK(h.stats_of(2).reason() == "reuse");
   CHECK(h.stats_of(2).expanded() == 0);
+  CHECK(h.stats_of(2).compared_cells() == 0);  // no costmap since the plan: nothing to read
   CHECK(reuse.plan().poses().size() < res.plan().poses().size());
 
   // A wall appears across the straight line: costs only rose, so D* Lite's
@@ -127,6 +128,7 @@ TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPla
   CHECK(s.reason() == "replan");
   CHECK(s.repair() == "guided");
   CHECK(s.changed_cells() == 60);
+  CHECK(s.compared_cells() == 60);  // the box the wall changed, not the map
   const auto mid_cell = *costmap.world_to_cell(mid.x(), mid.y());
   INFO("mid " << mid.x() << "," << mid.y() << " cell " << mid_cell.x << "," << mid_cell.y);
   CHECK(s.path_cost() == Approx(optimum(costmap, mid_cell, {100, 60})).epsilon(1e-9));
