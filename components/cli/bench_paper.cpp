@@ -26,10 +26,15 @@ namespace {
 // number of requests.
 // windows: each request says its snapshot is the one planned on (a costmap
 // producer that knows nothing changed); else every diff reads the whole map.
-std::pair<double, int> static_episode(ReplanningPolicy& policy, const Costmap& map, Cell start, Cell goal, int step,
-                                      bool windows) {
+struct StaticEpisode {
+  double total_us = 0;  // every request
+  double first_us = 0;  // the first plan alone
+  int requests = 0;
+};
+StaticEpisode static_episode(ReplanningPolicy& policy, const Costmap& map, Cell start, Cell goal, int step,
+                             bool windows) {
   policy.reset();
-  double total = 0;
+  double total = 0, first = 0;
   int requests = 0;
   Cell robot = start;
   std::vector<Cell> route;
@@ -39,7 +44,9 @@ std::pair<double, int> static_episode(ReplanningPolicy& policy, const Costmap& m
     const SnapshotChange change = history.since(policy.exact_revision());
     const auto t0 = BenchClock::now();
     const PolicyResult r = policy.request(map, robot, goal, 0.0, windows ? &change : nullptr);
-    total += micros(t0, BenchClock::now());
+    const double us = micros(t0, BenchClock::now());
+    if (requests == 0) first = us;
+    total += us;
     ++requests;
     if (r.path.cells.empty()) throw std::runtime_error("static episode: " + r.stats.error_message);
     if (route.empty()) route = r.path.cells;  // the robot follows the first plan
@@ -47,7 +54,7 @@ std::pair<double, int> static_episode(ReplanningPolicy& policy, const Costmap& m
     const std::size_t at = static_cast<std::size_t>(requests) * static_cast<std::size_t>(step);
     robot = at < route.size() ? route[at] : goal;
   }
-  return {total, requests};
+  return {total, first, requests};
 }
 
 }  // namespace
@@ -95,6 +102,9 @@ int bench_paper(const Args& args) {
     double paper_with, paper_without;
     double with_s = 0, without_s = 0;
     double with_full_diff_s = 0;  // with the diff, reading the whole map on every request
+    // without ÷ the first plan with the diff: the ratio if every later request
+    // were free, which no reuse can beat (median over pairs)
+    double free_reuse_bound = 0;
     int requests = 0;
   };
   Row3 table3[] = {{"Dijkstra", Algorithm::kDijkstra, 14.56, 37.43},
@@ -110,24 +120,25 @@ int bench_paper(const Args& args) {
     PolicyConfig without = with;
     without.always_plan = true;
     ReplanningPolicy pw(with), po(without);
-    std::vector<double> w, wo, wf;
+    std::vector<double> w, wo, wf, bound;
     int n = 0;
     for (const auto& p : pairs) {
       if (max_pairs > 0 && n >= max_pairs) break;
       ++n;
-      const auto [tw, rq] = static_episode(pw, map, p.start, p.goal, step, true);
-      const auto [tf, rq1] = static_episode(pw, map, p.start, p.goal, step, false);
-      const auto [to, rq2] = static_episode(po, map, p.start, p.goal, step, true);
-      w.push_back(tw * 1e-6);
-      wf.push_back(tf * 1e-6);
-      wo.push_back(to * 1e-6);
-      (void)rq1;
+      const StaticEpisode ew = static_episode(pw, map, p.start, p.goal, step, true);
+      const StaticEpisode ef = static_episode(pw, map, p.start, p.goal, step, false);
+      const StaticEpisode ea = static_episode(po, map, p.start, p.goal, step, true);
+      w.push_back(ew.total_us * 1e-6);
+      wf.push_back(ef.total_us * 1e-6);
+      wo.push_back(ea.total_us * 1e-6);
+      bound.push_back(ea.total_us / ew.first_us);
+      const int rq = ew.requests;
       row.requests += rq;
-      (void)rq2;
     }
     row.with_s = quantile(w, 0.5);
     row.without_s = quantile(wo, 0.5);
     row.with_full_diff_s = quantile(wf, 0.5);
+    row.free_reuse_bound = quantile(bound, 0.5);
     row.requests /= std::max(1, n);
   }
 
@@ -150,6 +161,7 @@ int bench_paper(const Args& args) {
           .field("ours_with_s", r.with_s)
           .field("ours_without_s", r.without_s)
           .field("ours_with_full_diff_s", r.with_full_diff_s)
+          .field("free_reuse_bound", r.free_reuse_bound)
           .field("requests_per_episode", r.requests)
           .end_object();
     }
@@ -175,6 +187,9 @@ int bench_paper(const Args& args) {
     std::printf(
         "(with diff: each request says its snapshot is the one planned on, as a costmap producer that knows\n"
         " nothing changed would; whole-map diff: no such word, every request compares the whole map)\n");
+    for (const auto& r : table3)
+      std::printf("%-9s: without / with diff %.1fx; were every request after the first free, at most %.1fx\n", r.name,
+                  r.without_s / r.with_s, r.free_reuse_bound);
     std::printf("\npath costs vs the events' optimal costs: %zu mismatches\n", mismatches);
   }
   return mismatches == 0 ? 0 : 3;
