@@ -1,7 +1,6 @@
 #include "alphanav/planner_core/astar.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "alphanav/planner_core/grid_moves.hpp"
@@ -49,9 +48,7 @@ GridPath AStarPlanner::plan(const Costmap& map, Cell start, Cell goal) {
       closed_[i] = 0;
     }
   };
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                             std::chrono::duration<double>(limits_.max_seconds));
+  const SearchBudget budget(limits_);
   touch(s);
   g_[s] = 0.0;
   open_.push(s, {h(s), 0.0});
@@ -60,10 +57,7 @@ GridPath AStarPlanner::plan(const Costmap& map, Cell start, Cell goal) {
     if (u == t) break;
     closed_[u] = 1;
     ++stats_.expanded;
-    if (limits_.max_expansions != 0 && stats_.expanded > limits_.max_expansions)
-      throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
-    if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
-      throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
+    budget.check(stats_.expanded);
     const double gu = g_[u];
     detail::for_each_successor(view, u, [&](std::uint32_t v, double c) {
       touch(v);

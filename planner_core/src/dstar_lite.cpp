@@ -1,7 +1,6 @@
 #include "alphanav/planner_core/dstar_lite.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -143,9 +142,7 @@ void DStarLite::requeue_invalidated() {
 void DStarLite::compute_shortest_path() {
   ++field_version_;
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                             std::chrono::duration<double>(limits_.max_seconds));
+  const SearchBudget budget(limits_);
   const std::size_t first = stats_.expanded;
   const auto W = static_cast<std::uint32_t>(map_.width);
   auto must_continue = [&] {
@@ -169,10 +166,7 @@ void DStarLite::compute_shortest_path() {
       // Checked once per settle (the clock once per 1024): stale-key pops and
       // lazy raises do not advance the count, so checking them would read the
       // clock on every such pop while the count sits on a multiple of 1024.
-      if (limits_.max_expansions != 0 && stats_.expanded - first > limits_.max_expansions)
-        throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
-      if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
-        throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
+      budget.check(stats_.expanded - first);
       nu.g = nu.rhs;
       open_.remove(u);
       const Value gu = nu.g;

@@ -25,7 +25,6 @@
 // It stops at the first popped vertex that is exact and whose field path to
 // the goal crosses no deferred change: that path costs g*(u) on current_ too,
 // so g_forward(u) + g*(u) = f(u) ≤ every other f, the optimum.
-#include <chrono>
 #include <cmath>
 
 #include "alphanav/planner_core/dstar_lite.hpp"
@@ -171,9 +170,7 @@ void DStarLite::guided_search() {
     const double bound = top.k1 - value(heuristic(start_, {x, y})) - km;
     return value(gv) + std::max(bound, value(heuristic({x, y}, goal_)));
   };
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                             std::chrono::duration<double>(limits_.max_seconds));
+  const SearchBudget budget(limits_);
   const auto s = static_cast<std::uint32_t>(current_.index(request_start_));
   auto no_path = [&] {
     return NoPath("no path from " + dstar_detail::cell_text(request_start_) + " to " + dstar_detail::cell_text(goal_));
@@ -198,10 +195,7 @@ void DStarLite::guided_search() {
       break;
     }
     ++stats_.expanded;
-    if (limits_.max_expansions != 0 && stats_.expanded > limits_.max_expansions)
-      throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
-    if (limits_.max_seconds > 0.0 && (stats_.expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline)
-      throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
+    budget.check(stats_.expanded);
     const Value gu = nu.g;
     detail::for_each_successor(view, u, ux, uy, [&](std::uint32_t v, double, int vx, int vy) {
       GuidedNode& nv = guided_touch(v);

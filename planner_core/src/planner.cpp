@@ -127,4 +127,12 @@ Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double 
   return found;
 }
 
+void SearchBudget::over_expansions() const {
+  throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
+}
+
+void SearchBudget::over_time() const {
+  throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
+}
+
 }  // namespace alphanav::planner_core

@@ -35,6 +35,13 @@ TEMPLATE_TEST_CASE("every planner reports typed errors", "", AStarPlanner, DStar
   Costmap open(200, 200, 0.05);
   planner.set_limits({10, 0.0});
   CHECK_THROWS_AS(planner.plan(open, {0, 0}, {199, 199}), Timeout);
+  CHECK_THROWS_WITH(planner.plan(open, {0, 0}, {199, 199}), Catch::Contains("after 10 expansions"));
+  // So does a deadline (read every 1024 expansions: a wall makes thousands).
+  for (int y = 0; y < 199; ++y) open.at({100, y}) = cost::kLethal;
+  planner.set_limits({0, 1e-9});
+  CHECK_THROWS_WITH(planner.plan(open, {0, 0}, {199, 0}), Catch::Contains("search exceeded"));
+  planner.set_limits({});
+  CHECK_NOTHROW(planner.plan(open, {0, 0}, {199, 0}));
 }
 
 TEST_CASE("no corner cutting: a diagonal needs both side cells free") {

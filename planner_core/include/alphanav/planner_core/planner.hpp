@@ -30,6 +30,28 @@ struct SearchLimits {
   double max_seconds = 0.0;        ///< [s] 0: no deadline
 };
 
+/// One search's limits while it runs, the deadline fixed at construction.
+class SearchBudget {
+ public:
+  explicit SearchBudget(const SearchLimits& limits)
+      : limits_(limits),
+        deadline_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                         std::chrono::duration<double>(limits.max_seconds))) {}
+  /// Throws Timeout past either limit, given this search's expansions so
+  /// far. The clock is read once per 1024 of them: a call per expansion.
+  void check(std::size_t expanded) const {
+    if (limits_.max_expansions != 0 && expanded > limits_.max_expansions) over_expansions();
+    if (limits_.max_seconds > 0.0 && (expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline_)
+      over_time();
+  }
+
+ private:
+  [[noreturn]] void over_expansions() const;
+  [[noreturn]] void over_time() const;
+  SearchLimits limits_;
+  std::chrono::steady_clock::time_point deadline_;
+};
+
 enum class Algorithm { kDStarLite, kAStar, kDijkstra };
 const char* algorithm_name(Algorithm a);
 /// Parses "dstar_lite" | "astar" | "dijkstra"; throws std::invalid_argument naming the value.
