@@ -56,12 +56,9 @@ class PlannerServer : public runtime::Node {
         declare_parameter("path_deviation_tolerance", 0.5, {"robot farther from the path replans [m]", 0.0, 100.0, {}});
     c.guided_repair = declare_parameter(
         "guided_repair", true, {"D* Lite answers raised costs with a forward search on its cost-to-goal field"});
-    c.repair_budget = declare_parameter(
-        "repair_budget", c.repair_budget,
-        {"a D* Lite repair expanding more than this times the last new plan is replaced by a new plan (0: never)",
-         0.0,
-         1e6,
-         {}});
+    c.repair_budget =
+        declare_parameter("repair_budget", c.repair_budget,
+                          {"repair over this x the last new plan's expansions: a new plan (0: never)", 0.0, 1e6, {}});
     c.guided_budget = declare_parameter("guided_budget", c.guided_budget,
                                         {"repair_budget for D* Lite's guided search (0: never)", 0.0, 1e6, {}});
     c.field_margin =

@@ -47,10 +47,14 @@ void SnapshotHistory::add(std::uint64_t revision, const CellBox& window) {
   while (entries_.size() > capacity_) entries_.pop_front();
 }
 
-bool SnapshotHistory::knows(std::uint64_t base) const {
-  const auto it = std::lower_bound(entries_.begin(), entries_.end(), base,
+std::deque<SnapshotHistory::Entry>::const_iterator SnapshotHistory::find(std::uint64_t revision) const {
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), revision,
                                    [](const Entry& e, std::uint64_t r) { return e.revision < r; });
-  return it != entries_.end() && it->revision == base;
+  return it != entries_.end() && it->revision == revision ? it : entries_.end();
+}
+
+bool SnapshotHistory::knows(std::uint64_t base) const {
+  return find(base) != entries_.end();
 }
 
 SnapshotChange SnapshotHistory::since(std::optional<std::uint64_t> base) const {
@@ -58,10 +62,8 @@ SnapshotChange SnapshotHistory::since(std::optional<std::uint64_t> base) const {
   const std::uint64_t newest = entries_.back().revision;
   // The base must be kept: its window relates it to an older snapshot, the
   // ones after it relate each to the one before.
-  const auto it = base ? std::lower_bound(entries_.begin(), entries_.end(), *base,
-                                          [](const Entry& e, std::uint64_t r) { return e.revision < r; })
-                       : entries_.end();
-  if (it == entries_.end() || it->revision != *base) return {newest, newest, {}};
+  const auto it = base ? find(*base) : entries_.end();
+  if (it == entries_.end()) return {newest, newest, {}};
   SnapshotChange change{newest, *base, {}};
   for (auto e = std::next(it); e != entries_.end(); ++e) change.window = box_union(change.window, e->window);
   return change;

@@ -55,6 +55,8 @@ class SnapshotHistory {
     std::uint64_t revision;
     CellBox window;  // vs the entry before it
   };
+  /// The entry of `revision`, or end().
+  std::deque<Entry>::const_iterator find(std::uint64_t revision) const;
   std::size_t capacity_;
   std::deque<Entry> entries_;
 };
