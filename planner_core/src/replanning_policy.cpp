@@ -78,35 +78,58 @@ bool block_exceeds(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t th
 std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int thr, bool catch_up,
                                    std::vector<CellChange>& out) {
   out.clear();
-  diff_chunks_.clear();
+  identical_ = true;
   const std::uint8_t* a = map.cells.data();
   const std::uint8_t* b = used_.cells.data();
   thr = std::clamp(thr, 0, 255);
+  const auto t = static_cast<std::uint8_t>(thr);
   // One pass over both maps, which are memory-bound (a second pass for the
   // catch-up doubled an event's diff). Chunks of 4 KiB equal byte for byte
-  // are skipped by memcmp at memory speed; in the others, 64-byte blocks past
-  // the threshold give their cells. The chunks that differ at all are
-  // remembered, so the catch-up revisits only those.
+  // are skipped by memcmp at memory speed. A chunk with a cell past the
+  // threshold gives its cells at once: past it, or with the catch-up every
+  // one that differs. A chunk that differs only below it is remembered, and
+  // the catch-up takes its cells only if some other chunk passed.
+  const bool catch_up_now = catch_up && thr > 0;
   constexpr std::size_t kChunk = 4096, kBlock = 64;
+  std::size_t changed = 0;
+  // Cells differing by more than `above`; counts those past the threshold.
   auto push_cells = [&](std::size_t begin, std::size_t end, int above) {
-    for (std::size_t i = begin; i < end; ++i)
-      if (std::abs(int{a[i]} - int{b[i]}) > above) out.push_back({static_cast<std::uint32_t>(i), a[i]});
+    for (std::size_t i = begin; i < end; ++i) {
+      const int d = std::abs(int{a[i]} - int{b[i]});
+      if (d <= above) continue;
+      out.push_back({static_cast<std::uint32_t>(i), a[i]});
+      changed += d > thr;
+    }
   };
   auto scan_chunk = [&](std::size_t begin, std::size_t end, int above) {
-    const auto t = static_cast<std::uint8_t>(above);
+    const auto at = static_cast<std::uint8_t>(above);
     std::size_t i = begin;
     for (; i + kBlock <= end; i += kBlock)
-      if (block_exceeds(a + i, b + i, t)) push_cells(i, i + kBlock, above);
+      if (block_exceeds(a + i, b + i, at)) push_cells(i, i + kBlock, above);
     push_cells(i, end, above);  // the ragged end, cell by cell
+  };
+  auto passes_threshold = [&](std::size_t begin, std::size_t end) {
+    std::size_t i = begin;
+    for (; i + kBlock <= end; i += kBlock)
+      if (block_exceeds(a + i, b + i, t)) return true;
+    for (; i < end; ++i)
+      if (std::abs(int{a[i]} - int{b[i]}) > thr) return true;
+    return false;
   };
   auto scan_range = [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; c += kChunk) {
       const std::size_t c_end = std::min(c + kChunk, end);
       if (std::memcmp(a + c, b + c, c_end - c) == 0) continue;
-      diff_chunks_.emplace_back(c, c_end);
-      scan_chunk(c, c_end, thr);
+      identical_ = false;
+      if (!catch_up_now)
+        scan_chunk(c, c_end, thr);
+      else if (passes_threshold(c, c_end))
+        scan_chunk(c, c_end, 0);
+      else
+        pending_chunks_.emplace_back(c, c_end);
     }
   };
+  pending_chunks_.clear();
   const auto w = static_cast<std::size_t>(map.width);
   if (!box.empty()) {
     const auto x0 = static_cast<std::size_t>(box.x0), x1 = static_cast<std::size_t>(box.x1);
@@ -117,11 +140,8 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
       for (std::size_t y = y0; y <= y1; ++y) scan_range(y * w + x0, y * w + x1 + 1);
     }
   }
-  const std::size_t changed = out.size();
-  if (changed > 0 && catch_up && thr > 0) {
-    out.clear();
-    for (const auto& [begin, end] : diff_chunks_) scan_chunk(begin, end, 0);
-  }
+  if (changed > 0 && catch_up_now)
+    for (const auto& [begin, end] : pending_chunks_) scan_chunk(begin, end, 0);
   return changed;
 }
 
@@ -276,7 +296,7 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     }
     // Nothing differs at all (not merely below the threshold): used_ is this
     // snapshot too, and a later window can be relative to it.
-    if (diff_chunks_.empty() && revision) exact_revision_ = revision;
+    if (identical_ && revision) exact_revision_ = revision;
 
     // Unchanged costs: the rest of the previous path, if the robot is on it.
     // Walk forward from where the robot was last matched to the first waypoint

@@ -132,7 +132,9 @@ class ReplanningPolicy {
   std::size_t progress_ = 0;            // index in previous_ the robot was last matched to
   std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
-  std::vector<std::pair<std::size_t, std::size_t>> diff_chunks_;  // [begin, end) of the last diff's differing chunks
+  bool identical_ = false;  // the last diff found no byte differing
+  // [begin, end) of the last diff's chunks that differ, but only below the threshold
+  std::vector<std::pair<std::size_t, std::size_t>> pending_chunks_;
   std::optional<std::uint64_t> exact_revision_;
 };
 
