@@ -67,14 +67,24 @@ ALPHANAV_HOT bool DStarLite::exact(std::uint32_t s, int x, int y, const Key& top
   return n.stamp == search_id_ && n.g == n.rhs && n.g != kInf && key(n, x, y) < top;
 }
 
+ALPHANAV_HOT bool DStarLite::step_intact(int ux, int uy, std::uint32_t v, int vx, int vy) const {
+  if (current_.cells[v] != map_.cells[v]) return false;
+  // A diagonal also needs its two corner cells free, on the current costs.
+  const detail::GridView now{current_.cells.data(), weights_.data(), current_.width, current_.height};
+  const auto W = static_cast<std::int64_t>(map_.width);
+  return ux == vx || uy == vy || (now.free(std::int64_t{uy} * W + vx) && now.free(std::int64_t{vy} * W + ux));
+}
+
 void DStarLite::keep_field_path() {
   FieldPath& fp = field_path_;
+  if (!guided_enabled_) return;  // only the guided search looks it up
   if (fp.version != field_version_) {
     fp.version = field_version_;
     fp.cells.clear();
     fp.rest.clear();
     fp.index.clear();
-    std::vector<Cell> walked{start_};
+    std::vector<Cell>& walked = fp.walked;
+    walked.assign(1, start_);
     if (g(s_start_) != kInf) {
       try {
         walk_field(s_start_, start_, walked);
@@ -102,17 +112,12 @@ void DStarLite::keep_field_path() {
 void DStarLite::prepare_field_path() {
   keep_field_path();
   FieldPath& fp = field_path_;
-  const detail::GridView now{current_.cells.data(), weights_.data(), current_.width, current_.height};
-  const auto W = static_cast<std::int64_t>(map_.width);
-  // The same test intact() makes step by step: a step into a deferred cell,
-  // or a diagonal past a corner blocked now, breaks the walk from any
-  // earlier vertex.
+  // The test intact() makes step by step: a broken step breaks the walk from
+  // any earlier vertex.
   fp.intact_from = 0;
   for (std::size_t k = fp.cells.size(); k-- > 1;) {
-    const std::uint32_t v = fp.cells[k], u = fp.cells[k - 1];
-    const std::int64_t ux = u % W, uy = u / W, vx = v % W, vy = v / W;
-    const bool corner_blocked = ux != vx && uy != vy && !(now.free(uy * W + vx) && now.free(vy * W + ux));
-    if (current_.cells[v] != map_.cells[v] || corner_blocked) {
+    const Cell u = map_.cell_of(fp.cells[k - 1]), v = map_.cell_of(fp.cells[k]);
+    if (!step_intact(u.x, u.y, fp.cells[k], v.x, v.y)) {
       fp.intact_from = k;
       break;
     }
@@ -120,8 +125,6 @@ void DStarLite::prepare_field_path() {
 }
 
 bool DStarLite::intact(std::uint32_t s, int x, int y) {
-  const detail::GridView now{current_.cells.data(), weights_.data(), current_.width, current_.height};
-  const auto W = static_cast<std::int64_t>(map_.width);
   const FieldPath& fp = field_path_;
   chain_.clear();
   bool ok = true;
@@ -139,12 +142,7 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
     if (s == s_goal_) break;
     std::uint32_t v = s;
     int vx = x, vy = y;
-    if (!field_next(s, x, y, v, vx, vy) || current_.cells[v] != map_.cells[v]) {
-      ok = false;
-      break;
-    }
-    // A diagonal also needs its two corner cells free, on the current costs.
-    if (vx != x && vy != y && !(now.free(y * W + vx) && now.free(vy * W + x))) {
+    if (!field_next(s, x, y, v, vx, vy) || !step_intact(x, y, v, vx, vy)) {
       ok = false;
       break;
     }

@@ -149,7 +149,8 @@ class DStarLite : public Planner {
   void prepare_guided();
   GuidedNode& guided_touch(std::uint32_t s);
   bool exact(std::uint32_t s, int x, int y, const Key& top) const;
-  /// Walks (once per field state) the field's path from the start to the goal.
+  /// Walks (once per field state) the field's path from the start to the
+  /// goal; with the guided repair on only (nothing else looks it up).
   void keep_field_path();
   /// keep_field_path(), and finds how much of its end is intact on current_.
   void prepare_field_path();
@@ -160,6 +161,9 @@ class DStarLite : public Planner {
   /// Whether the field's path from the exact vertex s reaches the goal over
   /// cells no deferred change touched (then it is optimal on current_ too).
   bool intact(std::uint32_t s, int x, int y);
+  /// Whether the field's step from (ux, uy) into v costs the same on current_:
+  /// v not deferred, and a diagonal's corner cells free now.
+  bool step_intact(int ux, int uy, std::uint32_t v, int vx, int vy) const;
   void guided_search();
   Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
   Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
@@ -200,6 +204,7 @@ class DStarLite : public Planner {
     std::vector<Value> rest;                                 // cost on map_ from cells[i] to the goal
     std::unordered_map<std::uint32_t, std::uint32_t> index;  // vertex → i
     std::size_t intact_from = 0;  // this search's: the walk from cells[i] is intact iff i >= intact_from
+    std::vector<Cell> walked;     // scratch for the walk, kept to spare an allocation per plan
   };
   FieldPath field_path_;
   std::uint64_t field_version_ = 0;
