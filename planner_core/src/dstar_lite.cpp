@@ -199,14 +199,16 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
     open_.rebind({pos_.data(), 1});
     mark_.assign(map.size(), 0);
     deferred_.clear();
-    is_deferred_.assign(map.size(), 0);
+    cell_flags_.assign(map.size(), 0);
+    field_path_.marked.clear();
+    field_path_.version = ~std::uint64_t{0};
     search_id_ = 0;
     mark_id_ = 0;
   }
   open_.clear();
   map_ = map;
   current_ = map;
-  for (const std::uint32_t i : deferred_) is_deferred_[i] = 0;
+  for (const std::uint32_t i : deferred_) cell_flags_[i] &= static_cast<std::uint8_t>(~kDeferred);
   deferred_.clear();
   guided_next_ = guided_answer_ = false;
   if (guided_enabled_) prepare_guided();  // allocated with the plan, not in the first repair
@@ -259,10 +261,13 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   guided_next_ = guided_answer_ = false;
   request_start_ = new_start;
   // Recorded before anything can throw: current_ and deferred_ stay in step.
+  field_path_hits_.clear();
   for (const auto& ch : changes) {
     current_.cells[ch.index] = ch.cost;
-    if (ch.cost != map_.cells[ch.index] && !is_deferred_[ch.index]) {
-      is_deferred_[ch.index] = 1;  // once: a cell that keeps changing is listed once
+    std::uint8_t& flags = cell_flags_[ch.index];
+    if ((flags & kOnFieldPath) != 0) field_path_hits_.push_back(ch.index);
+    if (ch.cost != map_.cells[ch.index] && (flags & kDeferred) == 0) {
+      flags |= kDeferred;  // once: a cell that keeps changing is listed once
       deferred_.push_back(ch.index);
     }
   }
@@ -273,13 +278,16 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
     guided_next_ = std::all_of(changes.begin(), changes.end(), [&](const CellChange& ch) {
       return weights_[current_.cells[ch.index]] >= weights_[map_.cells[ch.index]];
     });
-    if (guided_next_) return;
+    if (guided_next_) {
+      note_field_path_changes();
+      return;
+    }
   }
   // The field catches up with every deferred cell.
   ++field_version_;
   flush_.clear();
   for (const std::uint32_t i : deferred_) {
-    is_deferred_[i] = 0;
+    cell_flags_[i] &= static_cast<std::uint8_t>(~kDeferred);
     if (map_.cells[i] == current_.cells[i]) continue;
     map_.cells[i] = current_.cells[i];
     flush_.push_back(i);
@@ -354,7 +362,7 @@ DStarLite::Value DStarLite::walk_field(std::uint32_t s, Cell c, std::vector<Cell
       // The field's path from a vertex is a function of the field: from one
       // on the kept path on, it is the kept path.
       if (const auto it = fp.index.find(s); it != fp.index.end()) {
-        for (std::size_t i = it->second + 1; i < fp.cells.size(); ++i) out.push_back(map_.cell_of(fp.cells[i]));
+        out.insert(out.end(), fp.coords.begin() + it->second + 1, fp.coords.end());
         return add(walked, fp.rest[it->second]);
       }
     }

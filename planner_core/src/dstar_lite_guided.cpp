@@ -78,39 +78,52 @@ ALPHANAV_HOT bool DStarLite::step_intact(int ux, int uy, std::uint32_t v, int vx
 void DStarLite::keep_field_path() {
   FieldPath& fp = field_path_;
   if (!guided_enabled_) return;  // only the guided search looks it up
-  if (fp.version != field_version_) {
-    fp.version = field_version_;
-    fp.cells.clear();
-    fp.rest.clear();
-    fp.index.clear();
-    std::vector<Cell>& walked = fp.walked;
-    walked.assign(1, start_);
-    if (g(s_start_) != kInf) {
-      try {
-        walk_field(s_start_, start_, walked);
-      } catch (const NoPath&) {
-        walked.clear();  // an inconsistent field: nothing to keep, every walk goes step by step
-      }
-    }
-    if (walked.size() > 1) {
-      const std::size_t n = walked.size();
-      fp.cells.resize(n);
-      fp.rest.assign(n, 0);
-      fp.index.reserve(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        fp.cells[i] = static_cast<std::uint32_t>(map_.index(walked[i]));
-        fp.index.emplace(fp.cells[i], static_cast<std::uint32_t>(i));
-      }
-      for (std::size_t i = n - 1; i-- > 0;) {
-        const bool diagonal = walked[i].x != walked[i + 1].x && walked[i].y != walked[i + 1].y;
-        fp.rest[i] = add(fp.rest[i + 1], step(fp.cells[i + 1], diagonal));
-      }
+  if (fp.version == field_version_) return;
+  fp.version = field_version_;
+  for (const std::uint32_t c : fp.marked) cell_flags_[c] &= static_cast<std::uint8_t>(~kOnFieldPath);
+  fp.marked.clear();
+  fp.cells.clear();
+  fp.rest.clear();
+  fp.index.clear();
+  fp.intact_from = 0;
+  std::vector<Cell>& walked = fp.coords;
+  walked.assign(1, start_);
+  if (g(s_start_) != kInf) {
+    try {
+      walk_field(s_start_, start_, walked);
+    } catch (const NoPath&) {
+      walked.clear();  // an inconsistent field: nothing to keep, every walk goes step by step
     }
   }
+  if (walked.size() <= 1) return;
+  const std::size_t n = walked.size();
+  fp.cells.resize(n);
+  fp.rest.assign(n, 0);
+  fp.index.reserve(n);
+  auto mark = [&](std::uint32_t c) {
+    if ((cell_flags_[c] & kOnFieldPath) != 0) return;
+    cell_flags_[c] |= kOnFieldPath;
+    fp.marked.push_back(c);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    fp.cells[i] = static_cast<std::uint32_t>(map_.index(walked[i]));
+    fp.index.emplace(fp.cells[i], static_cast<std::uint32_t>(i));
+    mark(fp.cells[i]);
+  }
+  for (std::size_t i = n - 1; i-- > 0;) {
+    const Cell a = walked[i], b = walked[i + 1];
+    const bool diagonal = a.x != b.x && a.y != b.y;
+    fp.rest[i] = add(fp.rest[i + 1], step(fp.cells[i + 1], diagonal));
+    if (diagonal) {  // the corner rule reads these two
+      mark(static_cast<std::uint32_t>(map_.index({b.x, a.y})));
+      mark(static_cast<std::uint32_t>(map_.index({a.x, b.y})));
+    }
+  }
+  // Built on a field with deferred changes: no apply() saw them land on it.
+  if (!deferred_.empty()) scan_field_path();
 }
 
-void DStarLite::prepare_field_path() {
-  keep_field_path();
+void DStarLite::scan_field_path() {
   FieldPath& fp = field_path_;
   // The test intact() makes step by step: a broken step breaks the walk from
   // any earlier vertex.
@@ -120,6 +133,39 @@ void DStarLite::prepare_field_path() {
     if (!step_intact(u.x, u.y, fp.cells[k], v.x, v.y)) {
       fp.intact_from = k;
       break;
+    }
+  }
+}
+
+void DStarLite::note_field_path_changes() {
+  FieldPath& fp = field_path_;
+  // Flags of another field's path: the path is rebuilt, and scanned, when next needed.
+  if (fp.version != field_version_) return;
+  // Only a step into a changed cell, or a diagonal past one (whose other two
+  // cells are its 4-neighbours on the path), can break. A step once broken
+  // stays counted broken, even if its cell changes back: a walk then goes on
+  // step by step, slower but as exact.
+  auto check = [&](std::size_t k) {  // the step cells[k − 1] → cells[k]
+    if (k == 0 || k >= fp.cells.size() || k <= fp.intact_from) return;
+    const Cell u = map_.cell_of(fp.cells[k - 1]), v = map_.cell_of(fp.cells[k]);
+    if (!step_intact(u.x, u.y, fp.cells[k], v.x, v.y)) fp.intact_from = k;
+  };
+  auto on_path = [&](std::int64_t c) -> std::int64_t {
+    const auto it = fp.index.find(static_cast<std::uint32_t>(c));
+    return it == fp.index.end() ? -1 : it->second;
+  };
+  const std::int64_t W = map_.width;
+  for (const std::uint32_t c : field_path_hits_) {
+    if (const std::int64_t i = on_path(c); i >= 0) check(static_cast<std::size_t>(i));
+    const Cell cc = map_.cell_of(c);
+    const std::int64_t around[4] = {cc.x + 1 < map_.width ? c + 1 : -1, cc.x > 0 ? c - 1 : -1,
+                                    cc.y + 1 < map_.height ? c + W : -1, cc.y > 0 ? c - W : -1};
+    for (const std::int64_t nb : around) {
+      if (nb < 0) continue;
+      if (const std::int64_t i = on_path(nb); i >= 0) {
+        check(static_cast<std::size_t>(i));
+        check(static_cast<std::size_t>(i) + 1);
+      }
     }
   }
 }
@@ -157,7 +203,7 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
 
 void DStarLite::guided_search() {
   prepare_guided();
-  prepare_field_path();
+  keep_field_path();
   const detail::GridView view{current_.cells.data(), weights_.data(), current_.width, current_.height};
   const auto W = static_cast<std::uint32_t>(current_.width);
   const Key top = open_.empty() ? Key{INFINITY, INFINITY} : open_.top_key();
@@ -219,7 +265,20 @@ void DStarLite::guided_search() {
   }
   std::reverse(guided_path_.cells.begin(), guided_path_.cells.end());
   // The rest is the field's path, intact: it costs the same on current_.
-  const Value rest = walk_field(meet, current_.cell_of(meet), guided_path_.cells);
+  // intact(meet) walked its start already (chain_, up to a vertex it knew).
+  std::uint32_t from = meet;
+  Cell at = current_.cell_of(meet);
+  Value walked = 0;
+  if (!chain_.empty() && chain_.front() == meet) {
+    for (std::size_t i = 1; i < chain_.size(); ++i) {
+      const Cell c = map_.cell_of(chain_[i]);
+      walked = add(walked, step(chain_[i], c.x != at.x && c.y != at.y));
+      guided_path_.cells.push_back(c);
+      at = c;
+    }
+    from = chain_.back();
+  }
+  const Value rest = add(walked, walk_field(from, at, guided_path_.cells));
   guided_path_.cost = value(add(gnodes_[meet].g, rest)) / scale_;
 }
 

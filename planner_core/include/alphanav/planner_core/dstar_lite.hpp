@@ -152,8 +152,10 @@ class DStarLite : public Planner {
   /// Walks (once per field state) the field's path from the start to the
   /// goal; with the guided repair on only (nothing else looks it up).
   void keep_field_path();
-  /// keep_field_path(), and finds how much of its end is intact on current_.
-  void prepare_field_path();
+  /// Finds how much of the kept path's end is intact on current_, step by step.
+  void scan_field_path();
+  /// After a deferring apply(): the kept path's steps its changes broke.
+  void note_field_path_changes();
   /// Appends the field's path from s (at c) to the goal; returns its cost on map_.
   Value walk_field(std::uint32_t s, Cell c, std::vector<Cell>& out) const;
   /// The field's next step from s: argmin over successors of step + g on map_.
@@ -179,10 +181,13 @@ class DStarLite : public Planner {
   double scale_ = 1.0;
   std::uint32_t neutral_units_ = 0;
 
-  Costmap map_;                            // the field's costs: what g and rhs are consistent with
-  Costmap current_;                        // map_ plus the deferred increases
-  std::vector<std::uint32_t> deferred_;    // cells where current_ may differ from map_
-  std::vector<std::uint8_t> is_deferred_;  // per cell: listed in deferred_
+  Costmap map_;                          // the field's costs: what g and rhs are consistent with
+  Costmap current_;                      // map_ plus the deferred increases
+  std::vector<std::uint32_t> deferred_;  // cells where current_ may differ from map_
+  // Per cell: kDeferred (listed in deferred_), kOnFieldPath (on the kept
+  // field path, or a corner of one of its diagonal steps).
+  static constexpr std::uint8_t kDeferred = 1, kOnFieldPath = 2;
+  std::vector<std::uint8_t> cell_flags_;
   std::vector<std::uint32_t> flush_;
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
   double field_margin_ = 0.0;
@@ -203,10 +208,14 @@ class DStarLite : public Planner {
     std::vector<std::uint32_t> cells;                        // s_start_ … s_goal_
     std::vector<Value> rest;                                 // cost on map_ from cells[i] to the goal
     std::unordered_map<std::uint32_t, std::uint32_t> index;  // vertex → i
-    std::size_t intact_from = 0;  // this search's: the walk from cells[i] is intact iff i >= intact_from
-    std::vector<Cell> walked;     // scratch for the walk, kept to spare an allocation per plan
+    // The walk from cells[i] is intact iff i >= intact_from: kept up to date
+    // by each deferring apply() from the changes on cells it flagged.
+    std::size_t intact_from = 0;
+    std::vector<std::uint32_t> marked;  // cells flagged kOnFieldPath
+    std::vector<Cell> coords;           // cells' coordinates (built by the walk, so no division per cell)
   };
   FieldPath field_path_;
+  std::vector<std::uint32_t> field_path_hits_;  // apply()'s changes on flagged cells
   std::uint64_t field_version_ = 0;
   Cell start_, goal_;  // start_: where the field's keys are measured from
   std::uint32_t s_start_ = 0, s_goal_ = 0;
