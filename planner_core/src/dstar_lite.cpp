@@ -262,7 +262,17 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   request_start_ = new_start;
   // Recorded before anything can throw: current_ and deferred_ stay in step.
   field_path_hits_.clear();
-  for (const auto& ch : changes) {
+  // An event's changes are a box of rows: each row's lines in three arrays
+  // are cold misses, which a prefetch some changes ahead overlaps.
+  constexpr std::size_t kAhead = 48;
+  for (std::size_t k = 0; k < changes.size(); ++k) {
+    const CellChange& ch = changes[k];
+    if (k + kAhead < changes.size()) {
+      const std::uint32_t ahead = changes[k + kAhead].index;
+      __builtin_prefetch(&current_.cells[ahead], 1);
+      __builtin_prefetch(&map_.cells[ahead], 0);
+      __builtin_prefetch(&cell_flags_[ahead], 1);
+    }
     current_.cells[ch.index] = ch.cost;
     std::uint8_t& flags = cell_flags_[ch.index];
     if ((flags & kOnFieldPath) != 0) field_path_hits_.push_back(ch.index);

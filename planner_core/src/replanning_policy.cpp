@@ -55,14 +55,14 @@ void ReplanningPolicy::reset() {
 }
 
 namespace {
-// Whether any |a[i] − b[i]| of a 64-byte block exceeds thr, 16 bytes at a
-// time in GCC vector types (SSE2 on x86-64, NEON on aarch64): a per-cell test
-// branches on every cell of a noisy block.
-bool block_exceeds(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t thr) {
+// Whether any |a[i] − b[i]| of `vectors` × 16 bytes exceeds thr, 16 bytes at
+// a time in GCC vector types (SSE2 on x86-64, NEON on aarch64): a per-cell
+// test branches on every cell of a noisy block.
+bool block_exceeds(const std::uint8_t* a, const std::uint8_t* b, std::uint8_t thr, int vectors = 4) {
   using V = std::uint8_t __attribute__((vector_size(16)));
   const V t = V{} + thr;
   V any{};
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < vectors; ++k) {
     V x, y;
     std::memcpy(&x, a + 16 * k, 16);
     std::memcpy(&y, b + 16 * k, 16);
@@ -90,28 +90,39 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
   // one that differs. A chunk that differs only below it is remembered, and
   // the catch-up takes its cells only if some other chunk passed.
   const bool catch_up_now = catch_up && thr > 0;
-  constexpr std::size_t kChunk = 4096, kBlock = 64;
+  constexpr std::size_t kChunk = 4096, kBlock = 64, kVector = 16;
   std::size_t changed = 0;
   // Cells differing by more than `above`; counts those past the threshold.
+  // Without a branch per cell: an obstacle's window differs in most cells,
+  // noise in a random few, and either way a branch would mispredict.
   auto push_cells = [&](std::size_t begin, std::size_t end, int above) {
+    std::size_t n = out.size();
+    out.resize(n + (end - begin));
+    CellChange* o = out.data();
     for (std::size_t i = begin; i < end; ++i) {
       const int d = std::abs(int{a[i]} - int{b[i]});
-      if (d <= above) continue;
-      out.push_back({static_cast<std::uint32_t>(i), a[i]});
-      changed += d > thr;
+      o[n] = {static_cast<std::uint32_t>(i), a[i]};
+      n += static_cast<std::size_t>(d > above);
+      changed += static_cast<std::size_t>(d > thr);
     }
+    out.resize(n);
   };
+  // A window's rows are often narrower than a block: 16 bytes at a time too.
   auto scan_chunk = [&](std::size_t begin, std::size_t end, int above) {
     const auto at = static_cast<std::uint8_t>(above);
     std::size_t i = begin;
     for (; i + kBlock <= end; i += kBlock)
       if (block_exceeds(a + i, b + i, at)) push_cells(i, i + kBlock, above);
+    for (; i + kVector <= end; i += kVector)
+      if (block_exceeds(a + i, b + i, at, 1)) push_cells(i, i + kVector, above);
     push_cells(i, end, above);  // the ragged end, cell by cell
   };
   auto passes_threshold = [&](std::size_t begin, std::size_t end) {
     std::size_t i = begin;
     for (; i + kBlock <= end; i += kBlock)
       if (block_exceeds(a + i, b + i, t)) return true;
+    for (; i + kVector <= end; i += kVector)
+      if (block_exceeds(a + i, b + i, t, 1)) return true;
     for (; i < end; ++i)
       if (std::abs(int{a[i]} - int{b[i]}) > thr) return true;
     return false;
