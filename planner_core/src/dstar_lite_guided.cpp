@@ -100,23 +100,22 @@ void DStarLite::keep_field_path() {
   fp.cells.resize(n);
   fp.rest.assign(n, 0);
   fp.index.reserve(n);
-  auto mark = [&](std::uint32_t c) {
-    if ((cell_flags_[c] & kOnFieldPath) != 0) return;
-    cell_flags_[c] |= kOnFieldPath;
-    fp.marked.push_back(c);
+  auto mark = [&](std::uint32_t c, std::uint8_t as) {
+    if ((cell_flags_[c] & kOnFieldPath) == 0) fp.marked.push_back(c);
+    cell_flags_[c] |= as;
   };
   for (std::size_t i = 0; i < n; ++i) {
     fp.cells[i] = static_cast<std::uint32_t>(map_.index(walked[i]));
     fp.index.emplace(fp.cells[i], static_cast<std::uint32_t>(i));
-    mark(fp.cells[i]);
+    mark(fp.cells[i], kFieldPathCell);
   }
   for (std::size_t i = n - 1; i-- > 0;) {
     const Cell a = walked[i], b = walked[i + 1];
     const bool diagonal = a.x != b.x && a.y != b.y;
     fp.rest[i] = add(fp.rest[i + 1], step(fp.cells[i + 1], diagonal));
     if (diagonal) {  // the corner rule reads these two
-      mark(static_cast<std::uint32_t>(map_.index({b.x, a.y})));
-      mark(static_cast<std::uint32_t>(map_.index({a.x, b.y})));
+      mark(static_cast<std::uint32_t>(map_.index({b.x, a.y})), kFieldPathCorner);
+      mark(static_cast<std::uint32_t>(map_.index({a.x, b.y})), kFieldPathCorner);
     }
   }
   // Built on a field with deferred changes: no apply() saw them land on it.
@@ -141,8 +140,9 @@ void DStarLite::note_field_path_changes() {
   FieldPath& fp = field_path_;
   // Flags of another field's path: the path is rebuilt, and scanned, when next needed.
   if (fp.version != field_version_) return;
-  // Only a step into a changed cell, or a diagonal past one (whose other two
-  // cells are its 4-neighbours on the path), can break. A step once broken
+  // Only a step into a changed cell, or a diagonal past one that is now
+  // blocked (whose other two cells are its 4-neighbours on the path), can
+  // break: the corner rule asks only whether a corner is free. A step once broken
   // stays counted broken, even if its cell changes back: a walk then goes on
   // step by step, slower but as exact.
   auto check = [&](std::size_t k) {  // the step cells[k − 1] → cells[k]
@@ -156,7 +156,10 @@ void DStarLite::note_field_path_changes() {
   };
   const std::int64_t W = map_.width;
   for (const std::uint32_t c : field_path_hits_) {
-    if (const std::int64_t i = on_path(c); i >= 0) check(static_cast<std::size_t>(i));
+    const std::uint8_t flags = cell_flags_[c];
+    if ((flags & kFieldPathCell) != 0)
+      if (const std::int64_t i = on_path(c); i >= 0) check(static_cast<std::size_t>(i));
+    if ((flags & kFieldPathCorner) == 0 || weights_[current_.cells[c]] != INFINITY) continue;
     const Cell cc = map_.cell_of(c);
     const std::int64_t around[4] = {cc.x + 1 < map_.width ? c + 1 : -1, cc.x > 0 ? c - 1 : -1,
                                     cc.y + 1 < map_.height ? c + W : -1, cc.y > 0 ? c - W : -1};

@@ -184,9 +184,10 @@ class DStarLite : public Planner {
   Costmap map_;                          // the field's costs: what g and rhs are consistent with
   Costmap current_;                      // map_ plus the deferred increases
   std::vector<std::uint32_t> deferred_;  // cells where current_ may differ from map_
-  // Per cell: kDeferred (listed in deferred_), kOnFieldPath (on the kept
-  // field path, or a corner of one of its diagonal steps).
-  static constexpr std::uint8_t kDeferred = 1, kOnFieldPath = 2;
+  // Per cell: kDeferred (listed in deferred_), kFieldPathCell (on the kept
+  // field path), kFieldPathCorner (a corner of one of its diagonal steps).
+  static constexpr std::uint8_t kDeferred = 1, kFieldPathCell = 2, kFieldPathCorner = 4;
+  static constexpr std::uint8_t kOnFieldPath = kFieldPathCell | kFieldPathCorner;
   std::vector<std::uint8_t> cell_flags_;
   std::vector<std::uint32_t> flush_;
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
