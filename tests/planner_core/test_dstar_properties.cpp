@@ -263,6 +263,31 @@ TEST_CASE("D* Lite's guided repair answers a change off the path without an expa
   CHECK(path_cost(m, model, q.cells) == Approx(q.cost).epsilon(1e-12));
 }
 
+TEST_CASE("D* Lite's guided repair checks a kept path built late against the changes deferred before") {
+  Costmap m(60, 40, 0.05);
+  for (int y = 0; y < 30; ++y) m.at({30, y}) = cost::kLethal;  // a wall with a gap at the top
+  const CostModel model;
+  DStarLite d(model);
+  // Planned with the guided repair off: no path kept, none of its cells flagged.
+  d.set_guided_repair(false);
+  const Cell start{5, 5}, goal{55, 5};
+  const GridPath first = d.plan(m, start, goal);
+  d.set_guided_repair(true);
+  // A band across the whole map gets dearer: deferred, and answered by the
+  // guided search, which keeps the path only now, with the band already on it.
+  const auto at = [&](Cell c) { return static_cast<std::uint32_t>(m.index(c)); };
+  std::vector<CellChange> changes;
+  for (int y = 0; y < 40; ++y) {
+    m.at({45, y}) = 200;
+    changes.push_back({at({45, y}), 200});
+  }
+  const GridPath p = d.update(changes, start);
+  CHECK(d.last_repair_guided());
+  CHECK(p.cost > first.cost);
+  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
+  CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-12));
+}
+
 TEST_CASE("D* Lite keeps every change through a GoalOccupied, and repeats of a cell, for its field") {
   Costmap m(30, 20, 0.05);
   m.at({20, 3}) = 200;
