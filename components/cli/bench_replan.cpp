@@ -28,7 +28,7 @@ int bench_replan(const Args& args) {
   const std::string events_path = o.require("--events");
   EpisodeOptions eo;
   eo.diff_threshold = static_cast<int>(o.integer("--threshold", 5));
-  eo.field_margin = o.number("--field-margin", 0.0);
+  eo.field_margin = o.number("--field-margin", PolicyConfig{}.field_margin);
   eo.guided_budget = o.number("--guided-budget", PolicyConfig{}.guided_budget);
   eo.snapshot_windows = !o.has("--full-diff");
   const long long max_pairs = o.integer("--pairs", 0);

@@ -62,7 +62,7 @@ class PlannerServer : public runtime::Node {
     c.guided_budget = declare_parameter("guided_budget", c.guided_budget,
                                         {"repair_budget for D* Lite's guided search (0: never)", 0.0, 1e6, {}});
     c.field_margin =
-        declare_parameter("field_margin", 0.0,
+        declare_parameter("field_margin", c.field_margin,
                           {"D* Lite's first plan covers paths this fraction dearer (faster repairs)", 0.0, 10.0, {}});
     c.model.neutral_cost = declare_parameter("neutral_cost", 50.0, {"cost per free cell length", 1e-3, 1e6, {}});
     c.model.cost_factor = declare_parameter("cost_factor", 0.8, {"extra cost per cost unit", 0.0, 1e4, {}});

@@ -58,7 +58,13 @@ struct PolicyConfig {
   double guided_budget = 1.0;
   /// D* Lite's first search covers paths up to this fraction dearer than the
   /// optimum (DStarLite::set_field_margin): slower first plans, faster repairs.
-  double field_margin = 0.0;
+  /// Measured on the shared events (bench replan --field-margin, three runs
+  /// each): 0.003 costs the first plan 1–9 % more expansions (tb3_sandbox,
+  /// warehouse, 100by100_20) and cuts the total event time by 37 % on
+  /// warehouse and 15 % on 100by100_20; the per-event speedup over A* rises
+  /// at the median (warehouse 5.3–5.7× → 6.0–8.3×), while the dearest events,
+  /// where the guided search runs out of budget, get 10–30 % dearer.
+  double field_margin = 0.003;
   CostModel model;
   SearchLimits limits;
 };
