@@ -281,6 +281,9 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
       deferred_.push_back(ch.index);
     }
   }
+  // Before anything can throw too: a refused request's changes stay deferred,
+  // and the kept path must know the steps they broke.
+  note_field_path_changes();
   if (weights_[current_.cells[s_goal_]] == INFINITY)
     throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(current_.cells[s_goal_]) + ")");
   if (guided_enabled_) {
@@ -288,10 +291,7 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
     guided_next_ = std::all_of(changes.begin(), changes.end(), [&](const CellChange& ch) {
       return weights_[current_.cells[ch.index]] >= weights_[map_.cells[ch.index]];
     });
-    if (guided_next_) {
-      note_field_path_changes();
-      return;
-    }
+    if (guided_next_) return;
   }
   // The field catches up with every deferred cell.
   ++field_version_;

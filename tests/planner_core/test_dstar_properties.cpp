@@ -288,6 +288,31 @@ TEST_CASE("D* Lite's guided repair checks a kept path built late against the cha
   CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-12));
 }
 
+TEST_CASE("D* Lite's guided repair sees changes to its kept path that came with a refused request") {
+  Costmap m(60, 40, 0.05);
+  const CostModel model;
+  DStarLite d(model);
+  const Cell start{5, 20}, goal{55, 20};
+  const GridPath first = d.plan(m, start, goal);
+  const auto at = [&](Cell c) { return static_cast<std::uint32_t>(m.index(c)); };
+  // A band across the map gets dearer, and the goal is blocked with it: refused.
+  std::vector<CellChange> changes;
+  for (int y = 0; y < 40; ++y) {
+    m.at({30, y}) = 200;
+    changes.push_back({at({30, y}), 200});
+  }
+  changes.push_back({at(goal), cost::kLethal});
+  CHECK_THROWS_AS(d.update(changes, start), GoalOccupied);
+  // The goal clears (back to what the field has): a guided search, which must
+  // know the band is on the path it keeps.
+  m.at(goal) = 0;
+  const GridPath p = d.update({{at(goal), 0}}, start);
+  CHECK(d.last_repair_guided());
+  CHECK(p.cost > first.cost);
+  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
+  CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-12));
+}
+
 TEST_CASE("D* Lite keeps every change through a GoalOccupied, and repeats of a cell, for its field") {
   Costmap m(30, 20, 0.05);
   m.at({20, 3}) = 200;

@@ -154,7 +154,7 @@ class DStarLite : public Planner {
   void keep_field_path();
   /// Finds how much of the kept path's end is intact on current_, step by step.
   void scan_field_path();
-  /// After a deferring apply(): the kept path's steps its changes broke.
+  /// apply(), once its changes are recorded: the kept path's steps they broke.
   void note_field_path_changes();
   /// Appends the field's path from s (at c) to the goal; returns its cost on map_.
   Value walk_field(std::uint32_t s, Cell c, std::vector<Cell>& out) const;
