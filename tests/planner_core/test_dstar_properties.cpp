@@ -56,6 +56,25 @@ void check_against_dijkstra(const Costmap& m, const CostModel& model, Cell start
   CHECK(d.costs().cells == m.cells);
 }
 
+// Raises column x of m, over its whole height, to `cost`: the changes.
+std::vector<CellChange> raise_column(Costmap& m, int x, std::uint8_t cost) {
+  std::vector<CellChange> changes;
+  for (int y = 0; y < m.height; ++y) {
+    m.at({x, y}) = cost;
+    changes.push_back({static_cast<std::uint32_t>(m.index({x, y})), cost});
+  }
+  return changes;
+}
+
+// p answers a guided repair that had to reroute (dearer than `before`), exactly on m.
+void check_guided_reroute(const Costmap& m, const CostModel& model, Cell start, Cell goal, const DStarLite& d,
+                          const GridPath& p, double before) {
+  CHECK(d.last_repair_guided());
+  CHECK(p.cost > before);
+  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
+  CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-12));
+}
+
 }  // namespace
 
 // ALPHANAV_PROPERTY_SEEDS runs more seeds (and larger maps) than ctest's 60.
@@ -275,17 +294,8 @@ TEST_CASE("D* Lite's guided repair checks a kept path built late against the cha
   d.set_guided_repair(true);
   // A band across the whole map gets dearer: deferred, and answered by the
   // guided search, which keeps the path only now, with the band already on it.
-  const auto at = [&](Cell c) { return static_cast<std::uint32_t>(m.index(c)); };
-  std::vector<CellChange> changes;
-  for (int y = 0; y < 40; ++y) {
-    m.at({45, y}) = 200;
-    changes.push_back({at({45, y}), 200});
-  }
-  const GridPath p = d.update(changes, start);
-  CHECK(d.last_repair_guided());
-  CHECK(p.cost > first.cost);
-  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
-  CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-12));
+  const GridPath p = d.update(raise_column(m, 45, 200), start);
+  check_guided_reroute(m, model, start, goal, d, p, first.cost);
 }
 
 TEST_CASE("D* Lite's guided repair sees changes to its kept path that came with a refused request") {
@@ -294,23 +304,15 @@ TEST_CASE("D* Lite's guided repair sees changes to its kept path that came with 
   DStarLite d(model);
   const Cell start{5, 20}, goal{55, 20};
   const GridPath first = d.plan(m, start, goal);
-  const auto at = [&](Cell c) { return static_cast<std::uint32_t>(m.index(c)); };
+  const auto goal_index = static_cast<std::uint32_t>(m.index(goal));
   // A band across the map gets dearer, and the goal is blocked with it: refused.
-  std::vector<CellChange> changes;
-  for (int y = 0; y < 40; ++y) {
-    m.at({30, y}) = 200;
-    changes.push_back({at({30, y}), 200});
-  }
-  changes.push_back({at(goal), cost::kLethal});
+  std::vector<CellChange> changes = raise_column(m, 30, 200);
+  changes.push_back({goal_index, cost::kLethal});
   CHECK_THROWS_AS(d.update(changes, start), GoalOccupied);
   // The goal clears (back to what the field has): a guided search, which must
   // know the band is on the path it keeps.
-  m.at(goal) = 0;
-  const GridPath p = d.update({{at(goal), 0}}, start);
-  CHECK(d.last_repair_guided());
-  CHECK(p.cost > first.cost);
-  CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
-  CHECK(path_cost(m, model, p.cells) == Approx(p.cost).epsilon(1e-12));
+  const GridPath p = d.update({{goal_index, 0}}, start);
+  check_guided_reroute(m, model, start, goal, d, p, first.cost);
 }
 
 TEST_CASE("D* Lite keeps every change through a GoalOccupied, and repeats of a cell, for its field") {
