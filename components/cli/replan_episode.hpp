@@ -20,8 +20,8 @@ struct EpisodeOptions {
   int diff_threshold = 5;                                             ///< [cost units]
   int reuse_requests = 4;                                             ///< unchanged requests before the noise one
   double advance_per_request = 0.1;                                   ///< [m] 0.2 m/s at 2 Hz
-  double field_margin = planner_core::PolicyConfig{}.field_margin;    ///< D* Lite's
-  double guided_budget = planner_core::PolicyConfig{}.guided_budget;  ///< D* Lite's
+  double field_margin = planner_core::PolicyConfig{}.field_margin;    ///< PolicyConfig's, for D* Lite
+  double guided_budget = planner_core::PolicyConfig{}.guided_budget;  ///< PolicyConfig's, for D* Lite
   /// Each request says where its snapshot differs from the one the policy's
   /// used costs equal (planner_core::SnapshotHistory), as a costmap producer
   /// that knows what it changed does; false: every diff reads the whole map.
