@@ -23,7 +23,7 @@ int bench_replan(const Args& args) {
   const Options o(args,
                   {"--map", "--events", "--pairs", "--threshold", "--runs", "--robot-radius", "--inflation-radius",
                    "--cost-scaling-factor", "--field-margin", "--guided-budget"},
-                  {"--json", "--split", "--full-diff"});
+                  {"--json", "--split", "--full-diff", "--noisy-events", "--no-catch-up"});
   const std::string map_path = o.require("--map");
   const std::string events_path = o.require("--events");
   EpisodeOptions eo;
@@ -31,6 +31,8 @@ int bench_replan(const Args& args) {
   eo.field_margin = o.number("--field-margin", PolicyConfig{}.field_margin);
   eo.guided_budget = o.number("--guided-budget", PolicyConfig{}.guided_budget);
   eo.snapshot_windows = !o.has("--full-diff");
+  eo.noisy_events = o.has("--noisy-events");
+  if (o.has("--no-catch-up")) eo.catch_up = false;
   const long long max_pairs = o.integer("--pairs", 0);
   const auto params = inflation_from(o);
   const Costmap source = map_io::to_costmap(map_io::load_occupancy_map(map_path));
@@ -81,6 +83,8 @@ int bench_replan(const Args& args) {
     j.field("field_margin", eo.field_margin);
     j.field("guided_budget", eo.guided_budget);
     j.field("snapshot_windows", eo.snapshot_windows);
+    j.field("noisy_events", eo.noisy_events);
+    j.field("catch_up_below_threshold", eo.catch_up);
     j.key("runs").begin_object();
     for (const auto& run : runs) {
       j.key(run).begin_array();

@@ -29,9 +29,10 @@ commands:
   bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
                   a planner against Moving AI optimal lengths (exit 3 on a mismatch)
   bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--field-margin F]
-               [--guided-budget B] [--full-diff] [--json] [--split]
+               [--guided-budget B] [--full-diff] [--noisy-events] [--json] [--split]
                   the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra;
-                  --full-diff: no snapshot windows, every diff reads the whole map
+                  --full-diff: no snapshot windows, every diff reads the whole map;
+                  --noisy-events: each event's snapshot carries fresh sub-threshold noise too
   bench paper [--shared DIR] [--pairs N] [--json]
                   the seed paper's Tables II and III on tb3_sandbox
   bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]

@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "alphanav/planner_core/astar.hpp"
 #include "bench_support.hpp"
 
 namespace alphanav::cli {
@@ -13,6 +14,7 @@ using namespace planner_core;
 PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
   PolicyConfig c;
   c.diff_threshold = o.diff_threshold;
+  c.catch_up_below_threshold = o.catch_up;
   if (run == "dstar_lite" || run == "dstar_lite_repair") {
     c.algorithm = Algorithm::kDStarLite;
     c.guided_repair = run == "dstar_lite";
@@ -94,30 +96,48 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
       robot = first.path.cells[at];
       request(base, robot, e1.goal, "reuse", NAN);
     }
-    Costmap noisy = base;
-    std::uniform_int_distribution<std::size_t> cell(0, noisy.size() - 1);
+    std::uniform_int_distribution<std::size_t> cell(0, base.size() - 1);
     std::uniform_int_distribution<int> delta(-o.diff_threshold, o.diff_threshold);
-    // Noise relative to the clean map (never accumulated), so no cell moves
-    // by more than the threshold.
-    for (std::size_t n = 0; n < noisy.size() / 100; ++n) {
-      const std::size_t k = cell(rng);
-      const int c = base.cells[k];
-      if (c < 240) noisy.cells[k] = static_cast<std::uint8_t>(std::clamp(c + delta(rng), 0, 240));
-    }
+    // Noise on 1 % of the cells, relative to the clean map (never
+    // accumulated), so no cell moves by more than the threshold.
+    auto add_noise = [&](const Costmap& clean, Costmap& noisy_copy) {
+      noisy_copy = clean;
+      for (std::size_t n = 0; n < clean.size() / 100; ++n) {
+        const std::size_t k = cell(rng);
+        const int c = clean.cells[k];
+        if (c < 240) noisy_copy.cells[k] = static_cast<std::uint8_t>(std::clamp(c + delta(rng), 0, 240));
+      }
+    };
+    Costmap noisy;
+    add_noise(base, noisy);
     publish(noisy);
     request(noisy, robot, e1.goal, "noise", NAN);
     // Two buffers, so the producer can compare each snapshot with the last.
-    Costmap src = source, event_maps[2] = {base, base};
+    Costmap src = source, event_maps[2] = {base, base}, noisy_events[2];
     for (int k = 0; k < 2; ++k) {
       const auto* e = k == 0 ? &e1 : &e2;
       for (int y = e->obstacle.y0; y <= e->obstacle.y1; ++y)
         for (int x = e->obstacle.x0; x <= e->obstacle.x1; ++x) src.at({x, y}) = cost::kLethal;
       if (k == 1) event_maps[1] = event_maps[0];
       inflator.reinflate(src, e->obstacle, event_maps[k]);
-      publish(event_maps[k]);
-      request(event_maps[k], e->robot, e->goal, k == 0 ? "event1" : "event2", e->opt_cost_after);
+      const Costmap* snapshot = &event_maps[k];
+      if (o.noisy_events) {
+        add_noise(event_maps[k], noisy_events[k]);
+        snapshot = &noisy_events[k];
+      }
+      publish(*snapshot);
+      request(*snapshot, e->robot, e->goal, k == 0 ? "event1" : "event2", o.noisy_events ? NAN : e->opt_cost_after);
+      if (o.noisy_events) {
+        // Without the catch-up the policy plans on costs within the threshold
+        // of the snapshot: its optimum is a new A*'s on those.
+        try {
+          out.back().opt_cost = AStarPlanner(policy.config().model).plan(policy.used(), e->robot, e->goal).cost;
+        } catch (const PlannerError&) {
+          out.back().opt_cost = -1.0;  // no path on what it used: counted as a miss
+        }
+      }
     }
-    const Costmap& costmap = event_maps[1];
+    const Costmap& costmap = o.noisy_events ? noisy_events[1] : event_maps[1];
     request(costmap, e2.robot, e1.start, "goal_change", NAN);
   }
   return out;

@@ -26,6 +26,12 @@ struct EpisodeOptions {
   /// used costs equal (planner_core::SnapshotHistory), as a costmap producer
   /// that knows what it changed does; false: every diff reads the whole map.
   bool snapshot_windows = true;
+  /// Each event's snapshot also carries fresh noise below the threshold, as a
+  /// costmap built from depth does; its optimum is then a from-scratch A*'s
+  /// (untimed) on the costs the policy planned on, not the events file's.
+  bool noisy_events = false;
+  /// PolicyConfig::catch_up_below_threshold.
+  bool catch_up = planner_core::PolicyConfig{}.catch_up_below_threshold;
 };
 
 struct EpisodeRequest {
@@ -39,7 +45,7 @@ struct EpisodeRequest {
   bool fallback = false;           ///< the repair went over budget and a new plan replaced it
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< the policy's own split [µs]
   double cost = 0;
-  double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests
+  double opt_cost = NAN;  ///< the events file's opt_cost_after for event requests (noisy: A*'s on the used costs)
   std::string error;
 };
 

@@ -54,6 +54,9 @@ class PlannerServer : public runtime::Node {
         declare_parameter<std::int64_t>("diff_threshold", 0, {"cost change that counts [cost units]", 0.0, 253.0, {}}));
     c.path_deviation_tolerance =
         declare_parameter("path_deviation_tolerance", 0.5, {"robot farther from the path replans [m]", 0.0, 100.0, {}});
+    c.catch_up_below_threshold =
+        declare_parameter("catch_up_below_threshold", c.catch_up_below_threshold,
+                          {"a replan also feeds the cells that changed by less than diff_threshold"});
     c.guided_repair = declare_parameter(
         "guided_repair", true, {"D* Lite answers raised costs with a forward search on its cost-to-goal field"});
     c.repair_budget =

@@ -33,6 +33,12 @@ check "replan tb3 (3 pairs)" "$alphanav" bench replan --map "$n/tb3_sandbox.yaml
 has "replan json" '"mismatches":0}'
 has "replan kinds" '"kind":"event2"'
 has "replan runs" '"dijkstra_always":['
+for catch_up in "" --no-catch-up; do
+  check "replan tb3 noisy events $catch_up" "$alphanav" bench replan --map "$n/tb3_sandbox.yaml" \
+    --events "$n/scenarios/tb3_sandbox_events.tsv" --pairs 3 --runs dstar_lite,astar_diff --noisy-events $catch_up --json
+  has "replan noisy json $catch_up" '"noisy_events":true'
+  has "replan noisy optimal $catch_up" '"mismatches":0}'
+done
 check "paper (2 pairs)" "$alphanav" bench paper --shared "$shared" --pairs 2
 has "paper table" "Table III"
 check "costmap bench" "$alphanav" bench costmap --shared "$shared" --iterations 4 --json

@@ -36,10 +36,15 @@ struct PolicyConfig {
   int diff_threshold = 0;                 ///< [cost units] a cell changed when |new − used| > this
   double path_deviation_tolerance = 0.5;  ///< [m]
   /// Once a change above the threshold triggers a replan, also feed the cells
-  /// that differ by less (accumulated noise): the repair costs a little more
-  /// and the path is then exactly optimal on the current costmap. false feeds
+  /// that differ by less (the fringe of the change, and accumulated noise):
+  /// the path is then exactly optimal on the current costmap. false feeds
   /// only the cells above the threshold (the paper's rule, planning on a
-  /// slightly stale picture of the noise).
+  /// slightly stale picture of the noise). On a noisy costmap the catch-up is
+  /// dear: with fresh noise on 1 % of the cells in every event snapshot
+  /// (bench replan --noisy-events), D* Lite's event replans ran 0.3–0.6× as
+  /// fast as a new A* with it, 1.6–4.1× as fast without it (per-event
+  /// medians, tb3_sandbox / warehouse / 100by100_20): the noise's lowered
+  /// costs go through D* Lite's own repair, all over the map.
   bool catch_up_below_threshold = true;
   /// D* Lite repairs are usually far cheaper than a new search, but a change
   /// near the goal can cascade through most of the search tree. A repair that
