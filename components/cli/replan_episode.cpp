@@ -43,6 +43,9 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
   inflator.inflate(source, base);
   std::mt19937 rng(42);
   SnapshotHistory history;
+  // The noisy events' reference (untimed): one planner, so its per-cell
+  // state is allocated once, not per event.
+  AStarPlanner reference(policy.config().model);
   std::uint64_t revision = 0;
   const int step = std::max(1, static_cast<int>(std::lround(o.advance_per_request / source.resolution)));
   int pairs = 0;
@@ -131,7 +134,7 @@ std::vector<EpisodeRequest> run_episodes(ReplanningPolicy& policy, const Costmap
         // Without the catch-up the policy plans on costs within the threshold
         // of the snapshot: its optimum is a new A*'s on those.
         try {
-          out.back().opt_cost = AStarPlanner(policy.config().model).plan(policy.used(), e->robot, e->goal).cost;
+          out.back().opt_cost = reference.plan(policy.used(), e->robot, e->goal).cost;
         } catch (const PlannerError&) {
           out.back().opt_cost = -1.0;  // no path on what it used: counted as a miss
         }
