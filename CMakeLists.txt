@@ -49,3 +49,20 @@ if(ALPHANAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The dependency arrows point one way: planning depends on nothing of ours, costmap
+# building on planning's grid, the simulated world on both; checked here so that a
+# stray target_link_libraries fails the configure step instead of eroding the layers.
+function(alphanav_allow_deps target)
+  get_target_property(libs ${target} LINK_LIBRARIES)
+  foreach(lib IN LISTS libs)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+    if(lib MATCHES "^alphanav_" AND NOT lib STREQUAL "alphanav_warnings" AND NOT lib IN_LIST ARGN)
+      message(FATAL_ERROR "${target} must not depend on ${lib} (allowed: ${ARGN})")
+    endif()
+  endforeach()
+endfunction()
+alphanav_allow_deps(alphanav_planner_core)
+alphanav_allow_deps(alphanav_costmap_2d alphanav_planner_core)
+alphanav_allow_deps(alphanav_sim_world alphanav_costmap_2d alphanav_planner_core)
+alphanav_allow_deps(alphanav_map_io alphanav_planner_core)

@@ -1,4 +1,5 @@
 add_subdirectory(runtime)
+add_subdirectory(costmap_2d)
 add_subdirectory(map_io)
 add_subdirectory(ros_conversions)
 add_subdirectory(tf_buffer)
@@ -35,7 +36,7 @@ target_include_directories(alphanav_step_controller PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(alphanav_step_controller PUBLIC alphanav_hardware PRIVATE alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_planner_client alphanav_json PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_planner_client alphanav_json PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

@@ -1,22 +1,17 @@
-# The planner core: pure C++17 (STL + Eigen), no DDS, no OpenCV. Everything hard and fast lives here and is tested without DDS.
+# Planning: the costmap grid, the cost model, the planners (A*, Dijkstra, D* Lite)
+# and the replanning policy. Pure C++17 on the STL alone: no DDS, no Eigen, no file
+# formats. Everything else of ours depends on it, it on nothing of ours.
 add_library(alphanav_planner_core STATIC
+  src/grid_geometry.cpp
   src/costmap.cpp
-  src/inflation.cpp
   src/planner.cpp
   src/astar.cpp
   src/dstar_lite.cpp
   src/dstar_lite_guided.cpp
   src/replanning_policy.cpp
   src/snapshot_history.cpp
-  src/depth_image.cpp
-  src/obstacle_layer.cpp
-  src/costmap_layers.cpp
-  src/height_map.cpp
-  src/map_accuracy.cpp
 )
-find_package(Eigen3 REQUIRED NO_MODULE)
 target_include_directories(alphanav_planner_core PUBLIC include)
-target_link_libraries(alphanav_planner_core PUBLIC Eigen3::Eigen)
 target_compile_features(alphanav_planner_core PUBLIC cxx_std_17)
 set_target_properties(alphanav_planner_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(alphanav_planner_core PRIVATE alphanav_warnings)

@@ -23,9 +23,9 @@ ln -sfn /usr/include/catch2 "$out/include/catch2"
 src="$root/planner_core/src"
 tests="$root/tests"
 aarch64-linux-gnu-g++ -O3 -DNDEBUG -std=c++17 -ffp-contract=off -static \
-  -I"$root/planner_core/include" -I/usr/include/eigen3 -I"$out/include" \
+  -I"$root/planner_core/include" -I"$root/components/costmap_2d/include" -I/usr/include/eigen3 -I"$out/include" \
   "$tests/catch_main.cpp" "$tests/planner_core/test_costmap.cpp" "$tests/planner_core/test_errors.cpp" \
   "$tests/planner_core/test_policy.cpp" "$tests/planner_core/test_dstar_properties.cpp" \
-  "$src/costmap.cpp" "$src/inflation.cpp" "$src/planner.cpp" "$src/astar.cpp" "$src/dstar_lite.cpp" \
+  "$src/grid_geometry.cpp" "$src/costmap.cpp" "$root/components/costmap_2d/src/inflation.cpp" "$src/planner.cpp" "$src/astar.cpp" "$src/dstar_lite.cpp" \
   "$src/dstar_lite_guided.cpp" "$src/replanning_policy.cpp" -o "$out/test_planner_core"
 qemu-aarch64 "$out/test_planner_core" "$@"

@@ -59,11 +59,11 @@ add_subdirectory(interop)
 alphanav_add_catch_test(test_planner_core
   SOURCES planner_core/test_costmap.cpp planner_core/test_errors.cpp planner_core/test_policy.cpp
           planner_core/test_snapshot_history.cpp planner_core/test_indexed_heap.cpp
-          planner_core/test_dstar_properties.cpp
-  LIBS alphanav_planner_core)
+          planner_core/test_dstar_properties.cpp planner_core/test_grid_geometry.cpp
+  LIBS alphanav_planner_core alphanav_costmap_2d)
 alphanav_add_catch_test(test_planner_data
-  SOURCES planner_core/test_inflation.cpp planner_core/test_movingai.cpp planner_core/test_nav2_events.cpp
-  LIBS alphanav_map_io)
+  SOURCES planner_core/test_movingai.cpp planner_core/test_nav2_events.cpp
+  LIBS alphanav_map_io alphanav_costmap_2d)
 
 alphanav_script_test(bench_smoke 300 ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench_smoke.sh $<TARGET_FILE:alphanav>
                      ${ALPHANAV_SHARED_DIR})
@@ -71,15 +71,19 @@ alphanav_script_test(bench_smoke 300 ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench
 # --- costmap: maps ---------------------------------------------------------------
 alphanav_add_catch_test(test_map_io SOURCES map_server/test_map_io.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_map_server SOURCES map_server/test_map_server.cpp LIBS alphanav_components)
-alphanav_add_catch_test(test_obstacle_layer SOURCES costmap/test_obstacle_layer.cpp costmap/test_height_map.cpp
-          costmap/test_map_accuracy.cpp
-  LIBS alphanav_planner_core)
+# --- costmap building (costmap_2d) and the simulated world (sim_world) ------------------
+alphanav_add_catch_test(test_costmap_2d
+  SOURCES costmap_2d/test_obstacle_layer.cpp costmap_2d/test_camera_model.cpp
+  LIBS alphanav_sim_world)
+alphanav_add_catch_test(test_inflation SOURCES costmap_2d/test_inflation.cpp LIBS alphanav_map_io alphanav_costmap_2d)
+alphanav_add_catch_test(test_real_depth SOURCES costmap_2d/test_real_depth.cpp LIBS alphanav_map_io alphanav_sim_world)
+alphanav_add_catch_test(test_sim_world SOURCES sim_world/test_height_map.cpp sim_world/test_map_accuracy.cpp
+  LIBS alphanav_sim_world)
 alphanav_add_catch_test(test_costmap_builder SOURCES costmap/test_costmap_builder.cpp LIBS alphanav_components)
 add_executable(make_demo_frames costmap/make_demo_frames.cpp)
-target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_warnings)
+target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_sim_world alphanav_warnings)
 alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp LIBS alphanav_components)
 target_compile_definitions(test_costmap_demo PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-alphanav_add_catch_test(test_real_depth SOURCES costmap/test_real_depth.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
 
 # --- planner service ----------------------------------------------------------------

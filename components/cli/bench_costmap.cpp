@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/costmap_layers.hpp"
-#include "alphanav/planner_core/depth_render.hpp"
+#include "alphanav/sim_world/depth_render.hpp"
 #include "bench_support.hpp"
 #include "commands.hpp"
 
@@ -19,6 +19,8 @@ namespace alphanav::cli {
 using json::JsonWriter;
 
 using namespace planner_core;
+using namespace costmap_2d;
+using namespace sim_world;
 
 namespace {
 

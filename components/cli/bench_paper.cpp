@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/scenarios.hpp"
 #include "alphanav/planner_core/replanning_policy.hpp"
@@ -18,6 +19,7 @@ namespace alphanav::cli {
 using json::JsonWriter;
 
 using namespace planner_core;
+using namespace costmap_2d;
 
 namespace {
 

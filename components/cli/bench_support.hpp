@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/inflation.hpp"
 #include "options.hpp"
 
 namespace alphanav::cli {
@@ -26,8 +26,8 @@ inline double quantile(std::vector<double> v, double q) {
 }
 
 /// Inflation options shared by the commands (Nav2 bringup defaults).
-inline planner_core::InflationParams inflation_from(const Options& o) {
-  planner_core::InflationParams p;
+inline costmap_2d::InflationParams inflation_from(const Options& o) {
+  costmap_2d::InflationParams p;
   p.inscribed_radius = o.number("--robot-radius", 0.22);
   p.inflation_radius = o.number("--inflation-radius", 0.7);
   p.cost_scaling_factor = o.number("--cost-scaling-factor", 3.0);
@@ -37,9 +37,9 @@ inline planner_core::InflationParams inflation_from(const Options& o) {
 }
 
 /// A map_server map as the planner sees it: static layer inflated.
-inline planner_core::Costmap inflated_map(const std::string& yaml, const planner_core::InflationParams& p) {
+inline planner_core::Costmap inflated_map(const std::string& yaml, const costmap_2d::InflationParams& p) {
   const planner_core::Costmap source = map_io::to_costmap(map_io::load_occupancy_map(yaml));
-  planner_core::Inflator inflator(p, source.resolution);
+  costmap_2d::Inflator inflator(p, source.resolution);
   planner_core::Costmap out;
   inflator.inflate(source, out);
   return out;

@@ -10,6 +10,8 @@
 namespace alphanav::cli {
 
 using namespace planner_core;
+using costmap_2d::InflationParams;
+using costmap_2d::Inflator;
 
 PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
   PolicyConfig c;

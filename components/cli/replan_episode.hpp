@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/map_io/scenarios.hpp"
-#include "alphanav/planner_core/inflation.hpp"
 #include "alphanav/planner_core/replanning_policy.hpp"
 
 namespace alphanav::cli {
@@ -61,7 +61,7 @@ inline bool meets_optimum(const EpisodeRequest& r) {
 planner_core::PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o);
 
 std::vector<EpisodeRequest> run_episodes(planner_core::ReplanningPolicy& policy, const planner_core::Costmap& source,
-                                         const planner_core::InflationParams& params,
+                                         const costmap_2d::InflationParams& params,
                                          const std::vector<map_io::ReplanEvent>& events, const EpisodeOptions& o,
                                          int max_pairs);
 

@@ -18,7 +18,7 @@
 #include <map>
 #include <optional>
 
-#include "alphanav/planner_core/costmap_layers.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -36,17 +36,6 @@ runtime::QoS qos_named(const std::string& name) {
   return runtime::QoS::default_profile();
 }
 
-Eigen::Isometry3d mount_transform(const std::vector<double>& xyz, const std::vector<double>& rpy) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]));
-  t.rotate(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
-  // camera_link (x forward, y left, z up) → its optical frame (REP-103: x right, y down, z forward).
-  Eigen::Matrix3d optical;
-  optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  t.rotate(Eigen::Quaterniond(optical));
-  return t;
-}
 }  // namespace
 
 class CostmapBuilder : public runtime::Node {
@@ -72,7 +61,7 @@ class CostmapBuilder : public runtime::Node {
                                                             {"camera_link roll, pitch, yaw [rad]"});
     if (xyz.size() != 3 || rpy.size() != 3)
       throw runtime::ParameterError("node " + fqn() + ": camera_mount.xyz and camera_mount.rpy need 3 numbers each");
-    base_T_camera_ = mount_transform(xyz, rpy);
+    base_T_camera_ = costmap_2d::optical_in_base({xyz[0], xyz[1], xyz[2]}, {rpy[0], rpy[1], rpy[2]});
     const auto pose_source = declare_parameter<std::string>(
         "pose_source", "tf", {"robot pose from /tf or an Odometry topic", {}, {}, {"tf", "odom"}});
     const auto odom_topic = declare_parameter<std::string>("odom_topic", "odom");
@@ -85,7 +74,7 @@ class CostmapBuilder : public runtime::Node {
     const double resolution = declare_parameter("resolution", 0.05, {"[m/cell]", 0.005, 10.0, {}});
     const double origin_x = declare_parameter("origin_x", -5.0, {"[m]"});
     const double origin_y = declare_parameter("origin_y", -5.0, {"[m]"});
-    planner_core::LayersParams lp;
+    costmap_2d::LayersParams lp;
     auto& ob = lp.obstacles;
     ob.min_range = declare_parameter("min_range", ob.min_range, {"[m]", 0.0, 100.0, {}});
     ob.max_range = declare_parameter("max_range", ob.max_range, {"[m]", 0.01, 100.0, {}});
@@ -191,7 +180,7 @@ class CostmapBuilder : public runtime::Node {
   }
 
   void on_camera_info(const sensor_msgs::msg::CameraInfo& c) {
-    intrinsics_ = planner_core::PinholeIntrinsics{
+    intrinsics_ = costmap_2d::PinholeIntrinsics{
         static_cast<int>(c.width()), static_cast<int>(c.height()), c.k()[0], c.k()[4], c.k()[2], c.k()[5]};
   }
 
@@ -208,7 +197,7 @@ class CostmapBuilder : public runtime::Node {
   void on_depth(const sensor_msgs::msg::Image& im) {
     if (!layers_) return drop("no_map", "no static map received yet on the map topic");
     if (!intrinsics_) return drop("no_camera_info", "no camera_info received yet");
-    planner_core::DepthImage d;
+    costmap_2d::DepthImage d;
     d.width = static_cast<int>(im.width());
     d.height = static_cast<int>(im.height());
     d.step = im.step();
@@ -216,12 +205,12 @@ class CostmapBuilder : public runtime::Node {
     d.big_endian = im.is_bigendian() != 0;
     d.depth_scale = depth_scale_;
     if (im.encoding() == "16UC1" || im.encoding() == "mono16")
-      d.encoding = planner_core::DepthEncoding::k16UC1;
+      d.encoding = costmap_2d::DepthEncoding::k16UC1;
     else if (im.encoding() == "32FC1")
-      d.encoding = planner_core::DepthEncoding::k32FC1;
+      d.encoding = costmap_2d::DepthEncoding::k32FC1;
     else
       return drop("encoding", "encoding '" + im.encoding() + "' (expected 16UC1 or 32FC1)");
-    const std::string bad = planner_core::validate_depth(d, im.data().size(), *intrinsics_);
+    const std::string bad = costmap_2d::validate_depth(d, im.data().size(), *intrinsics_);
     if (!bad.empty()) return drop("malformed", bad);
     const double stamp = ros_conversions::to_seconds(im.header().stamp());
     Eigen::Isometry3d map_T_base, base_T_cam = base_T_camera_;
@@ -281,9 +270,9 @@ class CostmapBuilder : public runtime::Node {
   double depth_scale_ = 0.001, transform_tolerance_ = 0.5;
   bool camera_from_tf_ = false;
   Eigen::Isometry3d base_T_camera_;
-  planner_core::LayersParams params_;
-  std::optional<planner_core::CostmapLayers> layers_;
-  std::optional<planner_core::PinholeIntrinsics> intrinsics_;
+  costmap_2d::LayersParams params_;
+  std::optional<costmap_2d::CostmapLayers> layers_;
+  std::optional<costmap_2d::PinholeIntrinsics> intrinsics_;
   tf_buffer::TransformBuffer tf_;
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;

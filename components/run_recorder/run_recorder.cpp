@@ -25,10 +25,10 @@
 
 #include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/map_accuracy.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/sim_world/map_accuracy.hpp"
 
 namespace alphanav::components {
 
@@ -119,16 +119,15 @@ class RunRecorder : public runtime::Node {
     return s.diff_us() + s.update_us() + s.search_us() + s.extract_us();
   }
 
-  planner_core::MapAccuracy accuracy() const {
+  sim_world::MapAccuracy accuracy() const {
     if (!costmap_) return {};
     const auto seen = ros_conversions::to_costmap(*costmap_, ros_conversions::OccupancyEncoding::kNav2Costmap);
-    std::vector<planner_core::ViewPose> poses;
+    std::vector<sim_world::ViewPose> poses;
     for (const auto& p : track_)
       if (poses.empty() || std::hypot(p.x - poses.back().x, p.y - poses.back().y) > 0.05 ||
           std::abs(std::remainder(p.yaw - poses.back().yaw, 2 * M_PI)) > 0.1)
         poses.push_back(p);
-    return planner_core::map_accuracy(truth_, seen,
-                                      planner_core::observed_cells(truth_, poses, camera_hfov_, camera_range_));
+    return sim_world::map_accuracy(truth_, seen, sim_world::observed_cells(truth_, poses, camera_hfov_, camera_range_));
   }
 
   void write_report() const {
@@ -225,7 +224,7 @@ class RunRecorder : public runtime::Node {
   }
 
   void summary(const std::map<std::string, std::size_t>& count, std::size_t no_search, double total_us, double max_us,
-               const planner_core::MapAccuracy& acc) const {
+               const sim_world::MapAccuracy& acc) const {
     std::string reasons;
     for (const auto& [r, n] : count) reasons += (reasons.empty() ? "" : ", ") + r + " " + std::to_string(n);
     char buf[512];
@@ -300,7 +299,7 @@ class RunRecorder : public runtime::Node {
   std::condition_variable cv_;
   std::optional<nav_msgs::msg::OccupancyGrid> costmap_;
   std::vector<nav_msgs::msg::Path> paths_;
-  std::vector<planner_core::ViewPose> track_;  // ground truth
+  std::vector<sim_world::ViewPose> track_;  // ground truth
   std::vector<alphanav_msgs::msg::PlannerStats> plans_;
   std::optional<alphanav_msgs::msg::CostmapStats> costmap_stats_;
   std::optional<alphanav_msgs::msg::NavigationResult> result_;

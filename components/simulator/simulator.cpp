@@ -40,10 +40,10 @@
 
 #include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/height_map.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/sim_world/height_map.hpp"
 #include "obstacle_schedule.hpp"
 #include "odometry_drift.hpp"
 
@@ -118,8 +118,8 @@ class Simulator : public runtime::Node {
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
     }
-    base_world_ = world_ = planner_core::HeightMap(truth_, wall_height);
-    camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
+    base_world_ = world_ = sim_world::HeightMap(truth_, wall_height);
+    camera_world_ = std::make_shared<const sim_world::HeightMap>(world_);
     std::vector<ScheduledBox> scheduled;
     for (std::size_t i = 0; i < n_boxes; ++i) {
       ScheduledBox b;
@@ -188,9 +188,8 @@ class Simulator : public runtime::Node {
       const double a = i * M_PI / 4;
       const double px = x + (i < 0 ? 0 : robot_radius_ * std::cos(a)),
                    py = y + (i < 0 ? 0 : robot_radius_ * std::sin(a));
-      const int cx = static_cast<int>(std::floor((px - world_.origin_x) / world_.resolution));
-      const int cy = static_cast<int>(std::floor((py - world_.origin_y) / world_.resolution));
-      if (cx < 0 || cy < 0 || cx >= world_.width || cy >= world_.height || world_.at(cx, cy) > 0.02f) return true;
+      const auto cell = world_.world_to_cell(px, py);
+      if (!cell || world_.at(cell->x, cell->y) > 0.02f) return true;
     }
     return false;
   }
@@ -209,7 +208,7 @@ class Simulator : public runtime::Node {
       world_ = base_world_;
       obstacles_->for_each_present(
           [&](double x0, double y0, double x1, double y1, double h) { world_.add_box(x0, y0, x1, y1, h); });
-      camera_world_ = std::make_shared<const planner_core::HeightMap>(world_);
+      camera_world_ = std::make_shared<const sim_world::HeightMap>(world_);
       publish_world();
     }
     for (const auto& e : events_)
@@ -274,19 +273,13 @@ class Simulator : public runtime::Node {
     t.transform().translation().x(mount_.x());
     t.transform().translation().y(mount_.y());
     t.transform().translation().z(mount_.z());
-    const Eigen::Quaterniond q(optical());
+    const Eigen::Quaterniond q(costmap_2d::optical_in_camera_link());
     t.transform().rotation().x(q.x());
     t.transform().rotation().y(q.y());
     t.transform().rotation().z(q.z());
     t.transform().rotation().w(q.w());
     m.transforms({t});
     tf_static_pub_->publish(m);
-  }
-
-  static Eigen::Matrix3d optical() {
-    Eigen::Matrix3d r;
-    r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-    return r;
   }
 
   void camera_loop() {
@@ -310,16 +303,16 @@ class Simulator : public runtime::Node {
         return;
       }
       Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
-      std::shared_ptr<const planner_core::HeightMap> snapshot;
+      std::shared_ptr<const sim_world::HeightMap> snapshot;
       builtin_interfaces::msg::Time stamp;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         cam.translate(Eigen::Vector3d(x_, y_, 0)).rotate(Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()));
-        cam.translate(mount_).rotate(Eigen::Quaterniond(optical()));
+        cam.translate(mount_).rotate(Eigen::Quaterniond(costmap_2d::optical_in_camera_link()));
         snapshot = camera_world_;  // the world changes only when a box drops: no copy per frame
         stamp = ros_conversions::now();
       }
-      planner_core::render(*snapshot, k_, cam, max_range_, depth);
+      sim_world::render(*snapshot, k_, cam, max_range_, depth);
       sensor_msgs::msg::CameraInfo ci;
       ci.header().stamp(stamp);
       ci.header().frame_id("camera_depth_optical_frame");
@@ -352,15 +345,15 @@ class Simulator : public runtime::Node {
   }
 
   planner_core::Costmap truth_;
-  planner_core::HeightMap base_world_, world_;                   // the walls; walls + present boxes
-  std::shared_ptr<const planner_core::HeightMap> camera_world_;  // what the camera renders, replaced on drops
+  sim_world::HeightMap base_world_, world_;                   // the walls; walls + present boxes
+  std::shared_ptr<const sim_world::HeightMap> camera_world_;  // what the camera renders, replaced on drops
   std::optional<ObstacleSchedule> obstacles_;
   std::vector<ObstacleSchedule::Event> events_;
   double x_ = 0, y_ = 0, yaw_ = 0, wheel_separation_ = 0.088, robot_radius_ = 0.1;
   std::size_t collisions_ = 0, ticks_ = 0;
   Eigen::Vector3d mount_;
   hardware::SimRobot robot_;
-  planner_core::PinholeIntrinsics k_;
+  costmap_2d::PinholeIntrinsics k_;
   double camera_rate_ = 15, min_range_ = 0.2, max_range_ = 6, dropout_ = 0.01, camera_stop_after_ = 0;
   bool noise_ = true;
   static constexpr double kMaxSubstep = 0.005;  // [s] node time

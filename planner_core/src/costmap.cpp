@@ -5,30 +5,7 @@
 namespace alphanav::planner_core {
 
 Costmap::Costmap(int w, int h, double res, double ox, double oy, std::uint8_t fill)
-    : width(w),
-      height(h),
-      resolution(res),
-      origin_x(ox),
-      origin_y(oy),
-      cells(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
-
-std::optional<Cell> Costmap::world_to_cell(double wx, double wy) const {
-  if (!std::isfinite(wx) || !std::isfinite(wy)) return std::nullopt;
-  const double fx = (wx - origin_x) / resolution;
-  const double fy = (wy - origin_y) / resolution;
-  if (fx < 0.0 || fy < 0.0 || fx >= width || fy >= height) return std::nullopt;
-  return Cell{static_cast<int>(fx), static_cast<int>(fy)};
-}
-
-void Costmap::cell_to_world(Cell c, double& wx, double& wy) const {
-  wx = origin_x + (c.x + 0.5) * resolution;
-  wy = origin_y + (c.y + 0.5) * resolution;
-}
-
-bool Costmap::same_geometry(const Costmap& o) const {
-  return width == o.width && height == o.height && resolution == o.resolution && origin_x == o.origin_x &&
-         origin_y == o.origin_y;
-}
+    : GridGeometry{w, h, res, ox, oy}, cells(cell_count(), fill) {}
 
 std::int8_t cost_to_occupancy(std::uint8_t c) {
   if (c == cost::kFree) return 0;

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "../sim_world/synthetic_depth.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "synthetic_depth.hpp"
 
 using namespace alphanav;
 

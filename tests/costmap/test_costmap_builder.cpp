@@ -15,11 +15,11 @@
 #include <mutex>
 #include <thread>
 
+#include "../sim_world/synthetic_depth.hpp"
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/logging.hpp"
-#include "synthetic_depth.hpp"
 
 using namespace alphanav;
 using namespace std::chrono_literals;

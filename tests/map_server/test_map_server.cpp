@@ -7,8 +7,8 @@
 #include <mutex>
 
 #include "../planner_core/shared_data.hpp"
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/inflation.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -57,7 +57,7 @@ TEST_CASE("map_server publishes the map latched, and through it and inflation, N
   CHECK(grid.info().resolution() == Approx(0.05));
   CHECK(grid.info().origin().position().x() == Approx(-10.0));
   const auto costmap = ros_conversions::to_costmap(grid);
-  planner_core::Inflator inflator({0.22, 0.7, 3.0}, costmap.resolution);
+  costmap_2d::Inflator inflator({0.22, 0.7, 3.0}, costmap.resolution);
   planner_core::Costmap inflated;
   inflator.inflate(costmap, inflated);
   const auto ref = map_io::read_pgm(shared_path("benchmarks/nav2_maps/costmaps/tb3_sandbox.costmap.pgm"));

@@ -9,11 +9,12 @@
 #include <random>
 #include <string>
 
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/planner_core/dstar_lite.hpp"
-#include "alphanav/planner_core/inflation.hpp"
 
 using namespace alphanav::planner_core;
+using namespace alphanav::costmap_2d;
 
 namespace {
 

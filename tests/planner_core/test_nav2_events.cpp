@@ -5,14 +5,15 @@
 
 #include <cmath>
 
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/map_io/map_io.hpp"
 #include "alphanav/map_io/scenarios.hpp"
 #include "alphanav/planner_core/astar.hpp"
-#include "alphanav/planner_core/inflation.hpp"
 #include "alphanav/planner_core/replanning_policy.hpp"
 #include "shared_data.hpp"
 
 using namespace alphanav::planner_core;
+using namespace alphanav::costmap_2d;
 namespace io = alphanav::map_io;
 
 namespace {

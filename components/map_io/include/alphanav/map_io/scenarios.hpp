@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "alphanav/planner_core/costmap.hpp"
-#include "alphanav/planner_core/inflation.hpp"
 
 namespace alphanav::map_io {
 

@@ -9,7 +9,10 @@
 
 #include "alphanav/planner_core/costmap.hpp"
 
-namespace alphanav::planner_core {
+namespace alphanav::sim_world {
+
+using planner_core::Costmap;
+namespace cost = planner_core::cost;
 
 /// A camera pose on the ground plane: position [m] and heading [rad] in the map frame.
 struct ViewPose {
@@ -36,4 +39,4 @@ struct MapAccuracy {
 /// `truth` (lethal = obstacle) on the cells of `truth` flagged in `observed`.
 MapAccuracy map_accuracy(const Costmap& truth, const Costmap& seen, const std::vector<std::uint8_t>& observed);
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::sim_world

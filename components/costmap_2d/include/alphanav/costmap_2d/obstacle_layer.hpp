@@ -13,11 +13,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "alphanav/planner_core/costmap.hpp"
-#include "alphanav/planner_core/depth_image.hpp"
-#include "alphanav/planner_core/inflation.hpp"
+#include "alphanav/costmap_2d/depth_image.hpp"
+#include "alphanav/costmap_2d/grid.hpp"
+#include "alphanav/costmap_2d/inflation.hpp"
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 
 struct ObstacleParams {
   double min_range = 0.2;             ///< [m] depth below this is ignored (D435 ≈ 0.17 m)
@@ -84,4 +84,4 @@ class ObstacleLayer {
   int win_w_ = 0, win_x0_ = 0, win_y0_ = 0;
 };
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

@@ -7,21 +7,25 @@
 #include <cstdint>
 #include <vector>
 
+#include "alphanav/costmap_2d/depth_image.hpp"
 #include "alphanav/planner_core/costmap.hpp"
-#include "alphanav/planner_core/depth_image.hpp"
 
-namespace alphanav::planner_core {
+namespace alphanav::sim_world {
 
-struct HeightMap {
-  int width = 0, height = 0;          ///< [cells]
-  double resolution = 0.05;           ///< [m/cell]
-  double origin_x = 0, origin_y = 0;  ///< [m]
-  std::vector<float> heights;         ///< [m] per cell, row-major
+using costmap_2d::PinholeIntrinsics;
+using planner_core::Cell;
+using planner_core::Costmap;
+using planner_core::GridGeometry;
+namespace cost = planner_core::cost;
+
+/// The world's geometry is a costmap's (GridGeometry) with a height per cell.
+struct HeightMap : GridGeometry {
+  std::vector<float> heights;  ///< [m] per cell, row-major
 
   HeightMap() = default;
   /// The map's lethal cells become obstacles `wall_height` high.
   HeightMap(const Costmap& map, double wall_height);
-  float at(int x, int y) const { return heights[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x]; }
+  float at(int x, int y) const { return heights[index({x, y})]; }
   /// Raises the cells under the box [x0, x1] × [y0, y1] [m] to at least `h`.
   void add_box(double x0, double y0, double x1, double y1, double h);
 };
@@ -31,4 +35,4 @@ struct HeightMap {
 void render(const HeightMap& world, const PinholeIntrinsics& k, const Eigen::Isometry3d& map_T_camera, double max_range,
             std::vector<float>& depth);
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::sim_world

@@ -7,8 +7,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
-namespace alphanav::planner_core {
+#include "alphanav/costmap_2d/camera_model.hpp"
+
+namespace alphanav::costmap_2d {
 
 enum class DepthEncoding {
   k16UC1,  ///< uint16, `depth_scale` metres per unit (realsense-ros: 1 mm), 0 = no data
@@ -28,14 +31,11 @@ struct DepthImage {
   double depth(int u, int v) const;
 };
 
-struct PinholeIntrinsics {
-  int width = 0, height = 0;  ///< [px]
-  double fx = 0, fy = 0;      ///< [px]
-  double cx = 0, cy = 0;      ///< [px]
-};
+/// A 16UC1 view of `mm` (millimetres, row-major, `w` × `h`); `mm` must outlive it.
+DepthImage depth_view(const std::vector<std::uint16_t>& mm, int w, int h);
 
 /// Why an image cannot be used; empty when it can (checks encoding sizes,
 /// step ≥ width·bpp, data size ≥ step·height, intrinsics matching and sane).
 std::string validate_depth(const DepthImage& image, std::size_t data_size, const PinholeIntrinsics& k);
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

@@ -9,9 +9,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "alphanav/planner_core/depth_image.hpp"
+#include "alphanav/costmap_2d/camera_model.hpp"
+#include "alphanav/costmap_2d/depth_image.hpp"
 
-namespace alphanav::planner_core {
+namespace alphanav::sim_world {
+
+using costmap_2d::PinholeIntrinsics;
 
 struct Box {
   Eigen::Vector3d min, max;  ///< [m] corners in `map`
@@ -20,25 +23,6 @@ struct Box {
 /// D435 at 640x480 (shared/design/alphabot2.md).
 inline PinholeIntrinsics d435() {
   return {640, 480, 382.6, 382.6, 319.0, 246.3};
-}
-
-/// Optical frame (x right, y down, z forward) → base_link (x forward, y left, z up).
-inline Eigen::Matrix3d optical_to_base() {
-  Eigen::Matrix3d r;
-  r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return r;
-}
-
-/// The camera's optical pose in `map` for a robot at (x, y, yaw) with the
-/// camera mounted at `mount` [m] in base_link, pitched down by `pitch` [rad].
-inline Eigen::Isometry3d camera_pose(double x, double y, double yaw, Eigen::Vector3d mount = {0.1, 0, 0.1},
-                                     double pitch = 0.0) {
-  Eigen::Isometry3d map_T_base = Eigen::Isometry3d::Identity();
-  map_T_base.translate(Eigen::Vector3d(x, y, 0)).rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  Eigen::Isometry3d base_T_cam = Eigen::Isometry3d::Identity();
-  base_T_cam.translate(mount).rotate(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
-  base_T_cam.rotate(Eigen::Quaterniond(optical_to_base()));
-  return map_T_base * base_T_cam;
 }
 
 /// Depth in mm (16UC1), 0 where nothing is hit within max_range.
@@ -71,14 +55,4 @@ inline std::vector<std::uint16_t> render(const PinholeIntrinsics& k, const Eigen
   return out;
 }
 
-inline DepthImage depth_view(const std::vector<std::uint16_t>& mm, int w, int h) {
-  DepthImage d;
-  d.width = w;
-  d.height = h;
-  d.step = static_cast<std::size_t>(w) * 2;
-  d.encoding = DepthEncoding::k16UC1;
-  d.data = reinterpret_cast<const std::uint8_t*>(mm.data());
-  return d;
-}
-
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::sim_world

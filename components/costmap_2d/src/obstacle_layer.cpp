@@ -1,10 +1,10 @@
-#include "alphanav/planner_core/obstacle_layer.hpp"
+#include "alphanav/costmap_2d/obstacle_layer.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 
 ObstacleLayer::ObstacleLayer(const Costmap& geometry, ObstacleParams params, bool track_unknown_space)
     : params_(params),
@@ -77,20 +77,17 @@ CellBox ObstacleLayer::update(const DepthImage& image, const PinholeIntrinsics& 
     std::fill(end_stamp_.begin(), end_stamp_.end(), 0);
     frame_ = 1;
   }
-  const double res = grid_.resolution;
   const int half = win_w_ / 2;
-  const int rx = static_cast<int>(std::floor((robot.x() - grid_.origin_x) / res));
-  const int ry = static_cast<int>(std::floor((robot.y() - grid_.origin_y) / res));
-  win_x0_ = rx - half;
-  win_y0_ = ry - half;
+  const Cell robot_cell = grid_.cell_at(robot.x(), robot.y());
+  win_x0_ = robot_cell.x - half;
+  win_y0_ = robot_cell.y - half;
   const CellBox w{std::max(0, win_x0_), std::max(0, win_y0_), std::min(grid_.width - 1, win_x0_ + win_w_ - 1),
                   std::min(grid_.height - 1, win_y0_ + win_w_ - 1)};
   if (w.empty()) return {};
 
   rays_map_.noalias() = map_T_camera.linear() * rays_;
   const Eigen::Vector3d o = map_T_camera.translation();
-  const int cam_x = static_cast<int>(std::floor((o.x() - grid_.origin_x) / res));
-  const int cam_y = static_cast<int>(std::floor((o.y() - grid_.origin_y) / res));
+  const Cell camera_cell = grid_.cell_at(o.x(), o.y());
   auto in_window = [&](int x, int y) { return x >= w.x0 && x <= w.x1 && y >= w.y0 && y <= w.y1; };
   auto slot = [&](int x, int y) { return static_cast<std::size_t>((y - win_y0_) * win_w_ + (x - win_x0_)); };
 
@@ -101,8 +98,8 @@ CellBox ObstacleLayer::update(const DepthImage& image, const PinholeIntrinsics& 
     const bool beyond = z > params_.max_range;
     if (beyond) z = params_.max_range;
     const Eigen::Vector3d p = o + z * rays_map_.col(i);
-    const int px = static_cast<int>(std::floor((p.x() - grid_.origin_x) / res));
-    const int py = static_cast<int>(std::floor((p.y() - grid_.origin_y) / res));
+    const Cell point_cell = grid_.cell_at(p.x(), p.y());
+    const int px = point_cell.x, py = point_cell.y;
     const bool obstacle = !beyond && p.z() >= params_.min_obstacle_height && p.z() <= params_.max_obstacle_height;
     if (obstacle && in_window(px, py) &&
         (explained_.empty() || !explained_[static_cast<std::size_t>(py) * static_cast<std::size_t>(grid_.width) +
@@ -123,7 +120,7 @@ CellBox ObstacleLayer::update(const DepthImage& image, const PinholeIntrinsics& 
       // A ray that reached the floor, or nothing within range, saw its end cell free too.
       if (!obstacle && p.z() < params_.min_obstacle_height) clear_stamp_[s] = frame_;
     }
-    trace(cam_x, cam_y, px, py, w);
+    trace(camera_cell.x, camera_cell.y, px, py, w);
   }
 
   CellBox changed{grid_.width, grid_.height, -1, -1};
@@ -153,4 +150,4 @@ CellBox ObstacleLayer::update(const DepthImage& image, const PinholeIntrinsics& 
   return changed;
 }
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

@@ -1,9 +1,10 @@
 // Map accuracy inside the observed area (the run report's map_accuracy).
 #include <catch2/catch.hpp>
 
-#include "alphanav/planner_core/map_accuracy.hpp"
+#include "alphanav/sim_world/map_accuracy.hpp"
 
 using namespace alphanav::planner_core;
+using namespace alphanav::sim_world;
 
 namespace {
 Costmap room() {

@@ -2,11 +2,12 @@
 
 #include <random>
 
+#include "../planner_core/shared_data.hpp"
+#include "alphanav/costmap_2d/inflation.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/inflation.hpp"
-#include "shared_data.hpp"
 
 using namespace alphanav::planner_core;
+using namespace alphanav::costmap_2d;
 namespace io = alphanav::map_io;
 
 namespace {

@@ -11,11 +11,11 @@
 #include <memory>
 #include <optional>
 
-#include "alphanav/planner_core/costmap.hpp"
-#include "alphanav/planner_core/inflation.hpp"
-#include "alphanav/planner_core/obstacle_layer.hpp"
+#include "alphanav/costmap_2d/grid.hpp"
+#include "alphanav/costmap_2d/inflation.hpp"
+#include "alphanav/costmap_2d/obstacle_layer.hpp"
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 
 struct LayersParams {
   InflationParams inflation;
@@ -60,4 +60,4 @@ class CostmapLayers {
   Inflator inflator_;
 };
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "alphanav/planner_core/costmap.hpp"
+#include "alphanav/costmap_2d/grid.hpp"
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 
 struct InflationParams {
   double inscribed_radius = 0.22;    ///< [m] robot_radius
@@ -44,4 +44,4 @@ class Inflator {
   std::vector<std::int64_t> d2_;
 };
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "../planner_core/shared_data.hpp"
+#include "../sim_world/synthetic_depth.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/map_io/map_io.hpp"
-#include "alphanav/planner_core/costmap_layers.hpp"
-#include "synthetic_depth.hpp"
 
 using namespace alphanav;
 
@@ -13,9 +13,9 @@ TEST_CASE("recorded depth frames give plausible points and obstacles") {
   struct Frame {
     const char* file;
     double scale, valid, zmin, zmax;  // README: valid share, z range [m]
-    planner_core::PinholeIntrinsics k;
+    costmap_2d::PinholeIntrinsics k;
   };
-  const planner_core::PinholeIntrinsics primesense{640, 480, 525, 525, 319.5, 239.5};
+  const costmap_2d::PinholeIntrinsics primesense{640, 480, 525, 525, 319.5, 239.5};
   const Frame frames[] = {
       {"open3d_redwood_livingroom1_depth_00000.png", 0.001, 0.870, 0.955, 2.702, primesense},
       {"open3d_redwood_livingroom1_depth_00004.png", 0.001, 0.876, 1.052, 2.702, primesense},
@@ -41,14 +41,14 @@ TEST_CASE("recorded depth frames give plausible points and obstacles") {
       CHECK(zmin == Approx(f.zmin).margin(0.001));
       CHECK(zmax == Approx(f.zmax).margin(0.001));
 
-      planner_core::LayersParams p;
+      costmap_2d::LayersParams p;
       p.obstacles.pixel_stride = 1;
       p.obstacles.max_range = 10.0;
       p.obstacles.window = 10.0;
-      planner_core::CostmapLayers layers(planner_core::Costmap(400, 400, 0.05, -10, -10, 255), p);
+      costmap_2d::CostmapLayers layers(planner_core::Costmap(400, 400, 0.05, -10, -10, 255), p);
       auto view = testing::view(img.pixels, img.width, img.height);
       view.depth_scale = f.scale;
-      REQUIRE(planner_core::validate_depth(view, img.pixels.size() * 2, f.k).empty());
+      REQUIRE(costmap_2d::validate_depth(view, img.pixels.size() * 2, f.k).empty());
       const auto changed = layers.add_depth(view, f.k, testing::camera_pose(0, 0, 0), {0, 0});
       const auto& s = layers.obstacles().last_stats();
       CHECK(s.points == valid);  // every valid pixel is within [min_range, ∞) here

@@ -1,10 +1,10 @@
-#include "alphanav/planner_core/inflation.hpp"
+#include "alphanav/costmap_2d/inflation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 namespace {
 
 // "Far": no lethal cell in the region. Finite, so the parabola arithmetic of
@@ -122,4 +122,4 @@ void Inflator::inflate_region(const Costmap& source, const CellBox& w, Costmap& 
   }
 }
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

@@ -1,29 +1,20 @@
-#include "alphanav/planner_core/height_map.hpp"
+#include "alphanav/sim_world/height_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace alphanav::planner_core {
+namespace alphanav::sim_world {
 
-HeightMap::HeightMap(const Costmap& map, double wall_height)
-    : width(map.width),
-      height(map.height),
-      resolution(map.resolution),
-      origin_x(map.origin_x),
-      origin_y(map.origin_y),
-      heights(map.size(), 0.0f) {
+HeightMap::HeightMap(const Costmap& map, double wall_height) : GridGeometry(map), heights(map.size(), 0.0f) {
   for (std::size_t i = 0; i < map.size(); ++i)
     if (map.cells[i] == cost::kLethal) heights[i] = static_cast<float>(wall_height);
 }
 
 void HeightMap::add_box(double x0, double y0, double x1, double y1, double h) {
-  const int cx0 = std::max(0, static_cast<int>(std::floor((x0 - origin_x) / resolution)));
-  const int cy0 = std::max(0, static_cast<int>(std::floor((y0 - origin_y) / resolution)));
-  const int cx1 = std::min(width - 1, static_cast<int>(std::floor((x1 - origin_x) / resolution)));
-  const int cy1 = std::min(height - 1, static_cast<int>(std::floor((y1 - origin_y) / resolution)));
-  for (int y = cy0; y <= cy1; ++y)
-    for (int x = cx0; x <= cx1; ++x) {
-      float& c = heights[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x];
+  const Cell lo = cell_at(x0, y0), hi = cell_at(x1, y1);
+  for (int y = std::max(0, lo.y); y <= std::min(height - 1, hi.y); ++y)
+    for (int x = std::max(0, lo.x); x <= std::min(width - 1, hi.x); ++x) {
+      float& c = heights[index({x, y})];
       c = std::max(c, static_cast<float>(h));
     }
 }
@@ -34,7 +25,7 @@ namespace {
 double cast(const HeightMap& w, const Eigen::Vector3d& o, const Eigen::Vector3d& r, double max_range) {
   const double t_floor = r.z() < -1e-12 ? -o.z() / r.z() : INFINITY;
   const double res = w.resolution;
-  double gx = (o.x() - w.origin_x) / res, gy = (o.y() - w.origin_y) / res;  // grid units
+  double gx = w.grid_x(o.x()), gy = w.grid_y(o.y());  // grid units
   int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
   const double rx = r.x() / res, ry = r.y() / res;  // cells per unit t
   const int sx = rx > 0 ? 1 : -1, sy = ry > 0 ? 1 : -1;
@@ -85,4 +76,4 @@ void render(const HeightMap& world, const PinholeIntrinsics& k, const Eigen::Iso
     }
 }
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::sim_world

@@ -1,10 +1,12 @@
 // Depth → costmap on rendered scenes with exact ground truth.
 #include <catch2/catch.hpp>
 
-#include "alphanav/planner_core/costmap_layers.hpp"
-#include "synthetic_depth.hpp"
+#include "../sim_world/synthetic_depth.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 
 using namespace alphanav::planner_core;
+using namespace alphanav::costmap_2d;
+using namespace alphanav::sim_world;
 using namespace alphanav::testing;
 
 namespace {

@@ -1,9 +1,9 @@
-#include "alphanav/planner_core/depth_image.hpp"
+#include "alphanav/costmap_2d/depth_image.hpp"
 
 #include <cmath>
 #include <cstring>
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 
 double DepthImage::depth(int u, int v) const {
   const std::uint8_t* p = data + static_cast<std::size_t>(v) * step;
@@ -43,4 +43,14 @@ std::string validate_depth(const DepthImage& image, std::size_t data_size, const
   return {};
 }
 
-}  // namespace alphanav::planner_core
+DepthImage depth_view(const std::vector<std::uint16_t>& mm, int w, int h) {
+  DepthImage d;
+  d.width = w;
+  d.height = h;
+  d.step = static_cast<std::size_t>(w) * 2;
+  d.encoding = DepthEncoding::k16UC1;
+  d.data = reinterpret_cast<const std::uint8_t*>(mm.data());
+  return d;
+}
+
+}  // namespace alphanav::costmap_2d

@@ -1,8 +1,8 @@
-#include "alphanav/planner_core/costmap_layers.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 
 #include <algorithm>
 
-namespace alphanav::planner_core {
+namespace alphanav::costmap_2d {
 
 CostmapLayers::CostmapLayers(const Costmap& static_map, LayersParams params)
     : params_(params),
@@ -66,4 +66,4 @@ CellBox CostmapLayers::add_depth(const DepthImage& image, const PinholeIntrinsic
   return inflator_.reinflate(combined_, changed, inflated_);
 }
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::costmap_2d

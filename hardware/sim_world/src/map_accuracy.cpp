@@ -1,10 +1,10 @@
-#include "alphanav/planner_core/map_accuracy.hpp"
+#include "alphanav/sim_world/map_accuracy.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace alphanav::planner_core {
+namespace alphanav::sim_world {
 
 std::vector<std::uint8_t> observed_cells(const Costmap& truth, const std::vector<ViewPose>& poses, double hfov,
                                          double max_range) {
@@ -54,4 +54,4 @@ MapAccuracy map_accuracy(const Costmap& truth, const Costmap& seen, const std::v
   return a;
 }
 
-}  // namespace alphanav::planner_core
+}  // namespace alphanav::sim_world
