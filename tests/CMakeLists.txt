@@ -112,3 +112,7 @@ alphanav_script_test(sim_camera_failure 90 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_c
 alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_planner_killed.sh $<TARGET_FILE:alphanav>)
 alphanav_script_test(sim_split_time_scale 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_split_time_scale.sh $<TARGET_FILE:alphanav>)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)
+
+# --- hostile input (tests/hostile) -------------------------------------------------
+alphanav_add_catch_test(test_map_limits SOURCES map_io/test_map_limits.cpp LIBS alphanav_map_io alphanav_costmap_2d)
+target_compile_definitions(test_map_limits PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace alphanav::costmap_2d {
 namespace {
@@ -42,7 +45,26 @@ void distance_1d(const std::int64_t* f, int n, std::int64_t* d, int* v, double* 
 }  // namespace
 
 Inflator::Inflator(InflationParams params, double resolution) : params_(params), resolution_(resolution) {
-  radius_cells_ = static_cast<int>(std::ceil(params_.inflation_radius / resolution_));
+  auto bad = [](const std::string& what) { throw std::invalid_argument("inflation: " + what); };
+  auto text = [](double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
+  if (!(std::isfinite(resolution_) && resolution_ > 0))
+    bad("resolution must be > 0 [m/cell], got " + text(resolution_));
+  if (!(std::isfinite(params_.inflation_radius) && params_.inflation_radius >= 0))
+    bad("inflation_radius must be a finite number >= 0 [m], got " + text(params_.inflation_radius));
+  if (!(std::isfinite(params_.inscribed_radius) && params_.inscribed_radius >= 0))
+    bad("robot_radius (inscribed radius) must be a finite number >= 0 [m], got " + text(params_.inscribed_radius));
+  if (!(std::isfinite(params_.cost_scaling_factor) && params_.cost_scaling_factor >= 0))
+    bad("cost_scaling_factor must be a finite number >= 0 [1/m], got " + text(params_.cost_scaling_factor));
+  const double cells = std::ceil(params_.inflation_radius / resolution_);
+  if (cells > kMaxRadiusCells)
+    bad("inflation_radius " + text(params_.inflation_radius) + " m at resolution " + text(resolution_) +
+        " m/cell reaches " + text(cells) + " cells; at most " + std::to_string(kMaxRadiusCells) +
+        " (lower inflation_radius or coarsen the map)");
+  radius_cells_ = static_cast<int>(cells);
   const std::int64_t r2 = std::int64_t{radius_cells_} * radius_cells_;
   table_.resize(static_cast<std::size_t>(r2 + 1));
   for (std::int64_t d2 = 0; d2 <= r2; ++d2) {

@@ -56,7 +56,12 @@ MapMetadata load_map_yaml(const std::string& path) {
   if (origin.size() != 3)
     throw MapFileError(path + ": key 'origin' must have 3 elements [x, y, yaw] (got " + std::to_string(origin.size()) +
                        ")");
-  for (int i = 0; i < 3; ++i) m.origin[i] = origin[static_cast<std::size_t>(i)];
+  for (int i = 0; i < 3; ++i) {
+    m.origin[i] = origin[static_cast<std::size_t>(i)];
+    if (!std::isfinite(m.origin[i]))
+      throw MapFileError(path + ": key 'origin' must hold finite numbers [x, y, yaw] (element " + std::to_string(i) +
+                         " is " + std::to_string(m.origin[i]) + ")");
+  }
   m.negate = required<int>(doc, path, "negate", "0 or 1") != 0;
   m.occupied_thresh = required<double>(doc, path, "occupied_thresh", "a number in [0, 1]");
   m.free_thresh = required<double>(doc, path, "free_thresh", "a number in [0, 1]");
@@ -82,12 +87,12 @@ MapMetadata load_map_yaml(const std::string& path) {
   return m;
 }
 
-OccupancyMap load_occupancy_map(const std::string& yaml_path) {
+OccupancyMap load_occupancy_map(const std::string& yaml_path, std::size_t max_cells) {
   OccupancyMap map;
   map.meta = load_map_yaml(yaml_path);
   GreyImage img;
   try {
-    img = read_pgm(map.meta.image);
+    img = read_pgm(map.meta.image, max_cells);
   } catch (const MapFileError& e) {
     throw MapFileError(yaml_path + ": key 'image': " + e.what());
   }
@@ -129,10 +134,10 @@ planner_core::Costmap to_costmap(const OccupancyMap& map) {
   return c;
 }
 
-planner_core::Costmap load_any_map(const std::string& path) {
+planner_core::Costmap load_any_map(const std::string& path, std::size_t max_cells) {
   const auto ext = std::filesystem::path(path).extension().string();
-  if (ext == ".yaml" || ext == ".yml") return to_costmap(load_occupancy_map(path));
-  if (ext == ".map") return load_movingai_map(path);
+  if (ext == ".yaml" || ext == ".yml") return to_costmap(load_occupancy_map(path, max_cells));
+  if (ext == ".map") return load_movingai_map(path, max_cells);
   throw MapFileError(path + ": unknown map format (expected a map_server .yaml or a Moving AI .map)");
 }
 

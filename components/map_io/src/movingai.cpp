@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "alphanav/map_io/map_io.hpp"
+#include "size_checks.hpp"
 
 namespace alphanav::map_io {
 namespace {
@@ -14,7 +15,7 @@ bool next_line(std::istream& in, std::string& line) {
 
 }  // namespace
 
-planner_core::Costmap load_movingai_map(const std::string& path) {
+planner_core::Costmap load_movingai_map(const std::string& path, std::size_t max_cells) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapFileError(path + ": cannot open Moving AI map");
   std::string line;
@@ -37,6 +38,10 @@ planner_core::Costmap load_movingai_map(const std::string& path) {
       throw MapFileError(path + ":" + std::to_string(lineno) + ": unknown header key '" + key + "'");
   }
   if (width <= 0 || height <= 0) throw MapFileError(path + ": header lacks width/height before 'map'");
+  const std::size_t n = detail::checked_cells(path, "Moving AI map", width, height, max_cells);
+  // Every row holds `width` characters and all but the last a line end.
+  detail::require_bytes(path, "Moving AI map", in, n + static_cast<std::size_t>(height) - 1,
+                        std::to_string(width) + "x" + std::to_string(height));
   planner_core::Costmap map(width, height, 1.0);
   for (int y = 0; y < height; ++y) {
     ++lineno;

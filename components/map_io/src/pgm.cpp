@@ -1,7 +1,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <filesystem>
+
 #include "alphanav/map_io/map_io.hpp"
+#include "size_checks.hpp"
 
 namespace alphanav::map_io {
 namespace {
@@ -40,7 +43,9 @@ int header_int(std::istream& in, const std::string& path, const char* what) {
 
 }  // namespace
 
-GreyImage read_pgm(const std::string& path) {
+GreyImage read_pgm(const std::string& path, std::size_t max_cells) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw MapFileError(path + ": is a directory, not a PGM image");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapFileError(path + ": cannot open image");
   const std::string magic = token(in, path);
@@ -51,7 +56,10 @@ GreyImage read_pgm(const std::string& path) {
   img.height = header_int(in, path, "height");
   const int maxval = header_int(in, path, "maxval");
   if (maxval > 65535) throw MapFileError(path + ": PGM maxval " + std::to_string(maxval) + " > 65535");
-  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  const std::size_t n = detail::checked_cells(path, "PGM", img.width, img.height, max_cells);
+  const std::string claim = std::to_string(img.width) + "x" + std::to_string(img.height);
+  // P5: the pixels, bpp bytes each; P2: a digit and a separator per pixel, less the last separator.
+  detail::require_bytes(path, "PGM", in, magic == "P5" ? n * (maxval > 255 ? 2 : 1) : 2 * n - 1, claim);
   img.pixels.resize(n);
   auto scale = [maxval](unsigned v) {
     return static_cast<std::uint8_t>(maxval == 255 ? v : (v * 255u + static_cast<unsigned>(maxval) / 2) / maxval);

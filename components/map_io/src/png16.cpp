@@ -2,14 +2,16 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include "alphanav/map_io/map_io.hpp"
 #include "png_write_rows.hpp"
+#include "size_checks.hpp"
 
 namespace alphanav::map_io {
 
-Depth16Image read_png16(const std::string& path) {
+Depth16Image read_png16(const std::string& path, std::size_t max_pixels) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw MapFileError(path + ": cannot open PNG");
   unsigned char sig[8];
@@ -40,6 +42,19 @@ Depth16Image read_png16(const std::string& path) {
   png_read_update_info(png, info);
   img.width = static_cast<int>(png_get_image_width(png, info));
   img.height = static_cast<int>(png_get_image_height(png, info));
+  try {
+    const std::size_t n = detail::checked_cells(path, "PNG", img.width, img.height, max_pixels);
+    // zlib cannot inflate more than 1032 bytes from one: a file cannot hold more pixels than that.
+    const std::size_t file_bytes = std::filesystem::file_size(path);
+    const std::size_t raw_bytes = n * static_cast<std::size_t>(depth > 8 ? 2 : 1);
+    if (raw_bytes / 1032 > file_bytes)
+      throw MapFileError(path + ": PNG header says " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                         " (" + std::to_string(raw_bytes) + " bytes of pixels) but the file has only " +
+                         std::to_string(file_bytes) + " bytes, less than any compression could make of it");
+  } catch (...) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw;
+  }
   img.pixels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
   std::vector<png_byte> row(png_get_rowbytes(png, info));
   for (int y = 0; y < img.height; ++y) {

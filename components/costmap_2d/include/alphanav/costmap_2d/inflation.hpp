@@ -21,6 +21,11 @@ struct InflationParams {
 
 class Inflator {
  public:
+  /// The cost table holds one entry per squared distance up to the radius: a radius
+  /// is capped so that it stays within 16 Mi entries.
+  static constexpr int kMaxRadiusCells = 4096;
+  /// Throws std::invalid_argument naming the parameter for a non-finite or
+  /// non-positive value, or a radius over kMaxRadiusCells cells.
   Inflator(InflationParams params, double resolution);
   /// Inflates the whole of `source` (static + obstacle costs) into `out`.
   void inflate(const Costmap& source, Costmap& out);

@@ -3,6 +3,7 @@
 // file and, where there is one, the key or line.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -17,13 +18,18 @@ class MapFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A file's header may claim more than it holds: every reader checks the claimed size
+/// against this cap [cells] and against the bytes the file has, before allocating.
+/// 64 Mi cells is a 410 m square at 5 cm (64 MiB of costs).
+constexpr std::size_t kDefaultMaxMapCells = std::size_t{64} << 20;
+
 /// An 8-bit grey image, row 0 = top.
 struct GreyImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> pixels;
 };
 /// Reads binary (P5) or ASCII (P2) PGM; 16-bit images are scaled to 8 bits.
-GreyImage read_pgm(const std::string& path);
+GreyImage read_pgm(const std::string& path, std::size_t max_cells = kDefaultMaxMapCells);
 void write_pgm(const std::string& path, const GreyImage& image);
 
 enum class MapMode { kTrinary, kScale, kRaw };
@@ -49,7 +55,7 @@ struct OccupancyMap {
   std::vector<std::int8_t> data;
 };
 /// Loads YAML + image exactly as nav2_map_server's loadMapFromYaml does.
-OccupancyMap load_occupancy_map(const std::string& yaml_path);
+OccupancyMap load_occupancy_map(const std::string& yaml_path, std::size_t max_cells = kDefaultMaxMapCells);
 
 /// The static layer's costmap of an occupancy map (−1 → 255, 100 → 254,
 /// else round(v·254/100); in trinary mode just 0/254/255).
@@ -58,7 +64,7 @@ planner_core::Costmap to_costmap(const OccupancyMap& map);
 /// A Moving AI map: '.', 'G' and 'S' free (0), everything else lethal (254).
 /// Cell (x, y) is column x, row y from the top (the .scen convention), so
 /// here the costmap's row y is the file's line y. Accepts LF and CRLF.
-planner_core::Costmap load_movingai_map(const std::string& path);
+planner_core::Costmap load_movingai_map(const std::string& path, std::size_t max_cells = kDefaultMaxMapCells);
 
 struct MovingAiScenario {
   int bucket = 0;
@@ -68,7 +74,7 @@ struct MovingAiScenario {
 std::vector<MovingAiScenario> load_movingai_scen(const std::string& path);
 
 /// Loads either a map_server `.yaml` or a Moving AI `.map` as a costmap.
-planner_core::Costmap load_any_map(const std::string& path);
+planner_core::Costmap load_any_map(const std::string& path, std::size_t max_cells = kDefaultMaxMapCells);
 
 }  // namespace alphanav::map_io
 
@@ -95,7 +101,7 @@ struct Depth16Image {
   std::vector<std::uint16_t> pixels;
 };
 /// Reads a 16-bit greyscale PNG (8-bit greyscale is widened); errors name the file.
-Depth16Image read_png16(const std::string& path);
+Depth16Image read_png16(const std::string& path, std::size_t max_pixels = kDefaultMaxMapCells);
 void write_png16(const std::string& path, const Depth16Image& image);
 
 /// A camera calibration in ROS's camera_info YAML format (camera_calibration_parsers).
