@@ -52,6 +52,7 @@ target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${com
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
 
 alphanav_script_test(cli 180 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
+alphanav_script_test(cli_motor_calibrate 120 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_motor_calibrate_tests.sh $<TARGET_FILE:alphanav>)
 
 add_subdirectory(interop)
 

@@ -23,7 +23,7 @@ commands:
        [--png F] [--json] [--no-inflation] [--robot-radius R] [--inflation-radius R]
                   one plan; MAP is a map_server .yaml (X,Y in metres, inflated as
                   Nav2) or a Moving AI .map (X,Y in cells); A = dstar_lite|astar|dijkstra
-  motor calibrate --pattern forward|spin [--steps N] [--driver sim|tb6612] [--speed S]
+  motor calibrate --pattern forward|spin [--steps N] [--driver sim|tb6612|trace] [--speed S] [--trace-out F]
                   [--max-wheel-speed V] [--wheel-separation L] [--min-duty D] [--trim-left T] [--trim-right T]
                   drive a step pattern and print what to measure to fit the motor calibration
   bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
