@@ -117,3 +117,7 @@ alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim
 # --- hostile input (tests/hostile) -------------------------------------------------
 alphanav_add_catch_test(test_map_limits SOURCES map_io/test_map_limits.cpp LIBS alphanav_map_io alphanav_costmap_2d)
 target_compile_definitions(test_map_limits PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+alphanav_add_catch_test(test_config_yaml SOURCES runtime/test_config_yaml.cpp LIBS alphanav_runtime)
+alphanav_script_test(cli_hostile_config 120 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_hostile_config_tests.sh $<TARGET_FILE:alphanav>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/hostile/params)
+target_compile_definitions(test_config_yaml PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,7 @@ target_link_libraries(alphanav_clock PRIVATE alphanav_warnings)
 add_library(alphanav_runtime STATIC
   src/clock_follower.cpp
   src/component.cpp
+  src/config_yaml.cpp
   src/container.cpp
   src/context.cpp
   src/discovery.cpp

@@ -3,10 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "alphanav/runtime/config_yaml.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
 
@@ -30,7 +30,7 @@ ComponentSpec parse_component(const YAML::Node& node, const std::string& path, s
   if (!node.IsMap()) throw ConfigError(spec.source + line_of(node) + ": each component must be a map");
   static const std::set<std::string> known = {"type", "name", "namespace", "parameters", "remappings"};
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = config_key(kv.first, spec.source);
     if (known.count(key) == 0)
       throw ConfigError(spec.source + line_of(kv.first) + ": unknown key '" + key +
                         "' (known: type, name, namespace, parameters, remappings)");
@@ -83,7 +83,8 @@ ComponentSpec parse_component(const YAML::Node& node, const std::string& path, s
       spec.remaps.push_back({from, to});
     };
     if (remaps.IsMap()) {
-      for (const auto& kv : remaps) add(kv.first.as<std::string>(), scalar(kv.second, spec.source, "remappings"));
+      for (const auto& kv : remaps)
+        add(config_key(kv.first, spec.source), scalar(kv.second, spec.source, "remappings"));
     } else if (remaps.IsSequence()) {
       for (const auto& r : remaps) {
         if (!r.IsMap() || !r["from"] || !r["to"])
@@ -100,15 +101,10 @@ ComponentSpec parse_component(const YAML::Node& node, const std::string& path, s
 }  // namespace
 
 LaunchDescription parse_launch_yaml(const std::string& text, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_config_yaml(text, path);
   if (!root.IsMap()) throw ConfigError(path + ": a launch file must be a map with a 'components' list");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = config_key(kv.first, path);
     if (key != "components" && key != "description" && key != "time_scale" && key != "use_sim_time")
       throw ConfigError(path + line_of(kv.first) + ": unknown key '" + key +
                         "' (known: components, description, time_scale, use_sim_time)");
@@ -144,11 +140,7 @@ LaunchDescription parse_launch_yaml(const std::string& text, const std::string& 
 }
 
 LaunchDescription load_launch_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open launch file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_launch_yaml(ss.str(), path);
+  return parse_launch_yaml(read_config_file(path, "launch file"), path);
 }
 
 ParameterOverrides overrides_for(const ComponentSpec& spec, const std::vector<ParamsFileEntry>& extra) {

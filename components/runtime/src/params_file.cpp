@@ -2,10 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <regex>
+#include <algorithm>
+#include <charconv>
+#include <limits>
 #include <sstream>
 
+#include "alphanav/runtime/config_yaml.hpp"
 #include "alphanav/runtime/errors.hpp"
 
 namespace alphanav::runtime {
@@ -21,25 +23,102 @@ std::string at(const std::string& source, const YAML::Node& node) {
   throw ConfigError(where + ": " + (key.empty() ? "" : "key '" + key + "': ") + why);
 }
 
+// What a plain scalar is as a number, by YAML 1.2's core schema (as ROS 2 reads
+// it): [-+]?[0-9]+ an integer; [-+]?(.[0-9]+|[0-9]+(.[0-9]*)?)([eE][-+]?[0-9]+)? a
+// double. A scan, not a backtracking regex: a 30 000-digit number overflowed
+// std::regex's recursion and the stack.
+enum class NumberKind { kNone, kInteger, kDouble };
+NumberKind number_kind(const std::string& t) {
+  std::size_t i = 0;
+  const std::size_t n = t.size();
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < n && t[i] >= '0' && t[i] <= '9') ++i;
+    return i - from;
+  };
+  if (i < n && (t[i] == '+' || t[i] == '-')) ++i;
+  const std::size_t whole = digits();
+  bool fraction = false;
+  if (i < n && t[i] == '.') {
+    ++i;
+    fraction = true;
+    if (digits() == 0 && whole == 0) return NumberKind::kNone;
+  } else if (whole == 0) {
+    return NumberKind::kNone;
+  }
+  bool exponent = false;
+  if (i < n && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < n && (t[i] == '+' || t[i] == '-')) ++i;
+    if (digits() == 0) return NumberKind::kNone;
+    exponent = true;
+  }
+  if (i != n) return NumberKind::kNone;
+  return fraction || exponent ? NumberKind::kDouble : NumberKind::kInteger;
+}
+
+// The power of ten of a double's text (its first non-zero digit's place plus the
+// exponent), to tell an overflow from an underflow: from_chars reports both as
+// out of range. Saturates: an exponent of a thousand digits stays an int.
+long decimal_magnitude(const std::string& t) {
+  const std::size_t end = std::min(t.find_first_of("eE"), t.size());
+  const std::size_t dot = t.find('.');
+  const std::size_t int_end = dot < end ? dot : end;
+  long magnitude = 0;
+  std::size_t k = (t[0] == '+' || t[0] == '-') ? 1 : 0;
+  while (k < int_end && t[k] == '0') ++k;
+  if (k < int_end) {
+    magnitude = static_cast<long>(int_end - k) - 1;  // 123.4 -> 2
+  } else if (int_end < end) {
+    std::size_t f = int_end + 1;
+    while (f < end && t[f] == '0') ++f;
+    magnitude = -static_cast<long>(f - int_end);  // 0.004 -> -3
+  }
+  long exponent = 0;
+  if (end < t.size()) {
+    std::size_t e = end + 1;
+    const bool negative = e < t.size() && t[e] == '-';
+    if (e < t.size() && (t[e] == '+' || t[e] == '-')) ++e;
+    for (; e < t.size() && exponent < 100000000L; ++e) exponent = exponent * 10 + (t[e] - '0');
+    if (negative) exponent = -exponent;
+  }
+  return magnitude + exponent;
+}
+
+// A number for a message: long ones shortened, with their length.
+std::string shown(const std::string& t) {
+  if (t.size() <= 40) return t;
+  return t.substr(0, 24) + "..." + t.substr(t.size() - 8) + " (" + std::to_string(t.size()) + " characters)";
+}
+
 ParameterValue scalar_value(const YAML::Node& node, const std::string& source, const std::string& key) {
   const std::string text = node.Scalar();
   if (node.Tag() == "!") return text;  // quoted: always a string
-  static const std::regex int_re(R"(^[-+]?[0-9]+$)");
-  static const std::regex float_re(R"(^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?$)");
   static const char* trues[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
   static const char* falses[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
   for (const char* t : trues)
     if (text == t) return true;
   for (const char* f : falses)
     if (text == f) return false;
-  if (std::regex_match(text, int_re)) {
-    try {
-      return static_cast<std::int64_t>(std::stoll(text));
-    } catch (const std::out_of_range&) {
-      fail(at(source, node), key, "integer " + text + " does not fit in 64 bits");
+  const NumberKind kind = number_kind(text);
+  if (kind != NumberKind::kNone) {
+    // from_chars takes no leading '+'.
+    const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
+    const char* end = text.data() + text.size();
+    if (kind == NumberKind::kInteger) {
+      std::int64_t v = 0;
+      const auto r = std::from_chars(begin, end, v);
+      if (r.ec == std::errc() && r.ptr == end) return v;
+      fail(at(source, node), key, "integer " + shown(text) + " does not fit in 64 bits");
     }
+    double v = 0;
+    const auto r = std::from_chars(begin, end, v);
+    if (r.ec == std::errc() && r.ptr == end) return v;
+    if (r.ec == std::errc::result_out_of_range && decimal_magnitude(text) < 0)
+      return text[0] == '-' ? -0.0 : 0.0;  // below the smallest double: rounds to zero, as strtod does
+    fail(at(source, node), key,
+         "number " + shown(text) + " is outside a double's range (about 2.2e-308 to 1.8e308; .inf is infinity)");
   }
-  if (std::regex_match(text, float_re)) return std::stod(text);
   if (text == ".inf" || text == ".Inf" || text == "+.inf") return std::numeric_limits<double>::infinity();
   if (text == "-.inf" || text == "-.Inf") return -std::numeric_limits<double>::infinity();
   if (text == ".nan" || text == ".NaN") return std::numeric_limits<double>::quiet_NaN();
@@ -94,7 +173,7 @@ ParameterValue sequence_value(const YAML::Node& node, const std::string& source,
 
 void flatten(const YAML::Node& map, const std::string& prefix, const std::string& source, ParameterOverrides& out) {
   for (const auto& kv : map) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = config_key(kv.first, source);
     const std::string key = prefix.empty() ? name : prefix + "." + name;
     const YAML::Node& value = kv.second;
     if (value.IsMap()) {
@@ -112,7 +191,7 @@ void flatten(const YAML::Node& map, const std::string& prefix, const std::string
 void collect_entries(const YAML::Node& map, const std::string& path, const std::string& source,
                      std::vector<ParamsFileEntry>& out) {
   for (const auto& kv : map) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = config_key(kv.first, source);
     if (name == "ros__parameters") {
       if (path.empty()) fail(at(source, kv.first), name, "must be nested under a node name");
       if (!kv.second.IsMap()) fail(at(source, kv.second), path, "'ros__parameters' must be a map of parameters");
@@ -164,13 +243,7 @@ ParameterOverrides parameters_from_yaml(const YAML::Node& map, const std::string
 }
 
 std::vector<ParamsFileEntry> parse_params_yaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_config_yaml(text, source);
   if (!root.IsMap()) throw ConfigError(source + ": a params file must be a map of node names to 'ros__parameters'");
   std::vector<ParamsFileEntry> out;
   collect_entries(root, "", source, out);
@@ -179,11 +252,7 @@ std::vector<ParamsFileEntry> parse_params_yaml(const std::string& text, const st
 }
 
 std::vector<ParamsFileEntry> load_params_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open params file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_params_yaml(ss.str(), path);
+  return parse_params_yaml(read_config_file(path, "params file"), path);
 }
 
 bool node_pattern_matches(const std::string& pattern, const std::string& fqn) {

@@ -1,0 +1,4 @@
+talker:
+  ros__parameters:
+    ? [a, b]
+    : 1

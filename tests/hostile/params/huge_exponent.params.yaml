@@ -1,0 +1,3 @@
+talker:
+  ros__parameters:
+    period: 1e999

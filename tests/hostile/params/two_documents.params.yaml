@@ -1,0 +1,5 @@
+talker:
+  ros__parameters: {period: 1.0}
+---
+talker:
+  ros__parameters: {period: 2.0}
