@@ -100,3 +100,14 @@ TEST_CASE("map limits: inflation refuses a radius of more cells than it can tabu
   CHECK_THROWS_WITH(costmap_2d::Inflator({0.22, 0.7, INFINITY}, 0.05), Catch::Contains("cost_scaling_factor"));
   CHECK_NOTHROW(costmap_2d::Inflator({0.22, 0.7, 3.0}, 0.05));
 }
+
+TEST_CASE("map limits: camera_info YAML with non-finite intrinsics or a list for a name names the key") {
+  refused([] { map_io::load_camera_info_yaml(kDir + "maps/bad_fx.camera_info.yaml"); },
+          {"bad_fx.camera_info.yaml", "'camera_matrix'", "fx inf"});
+  refused([] { map_io::load_camera_info_yaml(kDir + "maps/nan_cx.camera_info.yaml"); },
+          {"nan_cx.camera_info.yaml", "principal point (cx nan"});
+  refused([] { map_io::load_camera_info_yaml(kDir + "maps/list_name.camera_info.yaml"); },
+          {"list_name.camera_info.yaml", "key 'camera_name' must be a string"});
+  const auto ok = map_io::load_camera_info_yaml(std::string(ALPHANAV_SOURCE_DIR) + "/params/cameras/d435_640x480.yaml");
+  CHECK(ok.k[0] > 0);
+}

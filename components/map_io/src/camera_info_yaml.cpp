@@ -1,9 +1,18 @@
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <sstream>
+
 #include "alphanav/map_io/map_io.hpp"
 
 namespace alphanav::map_io {
 namespace {
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 std::vector<double> matrix(const YAML::Node& doc, const std::string& path, const char* key, std::size_t rows,
                            std::size_t cols, bool any_cols = false) {
@@ -40,16 +49,35 @@ CameraCalibration load_camera_info_yaml(const std::string& path) {
     throw MapFileError(path + ": keys 'image_width' and 'image_height' are required integers");
   }
   if (c.width <= 0 || c.height <= 0) throw MapFileError(path + ": image_width/image_height must be > 0");
-  if (doc["camera_name"]) c.camera_name = doc["camera_name"].as<std::string>();
-  if (doc["distortion_model"]) c.distortion_model = doc["distortion_model"].as<std::string>();
+  auto text = [&](const char* key) {
+    const YAML::Node n = doc[key];
+    if (!n.IsScalar()) throw MapFileError(path + ": key '" + key + "' must be a string");
+    return n.Scalar();
+  };
+  if (doc["camera_name"]) c.camera_name = text("camera_name");
+  if (doc["distortion_model"]) c.distortion_model = text("distortion_model");
   c.k = matrix(doc, path, "camera_matrix", 3, 3);
-  if (!(c.k[0] > 0) || !(c.k[4] > 0)) throw MapFileError(path + ": key 'camera_matrix': fx and fy must be > 0");
+  // K = [fx 0 cx; 0 fy cy; 0 0 1]: the focal lengths positive, the principal point
+  // on the image (a few pixels outside it is possible after cropping; far outside
+  // is a typo), everything finite.
+  const double fx = c.k[0], fy = c.k[4], cx = c.k[2], cy = c.k[5];
+  if (!(std::isfinite(fx) && fx > 0) || !(std::isfinite(fy) && fy > 0))
+    throw MapFileError(path + ": key 'camera_matrix': fx and fy must be finite and > 0 (got fx " + number(fx) +
+                       ", fy " + number(fy) + ")");
+  if (!(std::isfinite(cx) && cx >= -c.width && cx <= 2.0 * c.width) ||
+      !(std::isfinite(cy) && cy >= -c.height && cy <= 2.0 * c.height))
+    throw MapFileError(path + ": key 'camera_matrix': the principal point (cx " + number(cx) + ", cy " + number(cy) +
+                       ") must be finite and near the " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                       " image");
   c.d =
       doc["distortion_coefficients"] ? matrix(doc, path, "distortion_coefficients", 1, 0, true) : std::vector<double>{};
   c.r = doc["rectification_matrix"] ? matrix(doc, path, "rectification_matrix", 3, 3)
                                     : std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1};
   c.p = doc["projection_matrix"] ? matrix(doc, path, "projection_matrix", 3, 4)
                                  : std::vector<double>{c.k[0], 0, c.k[2], 0, 0, c.k[4], c.k[5], 0, 0, 0, 1, 0};
+  for (const auto* m : {&c.d, &c.r, &c.p})
+    for (double v : *m)
+      if (!std::isfinite(v)) throw MapFileError(path + ": distortion, rectification and projection must be finite");
   return c;
 }
 

@@ -42,6 +42,7 @@ Depth16Image read_png16(const std::string& path, std::size_t max_pixels) {
   png_read_update_info(png, info);
   img.width = static_cast<int>(png_get_image_width(png, info));
   img.height = static_cast<int>(png_get_image_height(png, info));
+  img.file_bit_depth = depth;
   try {
     const std::size_t n = detail::checked_cells(path, "PNG", img.width, img.height, max_pixels);
     // zlib cannot inflate more than 1032 bytes from one: a file cannot hold more pixels than that.

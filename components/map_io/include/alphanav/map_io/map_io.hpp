@@ -98,6 +98,7 @@ namespace alphanav::map_io {
 /// A 16-bit single-channel image (depth in sensor units), row 0 = top.
 struct Depth16Image {
   int width = 0, height = 0;
+  int file_bit_depth = 16;  ///< as stored: 16, or 1-8 for a greyscale PNG that was widened (not depth in mm)
   std::vector<std::uint16_t> pixels;
 };
 /// Reads a 16-bit greyscale PNG (8-bit greyscale is widened); errors name the file.

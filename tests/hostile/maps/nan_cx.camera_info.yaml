@@ -1,0 +1,3 @@
+image_width: 640
+image_height: 480
+camera_matrix: {rows: 3, cols: 3, data: [380, 0, .nan, 0, 380, 240, 0, 0, 1]}
