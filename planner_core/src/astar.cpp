@@ -27,7 +27,7 @@ void AStarPlanner::prepare(std::size_t cells) {
   }
 }
 
-GridPath AStarPlanner::plan(const Costmap& map, Cell start, Cell goal) {
+GridPath AStarPlanner::plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) {
   check_request(map, start, goal);
   stats_ = {};
   prepare(map.size());
@@ -48,7 +48,7 @@ GridPath AStarPlanner::plan(const Costmap& map, Cell start, Cell goal) {
       closed_[i] = 0;
     }
   };
-  const SearchBudget budget(limits_);
+  const SearchBudget budget(limits);
   touch(s);
   g_[s] = 0.0;
   open_.push(s, {h(s), 0.0});

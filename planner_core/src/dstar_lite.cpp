@@ -139,16 +139,16 @@ void DStarLite::requeue_invalidated() {
   invalidated_.clear();
 }
 
-void DStarLite::compute_shortest_path() {
+void DStarLite::compute_shortest_path(const SearchLimits& limits, double settle_below_k1) {
   ++field_version_;
   const detail::GridView view{map_.cells.data(), weights_.data(), map_.width, map_.height};
-  const SearchBudget budget(limits_);
+  const SearchBudget budget(limits);
   const std::size_t first = stats_.expanded;
   const auto W = static_cast<std::uint32_t>(map_.width);
   auto must_continue = [&] {
     if (open_.empty()) return false;
     if (rhs(s_start_) != g(s_start_)) return true;
-    if (open_.top_key().k1 < extend_k1_) return true;
+    if (open_.top_key().k1 < settle_below_k1) return true;
     return open_.top_key() < key(nodes_[s_start_], start_.x, start_.y);
   };
   while (must_continue()) {
@@ -188,10 +188,15 @@ void DStarLite::compute_shortest_path() {
   }
 }
 
-GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
+GridPath DStarLite::plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) {
   check_request(map, start, goal);
   stats_ = {};
   ++field_version_;
+  // Nothing of an earlier search that failed half-way is carried over: the
+  // field, its queue and the raise's scratch lists start empty.
+  planned_ = false;
+  raise_stack_.clear();
+  invalidated_.clear();
   if (nodes_.size() != map.size()) {
     open_.clear();
     nodes_.assign(map.size(), Node{kInf, kInf, 0});
@@ -221,35 +226,33 @@ GridPath DStarLite::plan(const Costmap& map, Cell start, Cell goal) {
   s_start_ = static_cast<std::uint32_t>(map_.index(start));
   s_goal_ = static_cast<std::uint32_t>(map_.index(goal));
   km_a_ = km_b_ = 0;
-  planned_ = true;
   Node& ng = touch(s_goal_);
   ng.rhs = 0;
   open_.push(s_goal_, key(ng, goal.x, goal.y));
-  compute_shortest_path();
+  compute_shortest_path(limits);
   const double start_k1 = key(nodes_[s_start_], start_.x, start_.y).k1;
   if (field_margin_ > 0.0 && start_k1 != INFINITY) {
     // On past the start, in key order: the ellipse of paths within the margin.
-    extend_k1_ = (1.0 + field_margin_) * start_k1;
-    compute_shortest_path();
-    extend_k1_ = 0.0;
+    compute_shortest_path(limits, (1.0 + field_margin_) * start_k1);
   }
+  planned_ = true;    // a field to repair: a plan() that threw left none
   keep_field_path();  // the path, and what a guided search looks up later
   return path();
 }
 
-GridPath DStarLite::update(const std::vector<CellChange>& changes, Cell new_start) {
+GridPath DStarLite::update(const std::vector<CellChange>& changes, Cell new_start, const SearchLimits& limits) {
   apply(changes, new_start);
-  repair();
+  repair(limits);
   return path();
 }
 
-void DStarLite::repair() {
+void DStarLite::repair(const SearchLimits& limits) {
   if (guided_next_) {
     guided_answer_ = true;
     guided_path_.cells.clear();  // path() says NoPath unless the search completes
-    guided_search();
+    guided_search(limits);
   } else {
-    compute_shortest_path();
+    compute_shortest_path(limits);
     keep_field_path();
   }
 }

@@ -204,7 +204,7 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
   return ok;
 }
 
-void DStarLite::guided_search() {
+void DStarLite::guided_search(const SearchLimits& limits) {
   prepare_guided();
   keep_field_path();
   const detail::GridView view{current_.cells.data(), weights_.data(), current_.width, current_.height};
@@ -217,7 +217,7 @@ void DStarLite::guided_search() {
     const double bound = top.k1 - value(heuristic(start_, {x, y})) - km;
     return value(gv) + std::max(bound, value(heuristic({x, y}, goal_)));
   };
-  const SearchBudget budget(limits_);
+  const SearchBudget budget(limits);
   const auto s = static_cast<std::uint32_t>(current_.index(request_start_));
   auto no_path = [&] {
     return NoPath("no path from " + dstar_detail::cell_text(request_start_) + " to " + dstar_detail::cell_text(goal_));

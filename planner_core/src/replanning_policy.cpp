@@ -44,7 +44,6 @@ ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
   } else {
     planner_ = std::make_unique<AStarPlanner>(config_.model, config_.algorithm == Algorithm::kAStar);
   }
-  planner_->set_limits(config_.limits);
 }
 
 void ReplanningPolicy::reset() {
@@ -187,13 +186,13 @@ PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start,
   t0 = Clock::now();
   if (dstar_ != nullptr) {
     // plan() searches and extracts; time the extraction on its own.
-    dstar_->plan(used_, start, goal);
+    dstar_->plan(used_, start, goal, config_.limits);
     const auto t1 = Clock::now();
     stats.search_us += std::chrono::duration<double, std::micro>(t1 - t0).count();
     result.path = dstar_->path();
     stats.extract_us += us_since(t1);
   } else {
-    result.path = planner_->plan(used_, start, goal);
+    result.path = planner_->plan(used_, start, goal, config_.limits);
     stats.search_us += us_since(t0);
   }
   stats.reason = reason;
@@ -219,15 +218,14 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     const double mult = dstar_->next_repair_guided() ? config_.guided_budget : config_.repair_budget;
     const auto budget =
         static_cast<std::size_t>(mult * static_cast<double>(std::max<std::size_t>(scratch_expansions_, 1000)));
+    // This repair's limits: the configured ones, the expansions capped by the
+    // budget. Given to this call only, so no error can leave them behind.
     SearchLimits limits = config_.limits;
     const bool budgeted = mult > 0 && (limits.max_expansions == 0 || budget < limits.max_expansions);
     if (budgeted) limits.max_expansions = budget;
-    dstar_->set_limits(limits);
     try {
-      dstar_->repair();
-      dstar_->set_limits(config_.limits);
+      dstar_->repair(limits);
     } catch (const Timeout&) {
-      dstar_->set_limits(config_.limits);
       if (!budgeted) throw;
       // Over budget: a new search is cheaper than finishing the repair.
       for (const auto& c : changes) used_.cells[c.index] = c.cost;
@@ -248,7 +246,7 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     for (const auto& c : changes) used_.cells[c.index] = c.cost;
     stats.update_us = us_since(t0);
     t0 = Clock::now();
-    result.path = planner_->plan(used_, start, goal_);
+    result.path = planner_->plan(used_, start, goal_, config_.limits);
     stats.search_us = us_since(t0);
   }
   stats.reason = reason;

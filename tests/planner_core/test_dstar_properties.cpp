@@ -384,3 +384,38 @@ TEST_CASE("D* Lite refuses a cost model it cannot represent exactly, naming the 
   model.neutral_cost = 1e6;  // 1e6 + 0.8·253 units per step leaves too little range
   CHECK_THROWS_WITH(DStarLite(model), Catch::Contains("too large"));
 }
+
+TEST_CASE("D* Lite keeps nothing of a search that failed: the next plan is a fresh planner's") {
+  Costmap m(100, 100, 0.05);
+  for (int y = 0; y < 99; ++y) m.at({50, y}) = cost::kLethal;  // a wall with a gap at the top
+  const CostModel model;
+  const Cell start{0, 0}, goal{99, 0};
+  for (const double margin : {0.0, 0.003}) {
+    DStarLite fresh(model);
+    fresh.set_field_margin(margin);
+    const GridPath want = fresh.plan(m, start, goal);
+    const SearchStats want_stats = fresh.stats();
+    DStarLite d(model);
+    d.set_field_margin(margin);
+    INFO("field margin " << margin);
+    // Out of expansions half-way through the first search: no field to repair.
+    CHECK_THROWS_AS(d.plan(m, start, goal, {want_stats.expanded / 2, 0.0}), Timeout);
+    CHECK_FALSE(d.has_plan());
+    CHECK_THROWS_AS(d.update({}, start), NoPath);
+    // A guided repair out of expansions, then one with no path.
+    d.plan(m, {96, 0}, goal);
+    std::vector<CellChange> wall;
+    for (int y = 0; y < 99; ++y) wall.push_back({static_cast<std::uint32_t>(m.index({98, y})), cost::kLethal});
+    CHECK_THROWS_AS(d.update(wall, {96, 0}, {5, 0.0}), Timeout);
+    std::vector<CellChange> box;
+    for (const Cell c : {Cell{95, 0}, Cell{97, 0}, Cell{95, 1}, Cell{96, 1}, Cell{97, 1}})
+      box.push_back({static_cast<std::uint32_t>(m.index(c)), cost::kLethal});
+    CHECK_THROWS_AS(d.update(box, {96, 0}, {5, 0.0}), NoPath);
+    // Limits are per call: the next plan has none, and is the fresh one's.
+    const GridPath got = d.plan(m, start, goal);
+    CHECK(got.cells == want.cells);
+    CHECK(got.cost == want.cost);
+    CHECK(d.stats().expanded == want_stats.expanded);
+    CHECK(d.stats().updated == want_stats.updated);
+  }
+}

@@ -33,14 +33,12 @@ TEMPLATE_TEST_CASE("every planner reports typed errors", "", AStarPlanner, DStar
   CHECK_THROWS_AS(planner.plan(m, {1, 1}, {3, 3}), StartOccupied);
   // An iteration cap stops a long search with Timeout.
   Costmap open(200, 200, 0.05);
-  planner.set_limits({10, 0.0});
-  CHECK_THROWS_AS(planner.plan(open, {0, 0}, {199, 199}), Timeout);
-  CHECK_THROWS_WITH(planner.plan(open, {0, 0}, {199, 199}), Catch::Contains("after 10 expansions"));
+  CHECK_THROWS_AS(planner.plan(open, {0, 0}, {199, 199}, {10, 0.0}), Timeout);
+  CHECK_THROWS_WITH(planner.plan(open, {0, 0}, {199, 199}, {10, 0.0}), Catch::Contains("after 10 expansions"));
   // So does a deadline (read every 1024 expansions: a wall makes thousands).
   for (int y = 0; y < 199; ++y) open.at({100, y}) = cost::kLethal;
-  planner.set_limits({0, 1e-9});
-  CHECK_THROWS_WITH(planner.plan(open, {0, 0}, {199, 0}), Catch::Contains("search exceeded"));
-  planner.set_limits({});
+  CHECK_THROWS_WITH(planner.plan(open, {0, 0}, {199, 0}, {0, 1e-9}), Catch::Contains("search exceeded"));
+  // The limits were those calls' only: the next plan has none.
   CHECK_NOTHROW(planner.plan(open, {0, 0}, {199, 0}));
 }
 

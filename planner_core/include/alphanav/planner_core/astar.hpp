@@ -14,9 +14,9 @@ class AStarPlanner : public Planner {
   /// use_heuristic = false gives Dijkstra.
   explicit AStarPlanner(CostModel model = {}, bool use_heuristic = true);
   Algorithm algorithm() const override { return use_heuristic_ ? Algorithm::kAStar : Algorithm::kDijkstra; }
-  GridPath plan(const Costmap& map, Cell start, Cell goal) override;
 
  private:
+  GridPath plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) override;
   void prepare(std::size_t cells);
   bool use_heuristic_;
   std::vector<double> g_;

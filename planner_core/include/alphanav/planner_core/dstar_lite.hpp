@@ -2,9 +2,11 @@
 // backward search from the goal that, when cell costs change or the robot
 // moves, repairs only the vertices whose cost-to-goal the change can affect.
 //
-//   plan(map, start, goal)       from scratch (takes a copy of the costs)
-//   update(changes, new_start)   apply changed cells, move the start, repair
-//   path()                       argmin(c + g) from the start, ≤ cells steps
+//   plan(map, start, goal, limits)       from scratch (takes a copy of the costs)
+//   update(changes, new_start, limits)   apply changed cells, move the start, repair
+//   path()                               argmin(c + g) from the start, ≤ cells steps
+//
+// Limits are given to each search; none is kept from one call to the next.
 //
 // Keys are [min(g, rhs) + h(start, s) + km; min(g, rhs)], km accumulating the
 // heuristic distance the start moved.
@@ -68,16 +70,16 @@ class DStarLite : public Planner {
   explicit DStarLite(CostModel model = {});
   Algorithm algorithm() const override { return Algorithm::kDStarLite; }
 
-  GridPath plan(const Costmap& map, Cell start, Cell goal) override;
-  /// Repairs after `changes` (new costs) and a start move; requires a previous
-  /// plan(). Throws StartOutsideMap, NoPath, Timeout; stats() counts this repair
-  /// (an invalidated vertex counts as an update, a settled one as an expansion).
-  GridPath update(const std::vector<CellChange>& changes, Cell new_start);
+  /// Repairs after `changes` (new costs) and a start move, within `limits`;
+  /// requires a previous plan(). Throws StartOutsideMap, GoalOccupied, NoPath,
+  /// Timeout; stats() counts this repair (an invalidated vertex counts as an
+  /// update, a settled one as an expansion).
+  GridPath update(const std::vector<CellChange>& changes, Cell new_start, const SearchLimits& limits = {});
   /// update() in its two phases, for callers that time them separately:
   /// apply() records the changes and the start move and invalidates what the
-  /// increases undermined, repair() searches.
+  /// increases undermined, repair() searches within `limits`.
   void apply(const std::vector<CellChange>& changes, Cell new_start);
-  void repair();
+  void repair(const SearchLimits& limits);
   /// The path from the current start (the one the last repair found); throws NoPath.
   GridPath path() const;
 
@@ -113,6 +115,7 @@ class DStarLite : public Planner {
   const Costmap& field_costs() const { return map_; }
 
  private:
+  GridPath plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) override;
   /// a + b·√2 in 1/scale units: a in the low, b in the high 32 bits.
   using Value = std::uint64_t;
 
@@ -138,7 +141,9 @@ class DStarLite : public Planner {
   double raise_bound() const;
   /// Re-derives rhs of everything invalidate() reached and queues it.
   void requeue_invalidated();
-  void compute_shortest_path();
+  /// D* Lite's main loop, within `limits`; past the start too while the top
+  /// key's k1 is below `settle_below_k1` (plan()'s field margin).
+  void compute_shortest_path(const SearchLimits& limits, double settle_below_k1 = 0.0);
   // The guided search (dstar_lite_guided.cpp).
   struct GuidedNode {
     Value g;  // from the request's start, on current_
@@ -166,7 +171,7 @@ class DStarLite : public Planner {
   /// Whether the field's step from (ux, uy) into v costs the same on current_:
   /// v not deferred, and a diagonal's corner cells free now.
   bool step_intact(int ux, int uy, std::uint32_t v, int vx, int vy) const;
-  void guided_search();
+  void guided_search(const SearchLimits& limits);
   Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
   Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
   Value step(std::uint32_t into, bool diagonal) const;      // on map_
@@ -192,7 +197,6 @@ class DStarLite : public Planner {
   std::vector<std::uint32_t> flush_;
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
   double field_margin_ = 0.0;
-  double extend_k1_ = 0.0;  // plan() past the start: settle while the top key is below this
   Cell request_start_;
   GridPath guided_path_;
   std::vector<GuidedNode> gnodes_;

@@ -61,22 +61,27 @@ class Planner {
  public:
   virtual ~Planner() = default;
   virtual Algorithm algorithm() const = 0;
-  /// Plans from scratch on `map`. Throws StartOutsideMap, GoalOutsideMap,
-  /// StartOccupied (start in an obstacle with no free neighbour to leave by),
-  /// GoalOccupied (goal cell not traversable), NoPath, Timeout.
-  virtual GridPath plan(const Costmap& map, Cell start, Cell goal) = 0;
+  /// Plans from scratch on `map`, within `limits` (this search's only: a
+  /// planner keeps no limits between calls). Throws StartOutsideMap,
+  /// GoalOutsideMap, StartOccupied (start in an obstacle with no free
+  /// neighbour to leave by), GoalOccupied (goal cell not traversable), NoPath,
+  /// Timeout (past `limits`).
+  GridPath plan(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits = {}) {
+    return plan_from_scratch(map, start, goal, limits);
+  }
+  /// The last search's counts.
   const SearchStats& stats() const { return stats_; }
-  void set_limits(SearchLimits limits) { limits_ = limits; }
   const CostModel& model() const { return model_; }
 
  protected:
   explicit Planner(CostModel model) : model_(model), weights_(model.weights()) {}
+  /// plan(), as each planner implements it.
+  virtual GridPath plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) = 0;
   /// Common argument checks; the start may be in an obstacle (it can be left).
   void check_request(const Costmap& map, Cell start, Cell goal) const;
   CostModel model_;
   std::array<double, 256> weights_;
   SearchStats stats_;
-  SearchLimits limits_;
 };
 
 /// Sum of step costs of `path` on `map` (infinity if a step is illegal:
