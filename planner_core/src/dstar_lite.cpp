@@ -26,7 +26,7 @@ void DStarLite::set_field_margin(double margin) {
   field_margin_ = margin;
 }
 
-DStarLite::DStarLite(CostModel model) : Planner(model) {
+DStarLite::DStarLite(CostModel model) : IncrementalPlanner(model) {
   int scale = 0;
   for (int s = 1; s <= 1000 && scale == 0; ++s)
     if (is_integer(s * model.neutral_cost) && is_integer(s * model.cost_factor)) scale = s;
@@ -237,12 +237,6 @@ GridPath DStarLite::plan_from_scratch(const Costmap& map, Cell start, Cell goal,
   }
   planned_ = true;    // a field to repair: a plan() that threw left none
   keep_field_path();  // the path, and what a guided search looks up later
-  return path();
-}
-
-GridPath DStarLite::update(const std::vector<CellChange>& changes, Cell new_start, const SearchLimits& limits) {
-  apply(changes, new_start);
-  repair(limits);
   return path();
 }
 

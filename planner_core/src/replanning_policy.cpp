@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "alphanav/planner_core/astar.hpp"
+#include "alphanav/planner_core/dstar_lite.hpp"
 
 namespace alphanav::planner_core {
 namespace {
@@ -39,10 +40,9 @@ ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
     auto d = std::make_unique<DStarLite>(config_.model);
     d->set_guided_repair(config_.guided_repair);
     d->set_field_margin(config_.field_margin);
-    dstar_ = d.get();
-    planner_ = std::move(d);
+    incremental_ = std::move(d);
   } else {
-    planner_ = std::make_unique<AStarPlanner>(config_.model, config_.algorithm == Algorithm::kAStar);
+    from_scratch_ = std::make_unique<AStarPlanner>(config_.model, config_.algorithm == Algorithm::kAStar);
   }
 }
 
@@ -184,21 +184,21 @@ PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start,
   if (&map != &used_) used_ = map;
   stats.update_us += us_since(t0);
   t0 = Clock::now();
-  if (dstar_ != nullptr) {
+  if (incremental_) {
     // plan() searches and extracts; time the extraction on its own.
-    dstar_->plan(used_, start, goal, config_.limits);
+    incremental_->plan(used_, start, goal, config_.limits);
     const auto t1 = Clock::now();
     stats.search_us += std::chrono::duration<double, std::micro>(t1 - t0).count();
-    result.path = dstar_->path();
+    result.path = incremental_->path();
     stats.extract_us += us_since(t1);
   } else {
-    result.path = planner_->plan(used_, start, goal, config_.limits);
+    result.path = from_scratch_->plan(used_, start, goal, config_.limits);
     stats.search_us += us_since(t0);
   }
   stats.reason = reason;
-  stats.expanded += planner_->stats().expanded;
-  stats.updated += planner_->stats().updated;
-  scratch_expansions_ = planner_->stats().expanded;
+  stats.expanded += planner().stats().expanded;
+  stats.updated += planner().stats().updated;
+  scratch_expansions_ = planner().stats().expanded;
   result.stats = stats;
   has_previous_ = true;
   goal_ = goal;
@@ -210,12 +210,12 @@ PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start,
 PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vector<CellChange>& changes,
                                       PolicyStats stats) {
   PolicyResult result;
-  if (dstar_ != nullptr) {
+  if (incremental_) {
     auto t0 = Clock::now();
-    dstar_->apply(changes, start);
+    incremental_->apply(changes, start);
     stats.update_us = us_since(t0);
     t0 = Clock::now();
-    const double mult = dstar_->next_repair_guided() ? config_.guided_budget : config_.repair_budget;
+    const double mult = incremental_->next_repair_guided() ? config_.guided_budget : config_.repair_budget;
     const auto budget =
         static_cast<std::size_t>(mult * static_cast<double>(std::max<std::size_t>(scratch_expansions_, 1000)));
     // This repair's limits: the configured ones, the expansions capped by the
@@ -224,35 +224,35 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     const bool budgeted = mult > 0 && (limits.max_expansions == 0 || budget < limits.max_expansions);
     if (budgeted) limits.max_expansions = budget;
     try {
-      dstar_->repair(limits);
+      incremental_->repair(limits);
     } catch (const Timeout&) {
       if (!budgeted) throw;
       // Over budget: a new search is cheaper than finishing the repair.
       for (const auto& c : changes) used_.cells[c.index] = c.cost;
       stats.fallback = true;
-      stats.expanded = dstar_->stats().expanded;
-      stats.updated = dstar_->stats().updated;
+      stats.expanded = incremental_->stats().expanded;
+      stats.updated = incremental_->stats().updated;
       stats.search_us = us_since(t0);
       const Cell goal = goal_;
       return plan_from_scratch(used_, start, goal, reason, stats);
     }
     stats.search_us = us_since(t0);
-    stats.guided = dstar_->last_repair_guided();
+    stats.guided = incremental_->last_repair_guided();
     t0 = Clock::now();
-    result.path = dstar_->path();
+    result.path = incremental_->path();
     stats.extract_us = us_since(t0);
   } else {
     auto t0 = Clock::now();
     for (const auto& c : changes) used_.cells[c.index] = c.cost;
     stats.update_us = us_since(t0);
     t0 = Clock::now();
-    result.path = planner_->plan(used_, start, goal_, config_.limits);
+    result.path = from_scratch_->plan(used_, start, goal_, config_.limits);
     stats.search_us = us_since(t0);
   }
   stats.reason = reason;
-  stats.expanded = planner_->stats().expanded;
-  stats.updated = planner_->stats().updated;
-  if (dstar_ != nullptr)
+  stats.expanded = planner().stats().expanded;
+  stats.updated = planner().stats().updated;
+  if (incremental_)
     for (const auto& c : changes) used_.cells[c.index] = c.cost;
   result.stats = stats;
   remember(result.path);

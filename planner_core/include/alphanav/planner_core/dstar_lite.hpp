@@ -52,36 +52,27 @@
 #include <utility>
 #include <vector>
 
+#include "alphanav/planner_core/incremental_planner.hpp"
 #include "alphanav/planner_core/indexed_heap.hpp"
 #include "alphanav/planner_core/planner.hpp"
 
 namespace alphanav::planner_core {
 
-/// A cell whose cost changed: its index and its new cost.
-struct CellChange {
-  std::uint32_t index;
-  std::uint8_t cost;
-};
-
-class DStarLite : public Planner {
+class DStarLite : public IncrementalPlanner {
  public:
   /// Throws std::invalid_argument if the model's neutral_cost and cost_factor
   /// are not both multiples of 1/1000 (exact costs need integer weights).
   explicit DStarLite(CostModel model = {});
   Algorithm algorithm() const override { return Algorithm::kDStarLite; }
 
-  /// Repairs after `changes` (new costs) and a start move, within `limits`;
-  /// requires a previous plan(). Throws StartOutsideMap, GoalOccupied, NoPath,
-  /// Timeout; stats() counts this repair (an invalidated vertex counts as an
-  /// update, a settled one as an expansion).
-  GridPath update(const std::vector<CellChange>& changes, Cell new_start, const SearchLimits& limits = {});
-  /// update() in its two phases, for callers that time them separately:
-  /// apply() records the changes and the start move and invalidates what the
-  /// increases undermined, repair() searches within `limits`.
-  void apply(const std::vector<CellChange>& changes, Cell new_start);
-  void repair(const SearchLimits& limits);
-  /// The path from the current start (the one the last repair found); throws NoPath.
-  GridPath path() const;
+  // IncrementalPlanner. apply() also invalidates what the increases undermined
+  // (unless deferred for the guided search); a repair's stats count an
+  // invalidated vertex as an update, a settled one as an expansion.
+  void apply(const std::vector<CellChange>& changes, Cell new_start) override;
+  bool next_repair_guided() const override { return guided_next_; }
+  void repair(const SearchLimits& limits) override;
+  bool last_repair_guided() const override { return guided_answer_; }
+  GridPath path() const override;
 
   /// Guided repair of cost increases (see above); on by default. Off, every
   /// change goes through D* Lite's own repair.
@@ -96,11 +87,6 @@ class DStarLite : public Planner {
   /// Throws std::invalid_argument outside [0, 10].
   void set_field_margin(double margin);
   double field_margin() const { return field_margin_; }
-  /// Whether the last repair was the guided search (the field left as it was).
-  bool last_repair_guided() const { return guided_answer_; }
-  /// Whether the repair() that follows apply() will be the guided search.
-  bool next_repair_guided() const { return guided_next_; }
-
   bool has_plan() const { return planned_; }
   Cell goal() const { return goal_; }
   Cell start() const { return request_start_; }

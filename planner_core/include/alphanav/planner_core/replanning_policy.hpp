@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "alphanav/planner_core/dstar_lite.hpp"
+#include "alphanav/planner_core/incremental_planner.hpp"
 #include "alphanav/planner_core/planner.hpp"
 #include "alphanav/planner_core/snapshot_history.hpp"
 
@@ -82,7 +82,7 @@ struct PolicyStats {
   std::size_t compared_cells = 0;  ///< cells the diff read: the map, or the window a SnapshotChange gave
   std::size_t fed_cells = 0;       ///< cells given to the planner (≥ changed_cells with catch-up)
   bool fallback = false;           ///< the repair exceeded repair_budget and was replaced by a new plan
-  bool guided = false;             ///< D* Lite answered with its guided search (DStarLite::last_repair_guided)
+  bool guided = false;             ///< D* Lite answered with its guided search (last_repair_guided)
   std::size_t expanded = 0;
   std::size_t updated = 0;
   double diff_us = 0, update_us = 0, search_us = 0, extract_us = 0;  ///< [µs]
@@ -132,9 +132,13 @@ class ReplanningPolicy {
   /// Keeps `path` as the one to reuse, with its cost from every waypoint on.
   void remember(const GridPath& path);
 
+  /// The one planner, whichever kind it is.
+  Planner& planner() { return incremental_ ? *incremental_ : *from_scratch_; }
+
   PolicyConfig config_;
-  std::unique_ptr<Planner> planner_;
-  DStarLite* dstar_ = nullptr;  // planner_ when the algorithm is D* Lite
+  // Exactly one is set: a planner that repairs (D* Lite) or one that plans anew.
+  std::unique_ptr<IncrementalPlanner> incremental_;
+  std::unique_ptr<Planner> from_scratch_;
   bool has_previous_ = false;
   Costmap used_;
   Cell goal_{};
