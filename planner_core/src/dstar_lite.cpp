@@ -216,7 +216,7 @@ GridPath DStarLite::plan_from_scratch(const Costmap& map, Cell start, Cell goal,
   for (const std::uint32_t i : deferred_) cell_flags_[i] &= static_cast<std::uint8_t>(~kDeferred);
   deferred_.clear();
   guided_next_ = guided_answer_ = false;
-  if (guided_enabled_) prepare_guided();  // allocated with the plan, not in the first repair
+  if (guided_enabled_) guided_.prepare(map.size(), kInf);  // allocated with the plan, not in the first repair
   if (++search_id_ == 0) {
     for (auto& n : nodes_) n.stamp = 0;
     search_id_ = 1;

@@ -34,33 +34,10 @@
 namespace alphanav::planner_core {
 
 namespace {
-constexpr std::uint32_t kClosed = 1, kChecked = 2, kIntact = 4, kFlagBits = 3;
-constexpr std::uint32_t kMaxSearchId = (1u << (32 - kFlagBits)) - 1;
+// The search's own flag is GridSearchState's kClosed; these two cache intact()'s answer per vertex.
+constexpr std::uint32_t kChecked = 2, kIntact = 4;
+static_assert(GridSearchState<std::uint64_t>::kFlagBits >= 3, "the guided search needs two flags of its own");
 }  // namespace
-
-void DStarLite::prepare_guided() {
-  if (gnodes_.size() != map_.size()) {
-    gopen_.clear();
-    gnodes_.assign(map_.size(), GuidedNode{kInf, 0, 0});
-    gpos_.assign(map_.size(), IndexedHeap::kNotInHeap);
-    gopen_.rebind({gpos_.data(), 1});
-    gsearch_id_ = 0;
-  }
-  gopen_.clear();
-  if (++gsearch_id_ > kMaxSearchId) {  // wrapped: stamps are ambiguous, clear once
-    for (auto& n : gnodes_) n.stamp = 0;
-    gsearch_id_ = 1;
-  }
-}
-
-ALPHANAV_HOT DStarLite::GuidedNode& DStarLite::guided_touch(std::uint32_t s) {
-  GuidedNode& n = gnodes_[s];
-  if ((n.stamp >> kFlagBits) != gsearch_id_) {
-    n.stamp = gsearch_id_ << kFlagBits;
-    n.g = kInf;
-  }
-  return n;
-}
 
 ALPHANAV_HOT bool DStarLite::exact(std::uint32_t s, int x, int y, const Key& top) const {
   const Node& n = nodes_[s];
@@ -182,7 +159,7 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
       ok = it->second >= fp.intact_from;
       break;
     }
-    GuidedNode& n = guided_touch(s);
+    SearchNode<Value>& n = guided_.touch(s);
     if ((n.stamp & kChecked) != 0) {
       ok = (n.stamp & kIntact) != 0;
       break;
@@ -200,73 +177,56 @@ bool DStarLite::intact(std::uint32_t s, int x, int y) {
     y = vy;
   }
   const std::uint32_t flags = kChecked | (ok ? kIntact : 0u);
-  for (const std::uint32_t c : chain_) gnodes_[c].stamp |= flags;
+  for (const std::uint32_t c : chain_) guided_.node(c).stamp |= flags;
   return ok;
 }
 
-void DStarLite::guided_search(const SearchLimits& limits) {
-  prepare_guided();
-  keep_field_path();
-  const detail::GridView view{current_.cells.data(), weights_.data(), current_.width, current_.height};
-  const auto W = static_cast<std::uint32_t>(current_.width);
-  const Key top = open_.empty() ? Key{INFINITY, INFINITY} : open_.top_key();
-  const double km = static_cast<double>(km_a_) + static_cast<double>(km_b_) * kSqrt2;
-  // f of v reached at cost gv; ∞ when v cannot reach the goal even on the field.
-  auto f_of = [&](Value gv, std::uint32_t v, int x, int y) {
-    if (exact(v, x, y, top)) return value(add(gv, nodes_[v].g));  // one rounding: ties stay ties
-    const double bound = top.k1 - value(heuristic(start_, {x, y})) - km;
-    return value(gv) + std::max(bound, value(heuristic({x, y}, goal_)));
-  };
-  const SearchBudget budget(limits);
-  const auto s = static_cast<std::uint32_t>(current_.index(request_start_));
-  auto no_path = [&] {
-    return NoPath("no path from " + dstar_detail::cell_text(request_start_) + " to " + dstar_detail::cell_text(goal_));
-  };
-  {
-    GuidedNode& ns = guided_touch(s);
-    ns.g = 0;
-    const double fs = f_of(0, s, request_start_.x, request_start_.y);
-    if (fs == INFINITY) throw no_path();
-    gopen_.push(s, {fs, 0.0});
-  }
-  std::uint32_t meet = 0;
-  bool met = false;
-  while (!gopen_.empty()) {
-    const std::uint32_t u = gopen_.pop();
-    const int ux = static_cast<int>(u % W), uy = static_cast<int>(u / W);
-    GuidedNode& nu = gnodes_[u];
-    nu.stamp |= kClosed;
-    if (u == s_goal_ || (exact(u, ux, uy, top) && intact(u, ux, uy))) {
-      meet = u;
-      met = true;
-      break;
-    }
-    ++stats_.expanded;
-    budget.check(stats_.expanded);
-    const Value gu = nu.g;
+// The forward search on current_ from the request's start, f = g + the field's
+// bound on the cost-to-goal (see the top of this file).
+struct DStarLite::GuidedSpace {
+  using Cost = Value;
+  static constexpr Value kInfinity = kInf;
+  DStarLite& d;
+  detail::GridView view;  // on current_
+  Key top;                // the field's open list's top key
+  double km;
+  int width() const { return view.width; }
+  template <class F>
+  ALPHANAV_HOT void for_each_move(std::uint32_t u, int ux, int uy, F&& f) const {
     detail::for_each_successor(view, u, ux, uy, [&](std::uint32_t v, double, int vx, int vy) {
-      GuidedNode& nv = guided_touch(v);
-      if ((nv.stamp & kClosed) != 0) return;
-      const Value gv = add(gu, step_now(v, vx != ux && vy != uy));
-      if (nv.g != kInf && value(gv) >= value(nv.g)) return;
-      const double fv = f_of(gv, v, vx, vy);
-      if (fv == INFINITY) return;
-      nv.g = gv;
-      nv.parent = u;
-      ++stats_.updated;
-      // Ties in f go to the larger g (deeper): along an unchanged stretch of
-      // the field's path every f is equal.
-      gopen_.push_or_update(v, {fv, -value(gv)});
+      f(v, d.step_now(v, vx != ux && vy != uy), vx, vy);
     });
   }
-  if (!met) throw no_path();
+  ALPHANAV_HOT Value add(Value a, Value b) const { return d.add(a, b); }
+  ALPHANAV_HOT bool better(Value a, Value b) const { return value(a) < value(b); }
+  // f of v reached at cost gv; ∞ when v cannot reach the goal even on the
+  // field. Ties in f go to the larger g (deeper): along an unchanged stretch
+  // of the field's path every f is equal.
+  ALPHANAV_HOT Key key(Value gv, std::uint32_t v, int x, int y) const {
+    if (d.exact(v, x, y, top)) return {value(d.add(gv, d.nodes_[v].g)), -value(gv)};  // one rounding: ties stay ties
+    const double bound = top.k1 - value(d.heuristic(d.start_, {x, y})) - km;
+    return {value(gv) + std::max(bound, value(d.heuristic({x, y}, d.goal_))), -value(gv)};
+  }
+  bool is_goal(std::uint32_t u, int ux, int uy) const {
+    return u == d.s_goal_ || (d.exact(u, ux, uy, top) && d.intact(u, ux, uy));
+  }
+};
+
+void DStarLite::guided_search(const SearchLimits& limits) {
+  guided_.prepare(map_.size(), kInf);
+  keep_field_path();
+  GuidedSpace space{*this,
+                    {current_.cells.data(), weights_.data(), current_.width, current_.height},
+                    open_.empty() ? Key{INFINITY, INFINITY} : open_.top_key(),
+                    static_cast<double>(km_a_) + static_cast<double>(km_b_) * kSqrt2};
+  const SearchBudget budget(limits);
+  const auto s = static_cast<std::uint32_t>(current_.index(request_start_));
+  const std::uint32_t meet = best_first_search(space, guided_, s, request_start_.x, request_start_.y, budget, stats_);
+  if (meet == kNoGoal)
+    throw NoPath("no path from " + dstar_detail::cell_text(request_start_) + " to " + dstar_detail::cell_text(goal_));
 
   guided_path_.cells.clear();
-  for (std::uint32_t i = meet;; i = gnodes_[i].parent) {
-    guided_path_.cells.push_back(current_.cell_of(i));
-    if (i == s) break;
-  }
-  std::reverse(guided_path_.cells.begin(), guided_path_.cells.end());
+  guided_.append_path(s, meet, current_.width, guided_path_.cells);
   // The rest is the field's path, intact: it costs the same on current_.
   // intact(meet) walked its start already (chain_, up to a vertex it knew).
   std::uint32_t from = meet;
@@ -282,7 +242,7 @@ void DStarLite::guided_search(const SearchLimits& limits) {
     from = chain_.back();
   }
   const Value rest = add(walked, walk_field(from, at, guided_path_.cells));
-  guided_path_.cost = value(add(gnodes_[meet].g, rest)) / scale_;
+  guided_path_.cost = value(add(guided_.node(meet).g, rest)) / scale_;
 }
 
 }  // namespace alphanav::planner_core

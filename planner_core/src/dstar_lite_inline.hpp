@@ -53,9 +53,9 @@ ALPHANAV_HOT DStarLite::Value DStarLite::step_now(std::uint32_t into, bool diago
 }
 
 ALPHANAV_HOT DStarLite::Value DStarLite::heuristic(Cell a, Cell b) const {
-  const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
-  const auto mn = static_cast<Value>(std::min(dx, dy)), mx = static_cast<Value>(std::max(dx, dy));
-  return neutral_units_ * (mx - mn) + ((neutral_units_ * mn) << 32);
+  const OctileSteps steps = octile_steps(a, b);
+  return neutral_units_ * static_cast<Value>(steps.straight) +
+         ((neutral_units_ * static_cast<Value>(steps.diagonal)) << 32);
 }
 
 ALPHANAV_HOT Key DStarLite::key(const Node& n, int x, int y) const {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "alphanav/planner_core/indexed_heap.hpp"
+#include "alphanav/planner_core/grid_search.hpp"
 #include "alphanav/planner_core/planner.hpp"
 
 namespace alphanav::planner_core {
@@ -17,15 +17,8 @@ class AStarPlanner : public Planner {
 
  private:
   GridPath plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) override;
-  void prepare(std::size_t cells);
   bool use_heuristic_;
-  std::vector<double> g_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::int32_t> pos_;
-  std::vector<std::uint8_t> closed_;
-  std::uint32_t search_id_ = 0;
-  IndexedHeap open_;
+  GridSearchState<double> search_;
 };
 
 /// Backward Dijkstra from `goal` over the whole map: cost-to-goal of every

@@ -15,6 +15,24 @@ namespace alphanav::planner_core {
 
 constexpr double kSqrt2 = 1.4142135623730950488;
 
+/// The octile distance between two cells as its steps: the shortest
+/// 8-connected route on an empty grid takes `diagonal` diagonal steps and
+/// `straight` cardinal ones. Every planner's heuristic is built from it.
+struct OctileSteps {
+  int straight;
+  int diagonal;
+};
+inline OctileSteps octile_steps(Cell a, Cell b) {
+  const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+  const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
+  return {mx - mn, mn};
+}
+/// The octile distance [cells]: straight + √2 · diagonal.
+inline double octile_length(Cell a, Cell b) {
+  const OctileSteps s = octile_steps(a, b);
+  return s.straight + kSqrt2 * s.diagonal;
+}
+
 struct CostModel {
   double neutral_cost = 50.0;  ///< cost of one cell length through free space
   double cost_factor = 0.8;    ///< extra cost per unit of the costmap value
@@ -34,11 +52,7 @@ struct CostModel {
     return w;
   }
   /// Admissible, consistent heuristic between cells: neutral_cost · octile.
-  double heuristic(Cell a, Cell b) const {
-    const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
-    const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
-    return neutral_cost * ((mx - mn) + kSqrt2 * mn);
-  }
+  double heuristic(Cell a, Cell b) const { return neutral_cost * octile_length(a, b); }
   bool operator==(const CostModel& o) const {
     return neutral_cost == o.neutral_cost && cost_factor == o.cost_factor && allow_unknown == o.allow_unknown;
   }

@@ -52,6 +52,7 @@
 #include <utility>
 #include <vector>
 
+#include "alphanav/planner_core/grid_search.hpp"
 #include "alphanav/planner_core/incremental_planner.hpp"
 #include "alphanav/planner_core/indexed_heap.hpp"
 #include "alphanav/planner_core/planner.hpp"
@@ -130,15 +131,9 @@ class DStarLite : public IncrementalPlanner {
   /// D* Lite's main loop, within `limits`; past the start too while the top
   /// key's k1 is below `settle_below_k1` (plan()'s field margin).
   void compute_shortest_path(const SearchLimits& limits, double settle_below_k1 = 0.0);
-  // The guided search (dstar_lite_guided.cpp).
-  struct GuidedNode {
-    Value g;  // from the request's start, on current_
-    std::uint32_t parent;
-    std::uint32_t stamp;  // (search id << 3) | flags
-  };
-  static_assert(sizeof(GuidedNode) == 16, "GuidedNode must pack to 16 bytes");
-  void prepare_guided();
-  GuidedNode& guided_touch(std::uint32_t s);
+  // The guided search (dstar_lite_guided.cpp): best_first_search in this space.
+  struct GuidedSpace;
+  friend struct GuidedSpace;
   bool exact(std::uint32_t s, int x, int y, const Key& top) const;
   /// Walks (once per field state) the field's path from the start to the
   /// goal; with the guided repair on only (nothing else looks it up).
@@ -185,10 +180,7 @@ class DStarLite : public IncrementalPlanner {
   double field_margin_ = 0.0;
   Cell request_start_;
   GridPath guided_path_;
-  std::vector<GuidedNode> gnodes_;
-  std::vector<std::int32_t> gpos_;
-  IndexedHeap gopen_;
-  std::uint32_t gsearch_id_ = 0;
+  GridSearchState<Value> guided_;  // g from the request's start, on current_
   std::vector<std::uint32_t> chain_;
   // The field's path from s_start_, kept while the field stays as it was
   // (field_version_ counts its changes): walking it costs a guided search
