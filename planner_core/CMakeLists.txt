@@ -5,6 +5,10 @@ add_library(alphanav_planner_core STATIC
   src/planner.cpp
   src/astar.cpp
   src/dstar_lite.cpp
+  src/dstar_lite_exact_costs.cpp
+  src/dstar_lite_field.cpp
+  src/dstar_lite_deferred_changes.cpp
+  src/dstar_lite_field_path.cpp
   src/dstar_lite_guided.cpp
   src/replanning_policy.cpp
   src/snapshot_history.cpp
