@@ -12,6 +12,7 @@ packages=(
   catch2                                       # unit tests (v2)
   cyclonedds-dev cyclonedds-tools              # interop tests: an independent DDS vendor
   iproute2 util-linux                          # hermetic tests: unshare -n + ip link set lo up
+  stress-ng                                    # CPU hog: the tests must pass on a loaded machine too
 )
 
 missing=()

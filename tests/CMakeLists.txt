@@ -51,6 +51,10 @@ target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${com
 
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
 
+# What script tests wait for on the DDS graph (a latched costmap, the robot standing still), with a deadline.
+add_executable(dds_probe support/dds_probe.cpp)
+target_link_libraries(dds_probe PRIVATE alphanav_runtime alphanav_warnings)
+
 alphanav_script_test(cli 180 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
 
 add_subdirectory(interop)
@@ -88,7 +92,8 @@ alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh
-                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml)
+                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml
+                     $<TARGET_FILE:dds_probe>)
 
 # --- motor -------------------------------------------------------------------------
 alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/test_tb6612.cpp
@@ -105,6 +110,7 @@ alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.s
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)
 alphanav_script_test(sim_camera_failure 90 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_camera_failure.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)
-alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_planner_killed.sh $<TARGET_FILE:alphanav>)
+alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_planner_killed.sh $<TARGET_FILE:alphanav>
+                     $<TARGET_FILE:dds_probe>)
 alphanav_script_test(sim_split_time_scale 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_split_time_scale.sh $<TARGET_FILE:alphanav>)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)

@@ -2,6 +2,7 @@
 # End-to-end checks of the `alphanav` CLI as a user runs it: composition,
 # two processes over DDS, clean shutdown on SIGINT/SIGTERM, clear errors.
 set -u
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/wait.sh"
 alphanav="$1"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -57,7 +58,7 @@ else fail "SIGINT: talker exit $trc: $(cat "$work/talker.log")"; fi
 # 3. SIGTERM also shuts down cleanly and promptly.
 "$alphanav" run "$work/talker.yaml" >"$work/term.log" 2>&1 &
 pid=$!
-sleep 1
+wait_for 30 log_has "$work/term.log" "Publishing:" || fail "SIGTERM: the talker never published: $(cat "$work/term.log")"
 start=$(date +%s%N)
 kill -TERM $pid; wait $pid; rc=$?
 ms=$(( ($(date +%s%N) - start) / 1000000 ))

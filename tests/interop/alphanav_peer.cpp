@@ -9,8 +9,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
+#include "../support/wait_until.hpp"
 #include "alphanav/runtime/node.hpp"
 
 using namespace alphanav::runtime;
@@ -43,21 +43,20 @@ int main() {
   map->publish(grid);  // before any reader exists: transient local must deliver it
   node.start();
 
-  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  // Chatter at 10 Hz until the goal came (the Cyclone peer read enough chatter
+  // and the latched map), then on until the peer has left (its chatter reader
+  // unmatched), so that it never finds our side gone before it is done.
   int n = 0;
-  while (!got_goal && std::chrono::steady_clock::now() < deadline) {
+  const auto say_hello = [&] {
     std_msgs::msg::String s;
     s.data("hello " + std::to_string(n++));
     chatter->publish(s);
-    std::this_thread::sleep_for(100ms);
-  }
-  // Keep serving a little so the peer's last reads complete.
-  for (int i = 0; i < 10; ++i) {
-    std_msgs::msg::String s;
-    s.data("hello " + std::to_string(n++));
-    chatter->publish(s);
-    std::this_thread::sleep_for(100ms);
-  }
+  };
+  alphanav::test::repeat_until(
+      say_hello, [&] { return got_goal.load(); }, 100ms, 45s);
+  if (got_goal && !alphanav::test::repeat_until(
+                      say_hello, [&] { return chatter->matched_count() == 0; }, 100ms, 30s))
+    std::printf("alphanav_peer: the Cyclone peer is still matched 30 s after its goal\n");
   node.stop();
   std::printf("alphanav_peer: %s\n", got_goal ? "goal received" : "no goal from the Cyclone peer");
   return got_goal ? 0 : 1;

@@ -8,10 +8,12 @@
 
 #include <unistd.h>
 
+#include "../support/wait_until.hpp"
 #include "alphanav/hardware/tb6612.hpp"
 
 using namespace alphanav::hardware;
 using namespace std::chrono_literals;
+using alphanav::test::wait_until;
 
 namespace {
 struct FakeLines : OutputLines {
@@ -51,6 +53,21 @@ struct Recorder {
     std::lock_guard<std::mutex> lock(m);
     return history.back();
   }
+  void clear() {
+    std::lock_guard<std::mutex> lock(m);
+    history.clear();
+  }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(m);
+    return history.size();
+  }
+  // Forgets what was written before (call right after Tb6612Driver::set, which
+  // takes the driver's lock: every later write uses the new duties), then waits
+  // until the PWM thread wrote `writes` times (a few PWM cycles).
+  bool fresh_cycles(std::size_t writes = 6) {
+    clear();
+    return wait_until([&] { return size() >= writes; }, 10s);
+  }
 };
 }  // namespace
 
@@ -61,7 +78,7 @@ TEST_CASE("TB6612 requests the AlphaBot2 lines and drives Waveshare's levels for
     CHECK(rec.chip == "gpiochip0");
     CHECK(rec.offsets == std::vector<unsigned>{12, 13, 6, 20, 21, 26});  // AIN1 AIN2 PWMA BIN1 BIN2 PWMB
     d.set(0.5, 0.5);
-    std::this_thread::sleep_for(50ms);
+    REQUIRE(rec.fresh_cycles());
     std::vector<int> dir;
     bool a_on, b_on;
     rec.summary(dir, a_on, b_on);
@@ -69,13 +86,13 @@ TEST_CASE("TB6612 requests the AlphaBot2 lines and drives Waveshare's levels for
     CHECK(b_on);
     CHECK(dir == std::vector<int>{0, 1, 0, 1});  // forward: IN1 = 0, IN2 = 1 (Waveshare forward())
     d.set(-0.5, 0.7);
-    std::this_thread::sleep_for(50ms);
+    REQUIRE(rec.fresh_cycles());
     rec.summary(dir, a_on, b_on);
     CHECK(dir == std::vector<int>{1, 0, 0, 1});  // left (A) backward, right (B) forward
     d.stop();
     CHECK(rec.last() == std::vector<int>(6, 0));
     d.set(1.0, 0.0);
-    std::this_thread::sleep_for(20ms);
+    REQUIRE(rec.fresh_cycles(2));  // destroyed while the PWM thread runs
   }
   CHECK(rec.last() == std::vector<int>(6, 0));  // destroyed: everything low
 }
@@ -87,18 +104,13 @@ TEST_CASE("TB6612 channel mapping, inversion and bad duties") {
   c.invert_right = true;
   Tb6612Driver d(c, rec.factory());
   d.set(0.5, 0.5);  // right on A, inverted → A backward; left on B forward
-  std::this_thread::sleep_for(50ms);
+  REQUIRE(rec.fresh_cycles());
   std::vector<int> dir;
   bool a_on, b_on;
   rec.summary(dir, a_on, b_on);
   CHECK(dir == std::vector<int>{1, 0, 0, 1});
   d.set(std::nan(""), 7.0);  // NaN → 0 (A off), 7 → full (B on)
-  std::this_thread::sleep_for(50ms);
-  {
-    std::lock_guard<std::mutex> lock(rec.m);
-    rec.history.clear();
-  }
-  std::this_thread::sleep_for(30ms);
+  REQUIRE(rec.fresh_cycles());
   rec.summary(dir, a_on, b_on);
   CHECK_FALSE(b_on);  // B is the left wheel: NaN → off
   CHECK(a_on);        // A is the right wheel: full

@@ -13,11 +13,14 @@
 #include <thread>
 #include <vector>
 
+#include "../support/wait_until.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/node.hpp"
 
 using namespace alphanav::runtime;
 using namespace std::chrono_literals;
+using alphanav::test::repeat_until;
+using alphanav::test::wait_until;
 
 namespace {
 
@@ -40,6 +43,10 @@ class Inbox {
   std::vector<M> items() {
     std::lock_guard<std::mutex> lock(mutex_);
     return items_;
+  }
+  std::size_t size() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return items_.size();
   }
 
  private:
@@ -70,18 +77,26 @@ TEST_CASE("messages arrive in order across participants for every QoS preset") {
       Node talker({"talker", "/", {}, {}, Context::default_context()});
       Node listener({"listener", "/", {}, {}, second_context()});
       Inbox<std::string> inbox;
-      auto sub = listener.create_subscription<std_msgs::msg::String>(
-          topic, preset.qos, [&](const std_msgs::msg::String& m) { inbox.push(m.data()); });
+      std::atomic<bool> probed{false};
+      auto sub =
+          listener.create_subscription<std_msgs::msg::String>(topic, preset.qos, [&](const std_msgs::msg::String& m) {
+            if (m.data() == "probe")
+              probed = true;
+            else
+              inbox.push(m.data());
+          });
       listener.start();
       auto pub = talker.create_publisher<std_msgs::msg::String>(topic, preset.qos);
       REQUIRE(pub->wait_for_matched(1, 5s));
       REQUIRE(sub->wait_for_matched(1, 5s));
-      std::this_thread::sleep_for(100ms);  // let the reader learn the writer's locators
+      // Matched is not yet "delivers": a best-effort sample sent before the reader
+      // learnt the writer's locators is lost. Probe until one arrives.
+      REQUIRE(repeat_until([&] { pub->publish(text("probe")); }, [&] { return probed.load(); }, 20ms, 10s));
       for (int i = 0; i < 5; ++i) {
         pub->publish(text("msg " + std::to_string(i)));
-        std::this_thread::sleep_for(20ms);  // keep_last 1 (latched) would drop a burst
+        // keep_last 1 (latched) would drop a burst: the next one once this one arrived.
+        REQUIRE(inbox.wait_for(static_cast<std::size_t>(i + 1), 5s));
       }
-      REQUIRE(inbox.wait_for(5, 5s));
       const auto got = inbox.items();
       for (int i = 0; i < 5; ++i) CHECK(got[static_cast<size_t>(i)] == "msg " + std::to_string(i));
       listener.stop();
@@ -108,12 +123,18 @@ TEST_CASE("a late-joining subscriber gets the last latched message only") {
       "test_latched_map", QoS::latched(), [&](const nav_msgs::msg::OccupancyGrid& m) { inbox.push(m); });
   late.start();
   REQUIRE(inbox.wait_for(1, 5s));
-  std::this_thread::sleep_for(200ms);
+  // A third one published now marks the end: the reader gets a writer's samples in
+  // order, so once it is in, anything older it was (wrongly) sent came before it.
+  REQUIRE(pub->wait_for_matched(1, 5s));
+  grid.data()[0] = 43;
+  pub->publish(grid);
+  REQUIRE(inbox.wait_for(2, 5s));
   const auto got = inbox.items();
-  REQUIRE(got.size() == 1);
+  REQUIRE(got.size() == 2);
   CHECK(got[0].header().frame_id() == "map");
   CHECK(got[0].info().width() == 3);
   CHECK(got[0].data() == std::vector<int8_t>{42, 100, -1, 50, 0, 0});
+  CHECK(got[1].data()[0] == 43);
   late.stop();
 }
 
@@ -127,10 +148,10 @@ TEST_CASE("a volatile subscriber does not get messages published before it joine
       "test_volatile", QoS::default_profile(), [&](const std_msgs::msg::String& m) { inbox.push(m.data()); });
   late.start();
   REQUIRE(pub->wait_for_matched(1, 5s));
-  std::this_thread::sleep_for(200ms);
-  pub->publish(text("after"));
-  REQUIRE(inbox.wait_for(1, 5s));
-  std::this_thread::sleep_for(100ms);
+  REQUIRE(sub->wait_for_matched(1, 5s));
+  pub->publish(text("after"));  // reliable, both sides matched: it arrives
+  // In order per writer: had "before" been delivered, it would be in before "after".
+  REQUIRE(wait_until([&] { return !inbox.items().empty() && inbox.items().back() == "after"; }, 5s));
   CHECK(inbox.items() == std::vector<std::string>{"after"});
   late.stop();
 }
@@ -148,9 +169,9 @@ TEST_CASE("remapping and namespaces reach the DDS topic") {
   auto pub = talker.create_publisher<std_msgs::msg::String>("chatter", QoS::default_profile());
   CHECK(pub->topic() == "/remapped_chatter");
   REQUIRE(pub->wait_for_matched(1, 5s));
-  std::this_thread::sleep_for(100ms);
+  REQUIRE(sub->wait_for_matched(1, 5s));
   pub->publish(text("x"));
-  CHECK(inbox.wait_for(1, 5s));
+  CHECK(inbox.wait_for(1, 10s));
   listener.stop();
 }
 
@@ -206,15 +227,19 @@ TEST_CASE("calling a missing service fails with ServiceUnavailable, a slow one w
 
   Node server_node({"slow_server", "/", {}, {}, Context::default_context()});
   auto service = server_node.create_service<nav_msgs::srv::GetPlan>(
-      "test_slow_plan", [](const nav_msgs::srv::GetPlan::Request&, nav_msgs::srv::GetPlan::Response&) {
-        std::this_thread::sleep_for(1s);
+      "test_slow_plan", [](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) {
+        std::this_thread::sleep_for(1s);  // the slow server (what is tested), not a wait
+        res.plan().header().frame_id(req.goal().header().frame_id());
       });
   server_node.start();
   auto slow = client_node.create_client<nav_msgs::srv::GetPlan>("test_slow_plan");
   REQUIRE(slow->wait_for_service(5s));
-  CHECK_THROWS_AS(slow->call({}, 200ms), ServiceTimeout);
-  // The late reply of the timed-out call must not be taken for the next one's.
-  std::this_thread::sleep_for(1200ms);
+  nav_msgs::srv::GetPlan::Request first, second;
+  first.goal().header().frame_id("first");
+  second.goal().header().frame_id("second");
+  CHECK_THROWS_AS(slow->call(first, 200ms), ServiceTimeout);
+  // The late reply of the timed-out call (it comes first) must not be taken for the next one's.
+  CHECK(slow->call(second, 10s).plan().header().frame_id() == "second");
   server_node.stop();
 }
 
@@ -231,16 +256,39 @@ TEST_CASE("an exception escaping a callback requests shutdown with exit code 1")
 }
 
 TEST_CASE("timers fire at their period on the node's strand") {
+  // What load cannot change: a timer never fires early, and it runs on the
+  // strand (one thread per node). How late it is on a loaded CPU is not asserted.
   Node node({"timed", "/", {}, {}, Context::default_context()});
-  std::atomic<int> ticks{0};
-  auto timer = node.create_timer(50ms, [&] { ++ticks; });
+  std::atomic<int> ticks{0}, control{0};
+  std::atomic<bool> off_strand{false};
+  std::mutex m;
+  std::thread::id strand_thread;
+  node.post([&] {
+    std::lock_guard<std::mutex> lock(m);
+    strand_thread = std::this_thread::get_id();
+  });
+  const auto on_strand = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    if (std::this_thread::get_id() != strand_thread) off_strand = true;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  auto timer = node.create_timer(50ms, [&] {
+    on_strand();
+    ++ticks;
+  });
   node.start();
-  std::this_thread::sleep_for(525ms);
+  REQUIRE(wait_until([&] { return ticks >= 10; }, 30s));
+  const auto elapsed = std::chrono::steady_clock::now() - t0;
   timer->cancel();
+  std::atomic<bool> drained{false};  // a tick already running when cancel() returned is over after this
+  node.post([&] { drained = true; });
+  REQUIRE(wait_until([&] { return drained.load(); }, 30s));
   const int n = ticks;
-  CHECK(n >= 7);
-  CHECK(n <= 11);
-  std::this_thread::sleep_for(150ms);
-  CHECK(ticks == n);  // cancelled: no more
+  CHECK(elapsed >= 10 * 50ms);  // ten ticks take at least ten periods
+  CHECK_FALSE(off_strand);
+  // Cancelled: no more ticks while a timer still running on the same strand ticks three times.
+  auto still = node.create_timer(50ms, [&] { ++control; });
+  REQUIRE(wait_until([&] { return control >= 3; }, 30s));
+  CHECK(ticks == n);
   node.stop();
 }

@@ -10,7 +10,14 @@ source "$(dirname "${BASH_SOURCE[0]}")/sim_test_env.sh"
 planner_launch="${2:-$dir/split_planner_sim_time.yaml}"  # split_planner.yaml shows the failure
 "$alphanav" run "$planner_launch" --time-scale 2 >planner.log 2>&1 &
 planner=$!
-sleep 3
+planner_start=$(date +%s%N)
+# The world starts once the planner process is up (its components made), and no
+# sooner than 3 s after the planner's start: that head start is the clock offset
+# under test, not a guess at how long starting takes.
+planner_up_3s_ago() {
+  log_has planner.log "running [0-9]+ component" && [ $(( $(date +%s%N) - planner_start )) -ge 3000000000 ]
+}
+wait_for 60 planner_up_3s_ago || { echo "FAIL: the planner did not come up"; cat planner.log; exit 1; }
 "$alphanav" run "$dir/split_world.yaml" --time-scale 2 >world.log 2>&1 &
 world=$!
 wait $world

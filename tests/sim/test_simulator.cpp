@@ -11,10 +11,13 @@
 #include <mutex>
 #include <thread>
 
+#include "../support/wait_until.hpp"
 #include "alphanav/runtime/component.hpp"
 
 using namespace alphanav;
 using namespace std::chrono_literals;
+using alphanav::test::repeat_until;
+using alphanav::test::wait_until;
 
 TEST_CASE("simulator: the motor controller drives the simulated robot, and the camera sees a dropped box") {
   auto& registry = runtime::ComponentRegistry::instance();
@@ -37,19 +40,21 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
 
   runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
   std::mutex m;
-  double x = -99, centre_depth = -1;
-  int images = 0;
+  double x = -99, centre_depth = -1, first_depth = -1;
+  int images = 0, still = 0;  // still: ground-truth messages in a row with x unchanged
   auto truth = peer.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile(),
                                                                  [&](const nav_msgs::msg::Odometry& o) {
                                                                    std::lock_guard<std::mutex> lock(m);
-                                                                   x = o.pose().pose().position().x();
+                                                                   const double nx = o.pose().pose().position().x();
+                                                                   still = nx == x ? still + 1 : 0;
+                                                                   x = nx;
                                                                  });
   auto depth = peer.create_subscription<sensor_msgs::msg::Image>(
       "/camera/camera/depth/image_rect_raw", runtime::QoS::sensor_data(), [&](const sensor_msgs::msg::Image& im) {
         std::uint16_t mm;
         std::memcpy(&mm, &im.data()[(246 * im.width() + 319) * 2], 2);
         std::lock_guard<std::mutex> lock(m);
-        ++images;
+        if (++images == 1) first_depth = mm * 0.001;  // rendered at the start, before the box drops at 1.5 s
         centre_depth = mm * 0.001;
         CHECK(im.encoding() == "16UC1");
         CHECK(im.header().frame_id() == "camera_depth_optical_frame");
@@ -57,26 +62,34 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
   peer.start();
   REQUIRE(cmd->wait_for_matched(1, 5s));
-  std::this_thread::sleep_for(800ms);
+  const auto locked = [&](auto f) {
+    std::lock_guard<std::mutex> lock(m);
+    return f();
+  };
+  REQUIRE(wait_until([&] { return locked([&] { return x != -99 && images >= 1; }); }, 20s));
   double x0, before;
   {
     std::lock_guard<std::mutex> lock(m);
     x0 = x;
-    before = centre_depth;
+    before = first_depth;
   }
   CHECK(x0 == Approx(-1.5).margin(0.01));
   CHECK(before == Approx(3.3).margin(0.05));  // the east wall at x = 1.9, seen from x = -1.4
   geometry_msgs::msg::Twist t;
   t.linear().x(0.2);
-  for (int i = 0; i < 30; ++i) {  // 1.5 s forward
-    cmd->publish(t);
-    std::this_thread::sleep_for(50ms);
-  }
+  // cmd_vel at 20 Hz (the watchdog wants a stream) until the robot has moved 0.1 m.
+  const auto drive_start = std::chrono::steady_clock::now();
+  const bool moved =
+      repeat_until([&] { cmd->publish(t); }, [&] { return locked([&] { return x > x0 + 0.1; }); }, 50ms, 30s);
+  const double drive_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - drive_start).count();
   cmd->publish(geometry_msgs::msg::Twist());
-  std::this_thread::sleep_for(800ms);
+  CHECK(moved);
+  // Stopped: ground truth (50 Hz) unchanged 20 times in a row; the box is in view by then.
+  CHECK(wait_until([&] { return locked([&] { return still >= 20; }); }, 30s));
+  CHECK(wait_until([&] { return locked([&] { return images >= 5 && centre_depth < 1.5; }); }, 30s));
   std::lock_guard<std::mutex> lock(m);
   CHECK(x > x0 + 0.08);  // it moved, less than commanded (pulses, pauses, ramp, deadband)
-  CHECK(x < x0 + 0.3);
+  CHECK(x < x0 + 0.2 * drive_s);
   CHECK(images >= 5);
   CHECK(centre_depth < 1.5);  // the dropped box, now ≈ 1.2–1.4 m ahead
   CHECK(centre_depth > 0.5);
