@@ -85,6 +85,10 @@ alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp 
 target_compile_definitions(test_costmap_demo PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_add_catch_test(test_real_depth SOURCES costmap/test_real_depth.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
+alphanav_add_catch_test(test_pose_history SOURCES costmap/test_pose_history.cpp LIBS alphanav_tf_buffer)
+target_include_directories(test_pose_history PRIVATE ${PROJECT_SOURCE_DIR}/components)
+alphanav_add_catch_test(test_costmap_builder_late_frames SOURCES costmap/test_costmap_builder_late_frames.cpp
+  LIBS alphanav_components)
 
 # --- planner service ----------------------------------------------------------------
 alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp

@@ -23,6 +23,7 @@
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/tf_buffer/transform_buffer.hpp"
+#include "pose_history.hpp"
 
 namespace alphanav::components {
 
@@ -148,8 +149,8 @@ class CostmapBuilder : public runtime::Node {
         info_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::CameraInfo& c) { on_camera_info(c); });
     depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
         depth_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
-    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf", runtime::QoS::default_profile(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, false); });
+    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile(),
+                                                            [this](const tf2_msgs::msg::TFMessage& m) { on_tf(m); });
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf_static", runtime::QoS::latched(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, true); });
     if (pose_source == "odom")
@@ -195,14 +196,58 @@ class CostmapBuilder : public runtime::Node {
         static_cast<int>(c.width()), static_cast<int>(c.height()), c.k()[0], c.k()[4], c.k()[2], c.k()[5]};
   }
 
+  void on_tf(const tf2_msgs::msg::TFMessage& m) {
+    tf_.set(m, false);
+    for (const auto& t : m.transforms())
+      if (strip_slash(t.child_frame_id()) == strip_slash(base_frame_))
+        record_pose(ros_conversions::to_seconds(t.header().stamp()));
+  }
+
+  // The robot's pose at `stamp`, the stamp of a new transform of the robot base, into the history.
+  void record_pose(double stamp) {
+    try {
+      const Eigen::Isometry3d map_T_base = tf_.lookup(global_frame_, base_frame_, stamp, transform_tolerance_);
+      if (map_T_base.matrix().allFinite()) poses_.add(stamp, map_T_base);
+    } catch (const tf_buffer::TransformError&) {
+      // Not connected yet (or a stale link): on_depth reports it for the frames it costs.
+    }
+  }
+
+  static std::string strip_slash(const std::string& frame) {
+    return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+  }
+
+  // map_T_base at the image's `stamp`: from the pose history (the pose when the
+  // frame was taken, however late it arrived); while the history is empty, the
+  // transform buffer's newest (which also names what is missing).
+  Eigen::Isometry3d pose_at(double stamp) const {
+    Eigen::Isometry3d map_T_base;
+    switch (poses_.at(stamp, transform_tolerance_, map_T_base)) {
+      case PoseHistory::Lookup::kOk:
+        return map_T_base;
+      case PoseHistory::Lookup::kEmpty:
+        return tf_.lookup(global_frame_, base_frame_, stamp, transform_tolerance_);
+      case PoseHistory::Lookup::kTooOld:
+        throw tf_buffer::TransformError("the frame's stamp " + std::to_string(stamp) +
+                                        " s is older than the pose history (oldest " + std::to_string(poses_.oldest()) +
+                                        " s)");
+      case PoseHistory::Lookup::kTooNew:
+        break;
+    }
+    throw tf_buffer::TransformError("the newest robot pose is " + std::to_string(stamp - poses_.newest()) +
+                                    " s old at the frame's stamp (transform_tolerance " +
+                                    std::to_string(transform_tolerance_) + " s)");
+  }
+
   void on_odom(const nav_msgs::msg::Odometry& o) {
     const auto& p = o.pose().pose();
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translate(Eigen::Vector3d(p.position().x(), p.position().y(), p.position().z()));
     t.rotate(Eigen::Quaterniond(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z())
                  .normalized());
-    tf_.set(o.header().frame_id(), o.child_frame_id().empty() ? base_frame_ : o.child_frame_id(), t,
-            ros_conversions::to_seconds(o.header().stamp()), false);
+    const std::string child = o.child_frame_id().empty() ? base_frame_ : o.child_frame_id();
+    tf_.set(o.header().frame_id(), child, t, ros_conversions::to_seconds(o.header().stamp()), false);
+    if (strip_slash(child) == strip_slash(base_frame_)) record_pose(ros_conversions::to_seconds(o.header().stamp()));
   }
 
   void on_depth(const sensor_msgs::msg::Image& im) {
@@ -226,7 +271,7 @@ class CostmapBuilder : public runtime::Node {
     const double stamp = ros_conversions::to_seconds(im.header().stamp());
     Eigen::Isometry3d map_T_base, base_T_cam = base_T_camera_;
     try {
-      map_T_base = tf_.lookup(global_frame_, base_frame_, stamp, transform_tolerance_);
+      map_T_base = pose_at(stamp);
       if (camera_from_tf_) base_T_cam = tf_.lookup(base_frame_, im.header().frame_id(), stamp, transform_tolerance_);
     } catch (const tf_buffer::TransformError& e) {
       return drop("pose", e.what());
@@ -285,6 +330,7 @@ class CostmapBuilder : public runtime::Node {
   std::optional<planner_core::CostmapLayers> layers_;
   std::optional<planner_core::PinholeIntrinsics> intrinsics_;
   tf_buffer::TransformBuffer tf_;
+  PoseHistory poses_;  // map_T_base by stamp: each frame is projected with the pose it was taken at
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;
   double update_ms_last_ = 0, update_ms_total_ = 0, update_ms_max_ = 0;  // [ms] wall time per depth frame
