@@ -117,4 +117,6 @@ alphanav_script_test(sim_camera_failure 90 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_c
 alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_planner_killed.sh $<TARGET_FILE:alphanav>
                      $<TARGET_FILE:dds_probe>)
 alphanav_script_test(sim_split_time_scale 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_split_time_scale.sh $<TARGET_FILE:alphanav>)
+alphanav_script_test(sim_blocked_way 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_blocked_way.sh $<TARGET_FILE:alphanav>
+                     $<TARGET_FILE:dds_probe>)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)
