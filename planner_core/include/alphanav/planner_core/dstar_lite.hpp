@@ -2,9 +2,11 @@
 // backward search from the goal that, when cell costs change or the robot
 // moves, repairs only the vertices whose cost-to-goal the change can affect.
 //
-//   plan(map, start, goal)       from scratch (takes a copy of the costs)
-//   update(changes, new_start)   apply changed cells, move the start, repair
-//   path()                       argmin(c + g) from the start, ≤ cells steps
+//   plan(map, start, goal, limits)       from scratch (takes a copy of the costs)
+//   update(changes, new_start, limits)   apply changed cells, move the start, repair
+//   path()                               argmin(c + g) from the start, ≤ cells steps
+//
+// Limits are given to each search; none is kept from one call to the next.
 //
 // Keys are [min(g, rhs) + h(start, s) + km; min(g, rhs)], km accumulating the
 // heuristic distance the start moved.
@@ -50,36 +52,28 @@
 #include <utility>
 #include <vector>
 
+#include "alphanav/planner_core/grid_search.hpp"
+#include "alphanav/planner_core/incremental_planner.hpp"
 #include "alphanav/planner_core/indexed_heap.hpp"
 #include "alphanav/planner_core/planner.hpp"
 
 namespace alphanav::planner_core {
 
-/// A cell whose cost changed: its index and its new cost.
-struct CellChange {
-  std::uint32_t index;
-  std::uint8_t cost;
-};
-
-class DStarLite : public Planner {
+class DStarLite : public IncrementalPlanner {
  public:
   /// Throws std::invalid_argument if the model's neutral_cost and cost_factor
   /// are not both multiples of 1/1000 (exact costs need integer weights).
   explicit DStarLite(CostModel model = {});
   Algorithm algorithm() const override { return Algorithm::kDStarLite; }
 
-  GridPath plan(const Costmap& map, Cell start, Cell goal) override;
-  /// Repairs after `changes` (new costs) and a start move; requires a previous
-  /// plan(). Throws StartOutsideMap, NoPath, Timeout; stats() counts this repair
-  /// (an invalidated vertex counts as an update, a settled one as an expansion).
-  GridPath update(const std::vector<CellChange>& changes, Cell new_start);
-  /// update() in its two phases, for callers that time them separately:
-  /// apply() records the changes and the start move and invalidates what the
-  /// increases undermined, repair() searches.
-  void apply(const std::vector<CellChange>& changes, Cell new_start);
-  void repair();
-  /// The path from the current start (the one the last repair found); throws NoPath.
-  GridPath path() const;
+  // IncrementalPlanner. apply() also invalidates what the increases undermined
+  // (unless deferred for the guided search); a repair's stats count an
+  // invalidated vertex as an update, a settled one as an expansion.
+  void apply(const std::vector<CellChange>& changes, Cell new_start) override;
+  bool next_repair_guided() const override { return guided_next_; }
+  void repair(const SearchLimits& limits) override;
+  bool last_repair_guided() const override { return guided_answer_; }
+  GridPath path() const override;
 
   /// Guided repair of cost increases (see above); on by default. Off, every
   /// change goes through D* Lite's own repair.
@@ -94,11 +88,6 @@ class DStarLite : public Planner {
   /// Throws std::invalid_argument outside [0, 10].
   void set_field_margin(double margin);
   double field_margin() const { return field_margin_; }
-  /// Whether the last repair was the guided search (the field left as it was).
-  bool last_repair_guided() const { return guided_answer_; }
-  /// Whether the repair() that follows apply() will be the guided search.
-  bool next_repair_guided() const { return guided_next_; }
-
   bool has_plan() const { return planned_; }
   Cell goal() const { return goal_; }
   Cell start() const { return request_start_; }
@@ -113,6 +102,7 @@ class DStarLite : public Planner {
   const Costmap& field_costs() const { return map_; }
 
  private:
+  GridPath plan_from_scratch(const Costmap& map, Cell start, Cell goal, const SearchLimits& limits) override;
   /// a + b·√2 in 1/scale units: a in the low, b in the high 32 bits.
   using Value = std::uint64_t;
 
@@ -138,16 +128,12 @@ class DStarLite : public Planner {
   double raise_bound() const;
   /// Re-derives rhs of everything invalidate() reached and queues it.
   void requeue_invalidated();
-  void compute_shortest_path();
-  // The guided search (dstar_lite_guided.cpp).
-  struct GuidedNode {
-    Value g;  // from the request's start, on current_
-    std::uint32_t parent;
-    std::uint32_t stamp;  // (search id << 3) | flags
-  };
-  static_assert(sizeof(GuidedNode) == 16, "GuidedNode must pack to 16 bytes");
-  void prepare_guided();
-  GuidedNode& guided_touch(std::uint32_t s);
+  /// D* Lite's main loop, within `limits`; past the start too while the top
+  /// key's k1 is below `settle_below_k1` (plan()'s field margin).
+  void compute_shortest_path(const SearchLimits& limits, double settle_below_k1 = 0.0);
+  // The guided search (dstar_lite_guided.cpp): best_first_search in this space.
+  struct GuidedSpace;
+  friend struct GuidedSpace;
   bool exact(std::uint32_t s, int x, int y, const Key& top) const;
   /// Walks (once per field state) the field's path from the start to the
   /// goal; with the guided repair on only (nothing else looks it up).
@@ -166,7 +152,7 @@ class DStarLite : public Planner {
   /// Whether the field's step from (ux, uy) into v costs the same on current_:
   /// v not deferred, and a diagonal's corner cells free now.
   bool step_intact(int ux, int uy, std::uint32_t v, int vx, int vy) const;
-  void guided_search();
+  void guided_search(const SearchLimits& limits);
   Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
   Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
   Value step(std::uint32_t into, bool diagonal) const;      // on map_
@@ -192,13 +178,9 @@ class DStarLite : public Planner {
   std::vector<std::uint32_t> flush_;
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
   double field_margin_ = 0.0;
-  double extend_k1_ = 0.0;  // plan() past the start: settle while the top key is below this
   Cell request_start_;
   GridPath guided_path_;
-  std::vector<GuidedNode> gnodes_;
-  std::vector<std::int32_t> gpos_;
-  IndexedHeap gopen_;
-  std::uint32_t gsearch_id_ = 0;
+  GridSearchState<Value> guided_;  // g from the request's start, on current_
   std::vector<std::uint32_t> chain_;
   // The field's path from s_start_, kept while the field stays as it was
   // (field_version_ counts its changes): walking it costs a guided search
