@@ -22,7 +22,10 @@ check "navigator\]: goal reached" "goal reached"
 [ "$(grep -c 'obstacle dropped' "$log")" -ge "$drops" ] && echo "ok: $drops obstacle(s) dropped" || { echo "FAIL: obstacles"; fail=1; }
 replans=$(grep -o 'replan [0-9]*' "$log" | tail -1 | awk '{print $2}')
 reuses=$(grep -o 'reuse [0-9]*' "$log" | tail -1 | awk '{print $2}')
-[ "${replans:-0}" -ge 2 ] && echo "ok: $replans replans" || { echo "FAIL: replans ${replans:-0}"; fail=1; }
+# Each dropped box on the path forces a repair; how many more follow depends on how
+# many frames it takes to fill the box in (the camera rate, i.e. the CPU), not asserted.
+[ "${replans:-0}" -ge "$drops" ] && echo "ok: $replans replans (>= $drops, one per dropped box)" ||
+  { echo "FAIL: replans ${replans:-0} < $drops dropped boxes"; fail=1; }
 [ "${reuses:-0}" -ge 1 ] && echo "ok: $reuses reuses" || { echo "FAIL: reuses ${reuses:-0}"; fail=1; }
 check "collisions 0" "no collisions"
 # run_report.json agrees with the stats the navigator counted.

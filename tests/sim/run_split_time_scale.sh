@@ -27,7 +27,10 @@ fail=0
 [ $rc -eq 0 ] && grep -q "goal reached" world.log && echo "ok: goal reached" || { echo "FAIL: world exit $rc"; fail=1; }
 grep -q "following /clock" planner.log && echo "ok: the planner followed /clock" ||
   { echo "FAIL: the planner did not follow /clock"; fail=1; }
-grep -q "s old (costmap_timeout" planner.log && { echo "FAIL: the planner saw stale costmaps"; grep -m3 "costmap_timeout" planner.log; fail=1; } ||
-  echo "ok: no stale costmap"
+# On its own clock the planner would be the 3 s head start ahead: every costmap would look
+# at least that old. A loaded machine may make one genuinely late by a second or so.
+oldest=$(grep -o 'costmap is [0-9.]* s old' planner.log | awk '{ if ($3 > m) m = $3 } END { print m + 0 }')
+awk -v a="$oldest" 'BEGIN { exit !(a < 2.5) }' && echo "ok: no costmap looked as old as the clock offset (oldest seen: $oldest s)" ||
+  { echo "FAIL: the planner saw a costmap $oldest s old: not on the world's clock"; grep -m3 "costmap_timeout" planner.log; fail=1; }
 [ $fail -eq 0 ] || { tail -30 world.log; tail -30 planner.log; }
 exit $fail

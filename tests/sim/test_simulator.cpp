@@ -1,6 +1,6 @@
 // The simulator with the real motor_step_controller in the loop: cmd_vel
 // moves the simulated robot (through the motor model), the simulated D435
-// publishes like realsense-ros, and a box drops in on schedule.
+// publishes like realsense-ros, and a box drops in as the robot nears it.
 #include <catch2/catch.hpp>
 
 #include <geometry_msgs/msg/Twist.h>
@@ -29,7 +29,9 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   so.parameters["camera.dropout"] = {0.0, "test"};
   so.parameters["camera.rate"] = {5.0, "test"};
   so.parameters["obstacles.boxes"] = {std::vector<double>{0.0, -0.15, 0.3, 0.15, 0.2}, "test"};
-  so.parameters["obstacles.appear_after"] = {std::vector<double>{1.5}, "test"};
+  // It drops when the robot has moved 0.05 m towards it (1.6 m from its centre), not at a
+  // time: on a loaded machine the observer may connect after any given time.
+  so.parameters["obstacles.trigger_distance"] = {std::vector<double>{1.6}, "test"};
   auto sim = registry.create("simulator", so);
   runtime::NodeOptions mo{"motor_step_controller", "/", {}, {}, nullptr};
   mo.parameters["driver"] = {std::string("sim"), "test"};
@@ -54,7 +56,7 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
         std::uint16_t mm;
         std::memcpy(&mm, &im.data()[(246 * im.width() + 319) * 2], 2);
         std::lock_guard<std::mutex> lock(m);
-        if (++images == 1) first_depth = mm * 0.001;  // rendered at the start, before the box drops at 1.5 s
+        if (++images == 1) first_depth = mm * 0.001;  // the robot has not moved: no box yet
         centre_depth = mm * 0.001;
         CHECK(im.encoding() == "16UC1");
         CHECK(im.header().frame_id() == "camera_depth_optical_frame");
@@ -84,7 +86,7 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   const double drive_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - drive_start).count();
   cmd->publish(geometry_msgs::msg::Twist());
   CHECK(moved);
-  // Stopped: ground truth (50 Hz) unchanged 20 times in a row; the box is in view by then.
+  // Stopped: ground truth (50 Hz) unchanged 20 times in a row. The box dropped on the way.
   CHECK(wait_until([&] { return locked([&] { return still >= 20; }); }, 30s));
   CHECK(wait_until([&] { return locked([&] { return images >= 5 && centre_depth < 1.5; }); }, 30s));
   std::lock_guard<std::mutex> lock(m);
