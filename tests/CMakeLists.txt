@@ -51,6 +51,10 @@ target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${com
 
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
 
+# What script tests wait for on the DDS graph (a latched costmap, the robot standing still), with a deadline.
+add_executable(dds_probe support/dds_probe.cpp)
+target_link_libraries(dds_probe PRIVATE alphanav_runtime alphanav_warnings)
+
 alphanav_script_test(cli 180 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
 alphanav_script_test(cli_motor_calibrate 120 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_motor_calibrate_tests.sh $<TARGET_FILE:alphanav>)
 
@@ -87,6 +91,10 @@ target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_sim_worl
 alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp LIBS alphanav_components)
 target_compile_definitions(test_costmap_demo PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
+alphanav_add_catch_test(test_pose_history SOURCES costmap/test_pose_history.cpp LIBS alphanav_tf_buffer)
+target_include_directories(test_pose_history PRIVATE ${PROJECT_SOURCE_DIR}/components)
+alphanav_add_catch_test(test_costmap_builder_late_frames SOURCES costmap/test_costmap_builder_late_frames.cpp
+  LIBS alphanav_components)
 
 # --- planner service ----------------------------------------------------------------
 alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp
@@ -94,7 +102,8 @@ alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh
-                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml)
+                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml
+                     $<TARGET_FILE:dds_probe>)
 
 # --- motor -------------------------------------------------------------------------
 alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/test_tb6612.cpp
@@ -111,8 +120,11 @@ alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.s
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)
 alphanav_script_test(sim_camera_failure 90 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_camera_failure.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)
-alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_planner_killed.sh $<TARGET_FILE:alphanav>)
+alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_planner_killed.sh $<TARGET_FILE:alphanav>
+                     $<TARGET_FILE:dds_probe>)
 alphanav_script_test(sim_split_time_scale 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_split_time_scale.sh $<TARGET_FILE:alphanav>)
+alphanav_script_test(sim_blocked_way 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_blocked_way.sh $<TARGET_FILE:alphanav>
+                     $<TARGET_FILE:dds_probe>)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)
 
 # --- hostile input (tests/hostile) -------------------------------------------------
