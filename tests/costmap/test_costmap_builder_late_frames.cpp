@@ -15,7 +15,7 @@
 #include "../support/wait_until.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
-#include "synthetic_depth.hpp"
+#include "../sim_world/synthetic_depth.hpp"
 
 using namespace alphanav;
 using namespace std::chrono_literals;
