@@ -133,3 +133,101 @@ TEST_CASE("malformed params files are errors naming file, line and key") {
                     Catch::Contains("big") && Catch::Contains("64 bits"));
   CHECK_THROWS_WITH(load_params_file("/nonexistent/params.yaml"), Catch::Contains("/nonexistent/params.yaml"));
 }
+
+TEST_CASE("descriptors are written with named fields") {
+  ParameterStore store("/n", overrides_of(R"(
+n:
+  ros__parameters:
+    ratio: 1.5
+    mode: fast
+    xyz: [1.0, 2.0]
+    count: 3
+)",
+                                          "/n"));
+  const auto unit = describe("share of the pixels").range(0.0, 1.0);
+  CHECK(unit.description == "share of the pixels");
+  CHECK(*unit.min == 0.0);
+  CHECK(*unit.max == 1.0);
+  CHECK_THROWS_WITH(store.declare("ratio", 0.5, unit), Catch::Contains("'ratio'") && Catch::Contains("1.5") &&
+                                                           Catch::Contains("maximum 1") &&
+                                                           Catch::Contains("test.yaml"));
+  CHECK_THROWS_WITH(store.declare<std::string>("mode", "slow", describe("how").choices({"slow", "careful"})),
+                    Catch::Contains("'mode'") && Catch::Contains("fast") && Catch::Contains("slow, careful"));
+  CHECK_THROWS_WITH(store.declare<std::vector<double>>("xyz", {0.0, 0.0, 0.0}, describe("[m]").array_length(3)),
+                    Catch::Contains("'xyz'") && Catch::Contains("2 elements") && Catch::Contains("needs 3"));
+  CHECK(store.declare("count", 1, describe("items").at_least(1).at_most(5)) == 3);
+  CHECK(store.declare("unset", 2.0, describe("[s]").at_least(0.0)) == 2.0);
+  // A default is checked as a given value is: a declaration that contradicts itself fails at once.
+  CHECK_THROWS_WITH(store.declare("bad_default", -1.0, describe("[m]").at_least(0.0)),
+                    Catch::Contains("'bad_default'") && Catch::Contains("default"));
+  // Each setter returns a copy: a kept descriptor is not changed by the next one.
+  const auto base = describe("[m]");
+  const auto bounded = base.range(0.0, 2.0);
+  CHECK_FALSE(base.min.has_value());
+  CHECK(bounded.description == "[m]");
+  // The positional form, still accepted until every component has moved to the setters.
+  const ParameterDescriptor old{"text", 0.0, 1.0, {"a"}};
+  CHECK(old.description == "text");
+  CHECK(*old.max == 1.0);
+  CHECK(old.allowed == std::vector<std::string>{"a"});
+}
+
+TEST_CASE("a parameter struct declares its members under a prefix, nested structs under theirs") {
+  ParameterStore store("/builder", overrides_of(R"(
+builder:
+  ros__parameters:
+    camera_mount:
+      xyz: [0.1, 0.0, 0.2]
+    layers:
+      obstacle_layer:
+        max_range: 3.0
+        min_range: 4.0
+)",
+                                                "/builder"));
+  const ParameterScope mount = store.scope("camera_mount");
+  CHECK(mount.key("xyz") == "camera_mount.xyz");
+  CHECK(mount.declare<std::vector<double>>("xyz", {0, 0, 0}) == std::vector<double>{0.1, 0.0, 0.2});
+  CHECK(mount.declare<std::vector<double>>("rpy", {0, 0, 0}) == std::vector<double>{0, 0, 0});
+  const ParameterScope obstacles = store.scope("layers").scope("obstacle_layer");
+  CHECK(obstacles.prefix() == "layers.obstacle_layer");
+  CHECK(obstacles.declare("max_range", 4.0) == 3.0);
+  CHECK(obstacles.declare("min_range", 0.2) == 4.0);
+  CHECK(store.get<double>("layers.obstacle_layer.max_range") == 3.0);
+  CHECK(store.scope().key("top") == "top");
+  // A check across members names the full key, its value and where it came from.
+  CHECK_THROWS_WITH(throw obstacles.invalid("min_range", "must be below max_range"),
+                    Catch::Contains("'layers.obstacle_layer.min_range' = 4") && Catch::Contains("test.yaml") &&
+                        Catch::Contains("/builder") && Catch::Contains("must be below max_range"));
+  CHECK_NOTHROW(store.check_all_overrides_declared());
+}
+
+TEST_CASE("an unknown key names itself, and the declared key it probably meant") {
+  ParameterStore store("/builder", overrides_of(R"(
+builder:
+  ros__parameters:
+    max_range: 3.0
+)",
+                                                "/builder"));
+  store.scope("obstacle_layer").declare("max_range", 4.0);
+  store.declare("publish_frequency", 1.0);
+  CHECK_THROWS_WITH(store.check_all_overrides_declared(),
+                    Catch::Contains("unknown parameter 'max_range'") &&
+                        Catch::Contains("did you mean 'obstacle_layer.max_range'") && Catch::Contains("test.yaml"));
+  ParameterStore other("/b", overrides_of("b:\n  ros__parameters:\n    range_max: 3.0\n", "/b"));
+  other.declare("max_range", 4.0);
+  CHECK_THROWS_WITH(other.check_all_overrides_declared(),
+                    Catch::Contains("'range_max'") && !Catch::Contains("did you mean"));
+}
+
+TEST_CASE("a value under a renamed key is an error naming the new key") {
+  ParameterStore store("/motor", overrides_of(R"(
+motor:
+  ros__parameters:
+    base_frame: base_footprint
+)",
+                                              "/motor"));
+  CHECK_NOTHROW(store.renamed("odom_frame_id", "odom_frame"));  // not given: nothing to say
+  CHECK_THROWS_WITH(store.renamed("base_frame", "robot_base_frame"),
+                    Catch::Contains("'base_frame'") && Catch::Contains("renamed to 'robot_base_frame'") &&
+                        Catch::Contains("test.yaml") && Catch::Contains("/motor"));
+}

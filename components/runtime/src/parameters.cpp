@@ -31,6 +31,21 @@ std::string join(const std::vector<bool>& items) {
   return out + "]";
 }
 
+// The number of elements of an array value; none for a scalar.
+struct ArraySize {
+  template <class T>
+  std::optional<std::size_t> operator()(const T&) const {
+    return {};
+  }
+  template <class T>
+  std::optional<std::size_t> operator()(const std::vector<T>& v) const {
+    return v.size();
+  }
+};
+std::optional<std::size_t> array_size(const ParameterValue& value) {
+  return std::visit(ArraySize{}, value);
+}
+
 }  // namespace
 
 std::string parameter_type_name(const ParameterValue& value) {
@@ -109,6 +124,8 @@ ParameterValue ParameterStore::declare_value(const std::string& name, ParameterV
     for (double d : *vd) check_number(d);
   if (auto* vi = std::get_if<std::vector<std::int64_t>>(&value))
     for (auto i : *vi) check_number(static_cast<double>(i));
+  if (const auto n = array_size(value); desc.length && n && *n != *desc.length)
+    throw range_error("has " + std::to_string(*n) + " elements, needs " + std::to_string(*desc.length));
   if (auto* s = std::get_if<std::string>(&value); s != nullptr && !desc.allowed.empty()) {
     bool ok = false;
     std::string list;
@@ -119,7 +136,23 @@ ParameterValue ParameterStore::declare_value(const std::string& name, ParameterV
     if (!ok) throw range_error("is not one of: " + list);
   }
   values_[name] = value;
+  sources_[name] = where;
   return value;
+}
+
+ParameterError ParameterStore::invalid(const std::string& name, const std::string& why) const {
+  auto v = values_.find(name);
+  auto src = sources_.find(name);
+  const std::string where = src == sources_.end() ? std::string("default") : src->second;
+  const std::string value = v == values_.end() ? std::string() : " = " + parameter_value_text(v->second);
+  return ParameterError(where + ": node " + node_fqn_ + ": parameter '" + name + "'" + value + " " + why);
+}
+
+void ParameterStore::renamed(const std::string& old_key, const std::string& new_key) const {
+  auto it = overrides_.find(old_key);
+  if (it == overrides_.end()) return;
+  throw ParameterError(it->second.source + ": node " + node_fqn_ + ": parameter '" + old_key + "' was renamed to '" +
+                       new_key + "'");
 }
 
 void ParameterStore::check_all_overrides_declared() const {
@@ -127,8 +160,18 @@ void ParameterStore::check_all_overrides_declared() const {
     if (values_.count(key) == 0) {
       std::string known;
       for (const auto& [k, v] : values_) known += (known.empty() ? "" : ", ") + k;
-      throw ParameterError(ov.source + ": node " + node_fqn_ + ": unknown parameter '" + key +
-                           "' (this node declares: " + (known.empty() ? "none" : known) + ")");
+      // A key moved under a prefix ("max_range" -> "obstacle_layer.max_range")
+      // keeps its last name: point at the declared keys ending in it.
+      const std::string leaf = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
+      std::string similar;
+      for (const auto& [k, v] : values_) {
+        const bool same_leaf = k.size() > leaf.size() && k.compare(k.size() - leaf.size(), leaf.size(), leaf) == 0 &&
+                               k[k.size() - leaf.size() - 1] == '.';
+        if (same_leaf || (k == leaf && k != key)) similar += (similar.empty() ? "" : "' or '") + k;
+      }
+      throw ParameterError(ov.source + ": node " + node_fqn_ + ": unknown parameter '" + key + "'" +
+                           (similar.empty() ? "" : " (did you mean '" + similar + "'?)") +
+                           " (this node declares: " + (known.empty() ? "none" : known) + ")");
     }
   }
 }

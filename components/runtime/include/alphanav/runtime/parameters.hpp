@@ -3,6 +3,7 @@
 // "overrides"; one that no declaration claims is an error naming the key.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -11,6 +12,8 @@
 #include <type_traits>
 #include <variant>
 #include <vector>
+
+#include "alphanav/runtime/errors.hpp"
 
 namespace alphanav::runtime {
 
@@ -29,17 +32,71 @@ struct ParameterOverride {
 };
 using ParameterOverrides = std::map<std::string, ParameterOverride>;
 
-/// Constraints checked when a parameter is declared.
-struct ParameterDescriptor {
-  // Not an aggregate, so a description alone ({"text"}) is a full initializer.
-  ParameterDescriptor(std::string text = {}, std::optional<double> lo = {}, std::optional<double> hi = {},
+/// What a parameter means and what values it accepts, checked when it is
+/// declared. Written with named setters, as rclcpp's ParameterDescriptor fields
+/// read in Nav2. Each setter returns a copy (nothing dangles when one is kept):
+///
+///   p.declare("inflation_radius", 0.55, describe("[m] how far costs spread").range(0.0, 50.0));
+///   p.declare<std::string>("pose_source", "tf", describe("robot pose from").choices({"tf", "odom"}));
+class ParameterDescriptor {
+ public:
+  ParameterDescriptor() = default;
+  /// The positional form {"text", min, max, {choices}}: TO BE REMOVED once every
+  /// component uses the named setters below (kept only while other branches
+  /// still call it).
+  ParameterDescriptor(std::string text, std::optional<double> lo = {}, std::optional<double> hi = {},
                       std::vector<std::string> choices = {})
       : description(std::move(text)), min(lo), max(hi), allowed(std::move(choices)) {}
+
+  /// What the parameter is, with its unit ("[m] ...", REP-103 frames).
+  [[nodiscard]] ParameterDescriptor describe(std::string text) const {
+    ParameterDescriptor d = *this;
+    d.description = std::move(text);
+    return d;
+  }
+  /// Numbers (and every element of a number array) in [lo, hi].
+  [[nodiscard]] ParameterDescriptor range(double lo, double hi) const {
+    ParameterDescriptor d = *this;
+    d.min = lo;
+    d.max = hi;
+    return d;
+  }
+  [[nodiscard]] ParameterDescriptor at_least(double lo) const {
+    ParameterDescriptor d = *this;
+    d.min = lo;
+    return d;
+  }
+  [[nodiscard]] ParameterDescriptor at_most(double hi) const {
+    ParameterDescriptor d = *this;
+    d.max = hi;
+    return d;
+  }
+  /// A string must be one of these.
+  [[nodiscard]] ParameterDescriptor choices(std::vector<std::string> values) const {
+    ParameterDescriptor d = *this;
+    d.allowed = std::move(values);
+    return d;
+  }
+  /// An array must have exactly this many elements (e.g. 3 for an xyz).
+  [[nodiscard]] ParameterDescriptor array_length(std::size_t n) const {
+    ParameterDescriptor d = *this;
+    d.length = n;
+    return d;
+  }
+
   std::string description;
-  std::optional<double> min;         ///< numeric lower bound (inclusive)
-  std::optional<double> max;         ///< numeric upper bound (inclusive)
-  std::vector<std::string> allowed;  ///< for strings: the accepted values (empty = any)
+  std::optional<double> min;          ///< numeric lower bound (inclusive)
+  std::optional<double> max;          ///< numeric upper bound (inclusive)
+  std::vector<std::string> allowed;   ///< for strings: the accepted values (empty = any)
+  std::optional<std::size_t> length;  ///< for arrays: the required number of elements
 };
+
+/// A descriptor with a description, to chain the other setters on.
+inline ParameterDescriptor describe(std::string text) {
+  return ParameterDescriptor().describe(std::move(text));
+}
+
+class ParameterScope;
 
 /// The parameters of one node.
 class ParameterStore {
@@ -55,10 +112,22 @@ class ParameterStore {
   template <class T>
   T get(const std::string& name) const;
 
+  /// Declares under "<prefix>." (nested structs: scope("a").scope("b") is "a.b.").
+  ParameterScope scope(const std::string& prefix = {});
+
+  /// A ParameterError for a declared parameter whose value is valid alone but
+  /// not with the others (e.g. min above max): names node, source, key and value.
+  ParameterError invalid(const std::string& name, const std::string& why) const;
+
   bool has(const std::string& name) const { return values_.count(name) != 0; }
   const std::map<std::string, ParameterValue>& values() const { return values_; }
 
-  /// Throws ParameterError if an override was given that nothing declared.
+  /// `old_key` is now `new_key` (full keys): a value given under the old key is
+  /// a ParameterError saying so, rather than the plain unknown-key error.
+  void renamed(const std::string& old_key, const std::string& new_key) const;
+
+  /// Throws ParameterError if an override was given that nothing declared
+  /// (with "did you mean" when a declared key ends in the same name).
   void check_all_overrides_declared() const;
 
  private:
@@ -66,6 +135,41 @@ class ParameterStore {
   std::string node_fqn_;
   ParameterOverrides overrides_;
   std::map<std::string, ParameterValue> values_;
+  std::map<std::string, std::string> sources_;  // key -> where its value came from ("default" or a file)
+};
+
+/// The parameters of one struct, declared under a prefix: a declare function
+/// beside each parameter struct (as Nav2's ParameterHandler) takes one, so the
+/// same struct can sit at the top level or nested ("obstacle_layer.max_range").
+///
+///   ObstacleParams declare_obstacle_params(runtime::ParameterScope p);
+///   declare_obstacle_params(node.parameters().scope("obstacle_layer"));
+class ParameterScope {
+ public:
+  ParameterScope(ParameterStore& store, std::string prefix) : store_(&store), prefix_(std::move(prefix)) {}
+
+  /// The full key of `name` ("obstacle_layer.max_range").
+  std::string key(const std::string& name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
+  const std::string& prefix() const { return prefix_; }
+  /// The scope of a nested struct.
+  ParameterScope scope(const std::string& name) const { return {*store_, key(name)}; }
+
+  /// ParameterStore::declare of key(name).
+  template <class T>
+  T declare(const std::string& name, T default_value, const ParameterDescriptor& desc = {}) const {
+    return store_->declare<T>(key(name), std::move(default_value), desc);
+  }
+  /// ParameterStore::renamed: `old_key` (the full key it had, wherever that
+  /// was) is now `name` in this scope.
+  void renamed(const std::string& old_key, const std::string& name) const { store_->renamed(old_key, key(name)); }
+  /// ParameterStore::invalid for key(name).
+  ParameterError invalid(const std::string& name, const std::string& why) const {
+    return store_->invalid(key(name), why);
+  }
+
+ private:
+  ParameterStore* store_;
+  std::string prefix_;
 };
 
 namespace detail {
@@ -93,6 +197,10 @@ T ParameterStore::declare(const std::string& name, T default_value, const Parame
   }
   const ParameterValue v = declare_value(name, ParameterValue(S(default_value)), d);
   return static_cast<T>(std::get<S>(v));
+}
+
+inline ParameterScope ParameterStore::scope(const std::string& prefix) {
+  return {*this, prefix};
 }
 
 template <class T>
