@@ -42,7 +42,8 @@ endfunction()
 
 # --- backbone -----------------------------------------------------------------
 alphanav_add_catch_test(test_runtime_config
-  SOURCES runtime/test_names.cpp runtime/test_parameters.cpp runtime/test_launch.cpp runtime/test_clock.cpp
+  SOURCES runtime/test_names.cpp runtime/test_parameters.cpp runtime/test_qos.cpp runtime/test_launch.cpp
+          runtime/test_clock.cpp
   LIBS alphanav_runtime)
 
 alphanav_add_catch_test(test_registry SOURCES runtime/test_registry.cpp LIBS alphanav_components)
@@ -79,6 +80,8 @@ add_executable(make_demo_frames costmap/make_demo_frames.cpp)
 target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_warnings)
 alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp LIBS alphanav_components)
 target_compile_definitions(test_costmap_demo PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+alphanav_add_catch_test(test_camera_messages SOURCES ros_conversions/test_camera_messages.cpp
+  LIBS alphanav_ros_conversions)
 alphanav_add_catch_test(test_real_depth SOURCES costmap/test_real_depth.cpp LIBS alphanav_map_io)
 alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buffer.cpp LIBS alphanav_tf_buffer)
 

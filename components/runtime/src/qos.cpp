@@ -32,6 +32,35 @@ void apply_qos(const QoS& qos, dds::DataReaderQos& out) {
   apply_common(qos, out);
 }
 
+namespace {
+struct NamedProfile {
+  const char* name;
+  QoS (*make)();
+};
+const NamedProfile kProfiles[] = {
+    {"default", &QoS::default_profile}, {"sensor_data", &QoS::sensor_data},
+    {"latched", &QoS::latched},         {"realsense_default", &QoS::realsense_default},
+    {"services", &QoS::services},       {"clock", &QoS::clock},
+};
+}  // namespace
+
+QoS QoS::from_name(const std::string& name, const std::string& what) {
+  for (const auto& p : kProfiles)
+    if (name == p.name) return p.make();
+  std::string names;
+  for (const auto& n : profile_names()) names += (names.empty() ? "'" : ", '") + n + "'";
+  throw ConfigError(what + ": unknown QoS profile '" + name + "' (one of " + names + ")");
+}
+
+const std::vector<std::string>& QoS::profile_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& p : kProfiles) out.emplace_back(p.name);
+    return out;
+  }();
+  return names;
+}
+
 Reliability QoS::parse_reliability(const std::string& text, const std::string& what) {
   if (text == "reliable") return Reliability::Reliable;
   if (text == "best_effort") return Reliability::BestEffort;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace eprosima::fastdds::dds {
 class DataWriterQos;
@@ -62,6 +63,13 @@ struct QoS {
     durability = Durability::Volatile;
     return *this;
   }
+
+  /// The preset named `name` in parameters: "default", "sensor_data",
+  /// "latched", "realsense_default", "services", "clock" (the static functions
+  /// above). ConfigError naming `what` and the names otherwise.
+  static QoS from_name(const std::string& name, const std::string& what);
+  /// Every name from_name accepts, for a parameter's choices.
+  static const std::vector<std::string>& profile_names();
 
   /// Parses "reliable"/"best_effort" and "volatile"/"transient_local"
   /// (ConfigError naming `what` otherwise).
