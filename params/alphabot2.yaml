@@ -17,12 +17,10 @@ components:
         height: 10.0
         origin_x: -5.0
         origin_y: -5.0
-        camera_mount.xyz: [0.09, 0.0, 0.11]
-        camera_mount.rpy: [0.0, 0.0, 0.0]
+        camera_mount: {xyz: [0.09, 0.0, 0.11], rpy: [0.0, 0.0, 0.0]}
         robot_radius: 0.1
-        inflation_radius: 0.35
-        max_range: 3.0
-        window: 2.5
+        obstacle_layer: {max_range: 3.0, window: 2.5}
+        inflation_layer: {inflation_radius: 0.35}
         publish_frequency: 2.0
         depth_timeout: 1.0
   - type: planner_server

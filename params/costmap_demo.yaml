@@ -17,6 +17,5 @@ components:
         robot_pose: [-1.5, 0.0, 0.0]
   - type: costmap_builder
     parameters:
-      - camera_mount.xyz: [0.1, 0.0, 0.1]
-        camera_mount.rpy: [0.0, 0.0, 0.0]
+      - camera_mount: {xyz: [0.1, 0.0, 0.1], rpy: [0.0, 0.0, 0.0]}
         publish_frequency: 2.0

@@ -28,8 +28,12 @@ components:
       - {driver: sim, step_pause: 0.02, max_linear: 0.3}
   - type: costmap_builder
     parameters:
-      - {publish_frequency: 2.0, robot_radius: 0.15, inflation_radius: 0.5, max_range: 3.0, window: 2.0,
-         depth_timeout: 1.0, static_match_distance: 0.1, mark_frames: 2, clear_frames: 3}
+      - publish_frequency: 2.0
+        robot_radius: 0.15
+        depth_timeout: 1.0
+        static_match_distance: 0.1
+        obstacle_layer: {max_range: 3.0, window: 2.0, mark_frames: 2, clear_frames: 3}
+        inflation_layer: {inflation_radius: 0.5}
   - type: planner_server
     parameters:
       - {algorithm: dstar_lite, policy: diff, costmap_timeout: 1.0}

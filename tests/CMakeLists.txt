@@ -76,6 +76,8 @@ alphanav_add_catch_test(test_obstacle_layer SOURCES costmap/test_obstacle_layer.
           costmap/test_map_accuracy.cpp
   LIBS alphanav_planner_core)
 alphanav_add_catch_test(test_costmap_builder SOURCES costmap/test_costmap_builder.cpp LIBS alphanav_components)
+target_include_directories(test_costmap_builder PRIVATE ${PROJECT_SOURCE_DIR}/components)
+target_compile_definitions(test_costmap_builder PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(make_demo_frames costmap/make_demo_frames.cpp)
 target_link_libraries(make_demo_frames PRIVATE alphanav_map_io alphanav_warnings)
 alphanav_add_catch_test(test_costmap_demo SOURCES costmap/test_costmap_demo.cpp LIBS alphanav_components)

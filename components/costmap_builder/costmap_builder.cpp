@@ -5,7 +5,8 @@
 //
 // Inputs: depth as realsense-ros publishes it (16UC1 mm or 32FC1 m) with its
 // camera_info; the robot pose from /tf (map → odom → base_link) or an
-// Odometry topic; the camera mount from parameters or /tf_static. Frames that
+// Odometry topic; the camera mount from parameters or /tf_static.
+// Parameters: costmap_builder_params.hpp. Frames that
 // cannot be used are dropped with one rate-limited log line each and counted.
 #include <alphanav_msgs/msg/CostmapStats.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
@@ -23,19 +24,13 @@
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/tf_buffer/transform_buffer.hpp"
+#include "costmap_builder_params.hpp"
 
 namespace alphanav::components {
 
 using planner_core::Costmap;
 
 namespace {
-runtime::QoS qos_named(const std::string& name) {
-  if (name == "sensor_data") return runtime::QoS::sensor_data();
-  if (name == "realsense_default") return runtime::QoS::realsense_default();
-  if (name == "latched") return runtime::QoS::latched();
-  return runtime::QoS::default_profile();
-}
-
 Eigen::Isometry3d mount_transform(const std::vector<double>& xyz, const std::vector<double>& rpy) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translate(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]));
@@ -52,110 +47,41 @@ Eigen::Isometry3d mount_transform(const std::vector<double>& xyz, const std::vec
 class CostmapBuilder : public runtime::Node {
  public:
   explicit CostmapBuilder(runtime::NodeOptions options) : Node(std::move(options)) {
-    global_frame_ = declare_parameter<std::string>("global_frame", "map");
-    base_frame_ = declare_parameter<std::string>("robot_base_frame", "base_link");
-    const auto depth_topic =
-        declare_parameter<std::string>("depth_topic", "/camera/camera/depth/image_rect_raw", {"sensor_msgs/Image"});
-    const auto info_topic = declare_parameter<std::string>("camera_info_topic", "/camera/camera/depth/camera_info");
-    const auto depth_qos =
-        declare_parameter<std::string>("depth_qos", "sensor_data",
-                                       {"QoS of the depth subscription (best effort matches any camera)",
-                                        {},
-                                        {},
-                                        {"sensor_data", "default", "realsense_default"}});
-    depth_scale_ = declare_parameter("depth_scale", 0.001, {"metres per unit of 16UC1 depth", 1e-6, 1.0, {}});
-    camera_from_tf_ =
-        declare_parameter("camera_from_tf", false, {"camera mount from /tf_static instead of parameters"});
-    const auto xyz = declare_parameter<std::vector<double>>("camera_mount.xyz", {0.1, 0.0, 0.1},
-                                                            {"camera_link in robot_base_frame [m]"});
-    const auto rpy = declare_parameter<std::vector<double>>("camera_mount.rpy", {0.0, 0.0, 0.0},
-                                                            {"camera_link roll, pitch, yaw [rad]"});
-    if (xyz.size() != 3 || rpy.size() != 3)
-      throw runtime::ParameterError("node " + fqn() + ": camera_mount.xyz and camera_mount.rpy need 3 numbers each");
-    base_T_camera_ = mount_transform(xyz, rpy);
-    const auto pose_source = declare_parameter<std::string>(
-        "pose_source", "tf", {"robot pose from /tf or an Odometry topic", {}, {}, {"tf", "odom"}});
-    const auto odom_topic = declare_parameter<std::string>("odom_topic", "odom");
-    transform_tolerance_ =
-        declare_parameter("transform_tolerance", 0.5, {"max pose age vs the image [s]", 0.0, 60.0, {}});
-    const bool use_static_map = declare_parameter("use_static_map", true, {"static layer from the latched map topic"});
-    const auto map_topic = declare_parameter<std::string>("map_topic", "map");
-    const double width = declare_parameter("width", 10.0, {"costmap size without a static map [m]", 0.1, 1e4, {}});
-    const double height = declare_parameter("height", 10.0, {"[m]", 0.1, 1e4, {}});
-    const double resolution = declare_parameter("resolution", 0.05, {"[m/cell]", 0.005, 10.0, {}});
-    const double origin_x = declare_parameter("origin_x", -5.0, {"[m]"});
-    const double origin_y = declare_parameter("origin_y", -5.0, {"[m]"});
-    planner_core::LayersParams lp;
-    auto& ob = lp.obstacles;
-    ob.min_range = declare_parameter("min_range", ob.min_range, {"[m]", 0.0, 100.0, {}});
-    ob.max_range = declare_parameter("max_range", ob.max_range, {"[m]", 0.01, 100.0, {}});
-    ob.min_obstacle_height = declare_parameter("min_obstacle_height", ob.min_obstacle_height, {"[m]", -10.0, 10.0, {}});
-    ob.max_obstacle_height = declare_parameter("max_obstacle_height", ob.max_obstacle_height, {"[m]", -10.0, 10.0, {}});
-    ob.window = declare_parameter("window", ob.window, {"marking/clearing half-size [m]", 0.1, 100.0, {}});
-    ob.pixel_stride = static_cast<int>(declare_parameter<std::int64_t>("pixel_stride", 2, {"", 1.0, 64.0, {}}));
-    ob.min_points =
-        static_cast<int>(declare_parameter<std::int64_t>("min_points", 2, {"points to mark a cell", 1.0, 1e4, {}}));
-    ob.mark_frames = static_cast<int>(declare_parameter<std::int64_t>(
-        "mark_frames", 1, {"frames in a row that must mark a cell before it turns lethal", 1.0, 255.0, {}}));
-    ob.clear_frames = static_cast<int>(declare_parameter<std::int64_t>(
-        "clear_frames", 1, {"frames in a row that must see through a cell before it turns free", 1.0, 255.0, {}}));
-    auto& inf = lp.inflation;
-    inf.inscribed_radius = declare_parameter("robot_radius", inf.inscribed_radius, {"[m]", 0.0, 10.0, {}});
-    inf.inflation_radius = declare_parameter("inflation_radius", inf.inflation_radius, {"[m]", 0.0, 50.0, {}});
-    inf.cost_scaling_factor =
-        declare_parameter("cost_scaling_factor", inf.cost_scaling_factor, {"[1/m]", 1e-6, 1e3, {}});
-    lp.track_unknown_space = declare_parameter("track_unknown_space", true);
-    lp.static_match_distance = declare_parameter(
-        "static_match_distance", 0.0,
-        {"[m] depth points this close to a static obstacle are that obstacle (0: off; at most robot_radius)",
-         0.0,
-         1.0,
-         {}});
-    const double frequency = declare_parameter("publish_frequency", 1.0, {"[Hz]", 0.01, 100.0, {}});
-    depth_timeout_ = declare_parameter(
-        "depth_timeout", 0.0,
-        {"no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)",
-         0.0,
-         1e4,
-         {}});
-    const auto costmap_topic = declare_parameter<std::string>("costmap_topic", "costmap");
-    if (ob.min_range >= ob.max_range)
-      throw runtime::ParameterError("node " + fqn() + ": min_range must be below max_range");
-    if (ob.min_obstacle_height >= ob.max_obstacle_height)
-      throw runtime::ParameterError("node " + fqn() + ": min_obstacle_height must be below max_obstacle_height");
-    if (lp.static_match_distance > inf.inscribed_radius)
-      throw runtime::ParameterError("node " + fqn() + ": static_match_distance " +
-                                    std::to_string(lp.static_match_distance) + " must be <= robot_radius " +
-                                    std::to_string(inf.inscribed_radius) +
-                                    " (only cells the robot cannot enter anyway may be explained away)");
-    if (inf.inflation_radius < inf.inscribed_radius)
-      throw runtime::ParameterError("node " + fqn() + ": inflation_radius must be >= robot_radius");
-    params_ = lp;
+    const CostmapBuilderParams p = declare_costmap_builder_params(parameters().scope());
+    global_frame_ = p.global_frame;
+    base_frame_ = p.robot_base_frame;
+    depth_scale_ = p.depth_scale;
+    camera_from_tf_ = p.camera_from_tf;
+    base_T_camera_ = mount_transform(p.camera_mount.xyz, p.camera_mount.rpy);
+    transform_tolerance_ = p.transform_tolerance;
+    depth_timeout_ = p.depth_timeout;
+    params_ = p.layers;
+    const auto depth_qos = runtime::QoS::from_name(p.depth_qos, "node " + fqn() + ": parameter 'depth_qos'");
 
-    if (!use_static_map) {
-      const Costmap blank(static_cast<int>(std::lround(width / resolution)),
-                          static_cast<int>(std::lround(height / resolution)), resolution, origin_x, origin_y,
-                          lp.track_unknown_space ? planner_core::cost::kUnknown : 0);
+    if (!p.use_static_map) {
+      const Costmap blank(static_cast<int>(std::lround(p.width / p.resolution)),
+                          static_cast<int>(std::lround(p.height / p.resolution)), p.resolution, p.origin_x, p.origin_y,
+                          params_.track_unknown_space ? planner_core::cost::kUnknown : 0);
       layers_.emplace(blank, params_);
     } else {
       map_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>(
-          map_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& m) { on_map(m); });
+          p.map_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& m) { on_map(m); });
     }
-    costmap_pub_ = create_publisher<nav_msgs::msg::OccupancyGrid>(costmap_topic, runtime::QoS::latched());
+    costmap_pub_ = create_publisher<nav_msgs::msg::OccupancyGrid>(p.costmap_topic, runtime::QoS::latched());
     stats_pub_ =
-        create_publisher<alphanav_msgs::msg::CostmapStats>(costmap_topic + "/stats", runtime::QoS::default_profile());
+        create_publisher<alphanav_msgs::msg::CostmapStats>(p.costmap_topic + "/stats", runtime::QoS::default_profile());
     info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
-        info_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::CameraInfo& c) { on_camera_info(c); });
+        p.camera_info_topic, depth_qos, [this](const sensor_msgs::msg::CameraInfo& c) { on_camera_info(c); });
     depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
-        depth_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
+        p.depth_topic, depth_qos, [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
     tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf", runtime::QoS::default_profile(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, false); });
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf_static", runtime::QoS::latched(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, true); });
-    if (pose_source == "odom")
+    if (p.pose_source == "odom")
       odom_sub_ = create_subscription<nav_msgs::msg::Odometry>(
-          odom_topic, runtime::QoS::default_profile(), [this](const nav_msgs::msg::Odometry& o) { on_odom(o); });
-    publish_timer_ = create_timer(std::chrono::duration<double>(1.0 / frequency), [this] { publish(); });
+          p.odom_topic, runtime::QoS::default_profile(), [this](const nav_msgs::msg::Odometry& o) { on_odom(o); });
+    publish_timer_ = create_timer(std::chrono::duration<double>(1.0 / p.publish_frequency), [this] { publish(); });
   }
 
   /// The latest costs, shareable with an in-process planner (immutable copy).

@@ -9,10 +9,10 @@
 #include <tf2_msgs/msg/TFMessage.h>
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 
 #include "alphanav/map_io/map_io.hpp"
+#include "alphanav/ros_conversions/camera_messages.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -21,27 +21,55 @@ namespace alphanav::components {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+struct DepthPlayerParams {
+  std::string folder;            ///< folder of 16-bit PNG depth frames [mm] (required)
+  std::string camera_info_yaml;  ///< ROS camera_info YAML (empty: folder/camera_info.yaml)
+  double rate = 15.0;            ///< [Hz] frames per second
+  bool loop = true;              ///< start over after the last frame (else: shut down)
+  std::string frame_id = ros_conversions::kDepthOpticalFrame;
+  std::string depth_topic = "/camera/camera/depth/image_rect_raw";
+  std::string camera_info_topic = "/camera/camera/depth/camera_info";
+  std::string depth_qos = "realsense_default";       ///< QoS of both publishers (runtime::QoS::from_name)
+  bool publish_tf = false;                           ///< publish robot_pose on /tf (map -> odom -> base_link)
+  std::vector<double> robot_pose = {0.0, 0.0, 0.0};  ///< x [m], y [m], yaw [rad] in map
+};
+
+DepthPlayerParams declare_depth_player_params(runtime::ParameterScope p) {
+  using runtime::describe;
+  DepthPlayerParams out;
+  out.folder = p.declare("folder", out.folder, describe("folder of 16-bit PNG depth frames"));
+  out.camera_info_yaml = p.declare("camera_info_yaml", out.camera_info_yaml,
+                                   describe("ROS camera_info YAML (default: folder/camera_info.yaml)"));
+  out.rate = p.declare("rate", out.rate, describe("frames per second [Hz]").range(0.01, 200.0));
+  out.loop = p.declare("loop", out.loop, describe("start over after the last frame (else: shut down)"));
+  out.frame_id = p.declare("frame_id", out.frame_id, describe("frame of the images and camera_info"));
+  out.depth_topic = p.declare("depth_topic", out.depth_topic, describe("sensor_msgs/Image, 16UC1 [mm]"));
+  out.camera_info_topic = p.declare("camera_info_topic", out.camera_info_topic, describe("sensor_msgs/CameraInfo"));
+  // The costmap builder's name for the same thing (it subscribes what this publishes).
+  p.renamed("qos", "depth_qos");
+  out.depth_qos = p.declare(
+      "depth_qos", out.depth_qos,
+      describe("as realsense-ros under Fast DDS, or sensor_data").choices({"realsense_default", "sensor_data"}));
+  out.publish_tf =
+      p.declare("publish_tf", out.publish_tf, describe("publish robot_pose on /tf (map -> odom -> base_link)"));
+  out.robot_pose = p.declare("robot_pose", out.robot_pose, describe("x [m], y [m], yaw [rad] in map").array_length(3));
+  if (out.folder.empty()) throw p.invalid("folder", "is required");
+  return out;
+}
+
+}  // namespace
+
 class DepthPlayer : public runtime::Node {
  public:
-  explicit DepthPlayer(runtime::NodeOptions options) : Node(std::move(options)) {
-    const auto folder = declare_parameter<std::string>("folder", "", {"folder of 16-bit PNG depth frames"});
-    auto info_yaml = declare_parameter<std::string>("camera_info_yaml", "",
-                                                    {"ROS camera_info YAML (default: folder/camera_info.yaml)"});
-    const double rate = declare_parameter("rate", 15.0, {"frames per second [Hz]", 0.01, 200.0, {}});
-    loop_ = declare_parameter("loop", true, {"start over after the last frame (else: shut down)"});
-    frame_id_ = declare_parameter<std::string>("frame_id", "camera_depth_optical_frame");
-    const auto depth_topic = declare_parameter<std::string>("depth_topic", "/camera/camera/depth/image_rect_raw");
-    const auto info_topic = declare_parameter<std::string>("camera_info_topic", "/camera/camera/depth/camera_info");
-    const auto qos = declare_parameter<std::string>(
-        "qos", "realsense_default",
-        {"as realsense-ros under Fast DDS, or sensor_data", {}, {}, {"realsense_default", "sensor_data"}});
-    publish_tf_ = declare_parameter("publish_tf", false, {"publish robot_pose on /tf (map -> odom -> base_link)"});
-    pose_ = declare_parameter<std::vector<double>>("robot_pose", {0.0, 0.0, 0.0}, {"x [m], y [m], yaw [rad] in map"});
-    if (pose_.size() != 3) throw runtime::ParameterError("node " + fqn() + ": robot_pose needs 3 numbers (x, y, yaw)");
-    if (folder.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'folder' is required");
+  explicit DepthPlayer(runtime::NodeOptions options)
+      : Node(std::move(options)), params_(declare_depth_player_params(parameters().scope())) {
+    const std::string& folder = params_.folder;
     if (!fs::is_directory(folder))
       throw runtime::ConfigError("node " + fqn() + ": parameter 'folder': " + folder + " is not a directory");
-    if (info_yaml.empty()) info_yaml = (fs::path(folder) / "camera_info.yaml").string();
+    const std::string info_yaml =
+        params_.camera_info_yaml.empty() ? (fs::path(folder) / "camera_info.yaml").string() : params_.camera_info_yaml;
     try {
       calibration_ = map_io::load_camera_info_yaml(info_yaml);
       std::vector<fs::path> files;
@@ -58,22 +86,27 @@ class DepthPlayer : public runtime::Node {
                                      ")");
         frames_.push_back(std::move(img));
       }
+      // A calibration the messages cannot carry fails here, not on the first frame.
+      ros_conversions::to_camera_info({}, calibration_);
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": " + e.what());
+    } catch (const ros_conversions::ConversionError& e) {
+      throw runtime::ConfigError("node " + fqn() + ": " + info_yaml + ": " + e.what());
     }
-    const runtime::QoS q = qos == "sensor_data" ? runtime::QoS::sensor_data() : runtime::QoS::realsense_default();
-    depth_pub_ = create_publisher<sensor_msgs::msg::Image>(depth_topic, q);
-    info_pub_ = create_publisher<sensor_msgs::msg::CameraInfo>(info_topic, q);
-    if (publish_tf_) tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
-    timer_ = create_timer(std::chrono::duration<double>(1.0 / rate), [this] { tick(); });
+    const runtime::QoS qos = runtime::QoS::from_name(params_.depth_qos, "node " + fqn() + ": parameter 'depth_qos'");
+    depth_pub_ = create_publisher<sensor_msgs::msg::Image>(params_.depth_topic, qos);
+    info_pub_ = create_publisher<sensor_msgs::msg::CameraInfo>(params_.camera_info_topic, qos);
+    if (params_.publish_tf)
+      tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
+    timer_ = create_timer(std::chrono::duration<double>(1.0 / params_.rate), [this] { tick(); });
     logger().info("playing " + std::to_string(frames_.size()) + " frame(s) from " + folder + " at " +
-                  std::to_string(rate) + " Hz on " + depth_pub_->topic());
+                  std::to_string(params_.rate) + " Hz on " + depth_pub_->topic());
   }
 
  private:
   void tick() {
     if (next_ == frames_.size()) {
-      if (!loop_) {
+      if (!params_.loop) {
         timer_->cancel();
         runtime::request_shutdown("depth_player played every frame");
         return;
@@ -82,41 +115,20 @@ class DepthPlayer : public runtime::Node {
     }
     const auto& f = frames_[next_++];
     const auto stamp = ros_conversions::now();
-    if (publish_tf_) publish_pose(stamp);
-    sensor_msgs::msg::CameraInfo ci;
-    ci.header().stamp(stamp);
-    ci.header().frame_id(frame_id_);
-    ci.width(static_cast<std::uint32_t>(calibration_.width));
-    ci.height(static_cast<std::uint32_t>(calibration_.height));
-    ci.distortion_model(calibration_.distortion_model);
-    ci.d(calibration_.d);
-    std::copy(calibration_.k.begin(), calibration_.k.end(), ci.k().begin());
-    std::copy(calibration_.r.begin(), calibration_.r.end(), ci.r().begin());
-    std::copy(calibration_.p.begin(), calibration_.p.end(), ci.p().begin());
-    sensor_msgs::msg::Image im;
-    im.header() = ci.header();
-    im.width(ci.width());
-    im.height(ci.height());
-    im.encoding("16UC1");
-    im.is_bigendian(0);
-    im.step(ci.width() * 2);
-    std::vector<std::uint8_t> bytes(f.pixels.size() * 2);
-    std::memcpy(bytes.data(), f.pixels.data(), bytes.size());  // little-endian hosts (x86-64, arm64)
-    im.data(std::move(bytes));
-    info_pub_->publish(ci);
-    depth_pub_->publish(im);
+    if (params_.publish_tf) {
+      const auto& pose = params_.robot_pose;
+      tf_pub_->publish(ros_conversions::planar_pose_tf(stamp, pose[0], pose[1], pose[2]));
+    }
+    const auto header = ros_conversions::make_header(stamp, params_.frame_id);
+    const auto info = ros_conversions::to_camera_info(header, calibration_);
+    info_pub_->publish(info);
+    depth_pub_->publish(ros_conversions::to_depth_image_16uc1(header, info.width(), info.height(), f.pixels));
   }
 
-  void publish_pose(const builtin_interfaces::msg::Time& stamp) {
-    tf_pub_->publish(ros_conversions::planar_pose_tf(stamp, pose_[0], pose_[1], pose_[2]));
-  }
-
+  DepthPlayerParams params_;
   map_io::CameraCalibration calibration_;
   std::vector<map_io::Depth16Image> frames_;
   std::size_t next_ = 0;
-  bool loop_ = true, publish_tf_ = false;
-  std::vector<double> pose_;
-  std::string frame_id_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> depth_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_;

@@ -5,12 +5,26 @@
 #include "alphanav/runtime/component.hpp"
 
 namespace alphanav::components {
+namespace {
+
+struct ListenerParams {
+  std::int64_t expected_count = 0;  ///< shut the process down after hearing this many (0: never)
+};
+
+ListenerParams declare_listener_params(runtime::ParameterScope p) {
+  ListenerParams out;
+  out.expected_count =
+      p.declare("expected_count", out.expected_count,
+                runtime::describe("shut the process down after hearing this many (0: never)").at_least(0));
+  return out;
+}
+
+}  // namespace
 
 class Listener : public runtime::Node {
  public:
-  explicit Listener(runtime::NodeOptions options) : Node(std::move(options)) {
-    expected_ = declare_parameter<std::int64_t>(
-        "expected_count", 0, {"shut the process down after hearing this many (0: never)", 0.0, {}, {}});
+  explicit Listener(runtime::NodeOptions options)
+      : Node(std::move(options)), expected_(declare_listener_params(parameters().scope()).expected_count) {
     subscription_ = create_subscription<std_msgs::msg::String>(
         "chatter", runtime::QoS::default_profile(), [this](const std_msgs::msg::String& msg) {
           logger().info("I heard: [" + msg.data() + "]");

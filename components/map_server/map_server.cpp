@@ -9,26 +9,42 @@
 #include "alphanav/runtime/errors.hpp"
 
 namespace alphanav::components {
+namespace {
+
+// The names are nav2_map_server's.
+struct MapServerParams {
+  std::string yaml_filename;  ///< the map's map_server YAML (required)
+  std::string topic_name = "map";
+  std::string frame_id = "map";  ///< frame of the grid
+};
+
+MapServerParams declare_map_server_params(runtime::ParameterScope p) {
+  MapServerParams out;
+  out.yaml_filename = p.declare("yaml_filename", out.yaml_filename, runtime::describe("the map's map_server YAML"));
+  out.topic_name = p.declare("topic_name", out.topic_name, runtime::describe("where to publish"));
+  out.frame_id = p.declare("frame_id", out.frame_id, runtime::describe("frame of the grid"));
+  if (out.yaml_filename.empty()) throw p.invalid("yaml_filename", "is required (a map_server .yaml)");
+  return out;
+}
+
+}  // namespace
 
 class MapServer : public runtime::Node {
  public:
   explicit MapServer(runtime::NodeOptions options) : Node(std::move(options)) {
-    const auto yaml = declare_parameter<std::string>("yaml_filename", "", {"the map's map_server YAML", {}, {}, {}});
-    const auto topic = declare_parameter<std::string>("topic_name", "map", {"where to publish", {}, {}, {}});
-    const auto frame = declare_parameter<std::string>("frame_id", "map", {"frame of the grid", {}, {}, {}});
-    if (yaml.empty())
-      throw runtime::ParameterError("node " + fqn() + ": parameter 'yaml_filename' is required (a map_server .yaml)");
+    const MapServerParams params = declare_map_server_params(parameters().scope());
     map_io::OccupancyMap map;
     try {
-      map = map_io::load_occupancy_map(yaml);
+      map = map_io::load_occupancy_map(params.yaml_filename);
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'yaml_filename': " + e.what());
     }
-    message_ = ros_conversions::to_occupancy_grid(map, frame, ros_conversions::now());
-    publisher_ = create_publisher<nav_msgs::msg::OccupancyGrid>(topic, runtime::QoS::latched());
+    message_ = ros_conversions::to_occupancy_grid(map, params.frame_id, ros_conversions::now());
+    publisher_ = create_publisher<nav_msgs::msg::OccupancyGrid>(params.topic_name, runtime::QoS::latched());
     publisher_->publish(message_);
-    logger().info("published " + yaml + " on " + publisher_->topic() + ": " + std::to_string(map.width) + " x " +
-                  std::to_string(map.height) + " cells at " + std::to_string(map.meta.resolution) + " m/cell");
+    logger().info("published " + params.yaml_filename + " on " + publisher_->topic() + ": " +
+                  std::to_string(map.width) + " x " + std::to_string(map.height) + " cells at " +
+                  std::to_string(map.meta.resolution) + " m/cell");
   }
 
  private:

@@ -6,31 +6,48 @@
 #include "alphanav/runtime/component.hpp"
 
 namespace alphanav::components {
+namespace {
+
+struct TalkerParams {
+  double period = 1.0;                  ///< [s] between messages
+  std::string message = "Hello World";  ///< text before the counter
+  std::int64_t max_count = 0;           ///< stop after this many (0: never)
+};
+
+// Every parameter of the struct in one place, with its default (the struct's)
+// and range, as Nav2's ParameterHandler declares a plugin's parameters.
+TalkerParams declare_talker_params(runtime::ParameterScope p) {
+  TalkerParams out;
+  out.period = p.declare("period", out.period, runtime::describe("seconds between messages [s]").range(0.001, 3600.0));
+  out.message = p.declare("message", out.message, runtime::describe("text before the counter"));
+  out.max_count =
+      p.declare("max_count", out.max_count, runtime::describe("stop after this many (0: never)").at_least(0));
+  return out;
+}
+
+}  // namespace
 
 class Talker : public runtime::Node {
  public:
-  explicit Talker(runtime::NodeOptions options) : Node(std::move(options)) {
-    const double period = declare_parameter("period", 1.0, {"seconds between messages [s]", 0.001, 3600.0, {}});
-    text_ = declare_parameter<std::string>("message", "Hello World", {"text before the counter", {}, {}, {}});
-    max_count_ = declare_parameter<std::int64_t>("max_count", 0, {"stop after this many (0: never)", 0.0, {}, {}});
+  explicit Talker(runtime::NodeOptions options)
+      : Node(std::move(options)), params_(declare_talker_params(parameters().scope())) {
     publisher_ = create_publisher<std_msgs::msg::String>("chatter", runtime::QoS::default_profile());
-    timer_ = create_timer(std::chrono::duration<double>(period), [this] { tick(); });
+    timer_ = create_timer(std::chrono::duration<double>(params_.period), [this] { tick(); });
   }
 
  private:
   void tick() {
     std_msgs::msg::String msg;
-    msg.data(text_ + ": " + std::to_string(++count_));
+    msg.data(params_.message + ": " + std::to_string(++count_));
     logger().info("Publishing: '" + msg.data() + "'");
     publisher_->publish(msg);
-    if (max_count_ > 0 && count_ >= max_count_) {
+    if (params_.max_count > 0 && count_ >= params_.max_count) {
       timer_->cancel();
       runtime::request_shutdown("talker published max_count messages");
     }
   }
 
-  std::string text_;
-  std::int64_t max_count_ = 0;
+  TalkerParams params_;
   std::int64_t count_ = 0;
   std::shared_ptr<runtime::Publisher<std_msgs::msg::String>> publisher_;
   std::unique_ptr<runtime::Timer> timer_;

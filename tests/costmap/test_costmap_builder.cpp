@@ -11,6 +11,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -18,7 +19,10 @@
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/launch.hpp"
 #include "alphanav/runtime/logging.hpp"
+#include "costmap_builder/costmap_builder_params.hpp"
 #include "synthetic_depth.hpp"
 
 using namespace alphanav;
@@ -230,4 +234,79 @@ TEST_CASE("costmap_builder takes the pose from Odometry, and drops frames it can
   }
   CHECK(marked);
   builder->stop();
+}
+
+namespace {
+runtime::ParameterOverrides given(std::initializer_list<std::pair<const std::string, runtime::ParameterValue>> values) {
+  runtime::ParameterOverrides out;
+  for (const auto& [k, v] : values) out[k] = {v, "test.yaml"};
+  return out;
+}
+}  // namespace
+
+TEST_CASE("costmap_builder parameters: the layers' under their layer, defaults from the core structs") {
+  runtime::ParameterStore store("/costmap_builder", given({{"obstacle_layer.max_range", 3.0},
+                                                           {"obstacle_layer.mark_frames", std::int64_t{2}},
+                                                           {"inflation_layer.inflation_radius", 0.5},
+                                                           {"robot_radius", 0.15},
+                                                           {"camera_mount.rpy", std::vector<double>{0.0, 0.1, 0.0}}}));
+  const auto p = components::declare_costmap_builder_params(store.scope());
+  CHECK_NOTHROW(store.check_all_overrides_declared());
+  CHECK(p.layers.obstacles.max_range == 3.0);
+  CHECK(p.layers.obstacles.mark_frames == 2);
+  CHECK(p.layers.inflation.inflation_radius == 0.5);
+  CHECK(p.layers.inflation.inscribed_radius == 0.15);
+  CHECK(p.camera_mount.rpy == std::vector<double>{0.0, 0.1, 0.0});
+  // What was not given is the core struct's default, so the two cannot drift apart.
+  const planner_core::ObstacleParams ob;
+  CHECK(p.layers.obstacles.min_range == ob.min_range);
+  CHECK(p.layers.obstacles.window == ob.window);
+  CHECK(p.layers.obstacles.clear_frames == ob.clear_frames);
+  CHECK(p.layers.inflation.cost_scaling_factor == planner_core::InflationParams{}.cost_scaling_factor);
+  CHECK(store.has("obstacle_layer.pixel_stride"));
+  CHECK_FALSE(store.has("pixel_stride"));
+}
+
+TEST_CASE("costmap_builder parameter errors name the full key") {
+  auto declare = [](runtime::ParameterOverrides o) {
+    runtime::ParameterStore store("/costmap_builder", std::move(o));
+    components::declare_costmap_builder_params(store.scope());
+    store.check_all_overrides_declared();
+  };
+  // The keys from before the layers' parameters moved say where they went.
+  CHECK_THROWS_WITH(declare(given({{"max_range", 3.0}})),
+                    Catch::Contains("'max_range'") && Catch::Contains("renamed to 'obstacle_layer.max_range'") &&
+                        Catch::Contains("test.yaml"));
+  CHECK_THROWS_WITH(declare(given({{"inflation_radius", 0.5}})),
+                    Catch::Contains("renamed to 'inflation_layer.inflation_radius'"));
+  CHECK_THROWS_WITH(
+      declare(given({{"obstacle_layer.min_range", 3.0}, {"obstacle_layer.max_range", 2.0}})),
+      Catch::Contains("'obstacle_layer.min_range' = 3") && Catch::Contains("below obstacle_layer.max_range"));
+  CHECK_THROWS_WITH(declare(given({{"robot_radius", 0.5}, {"inflation_layer.inflation_radius", 0.3}})),
+                    Catch::Contains("'inflation_layer.inflation_radius' = 0.3") && Catch::Contains("robot_radius"));
+  CHECK_THROWS_WITH(declare(given({{"camera_mount.xyz", std::vector<double>{0.1, 0.0}}})),
+                    Catch::Contains("'camera_mount.xyz'") && Catch::Contains("needs 3"));
+  CHECK_THROWS_WITH(declare(given({{"obstacle_layer.pixel_stride", std::int64_t{0}}})),
+                    Catch::Contains("'obstacle_layer.pixel_stride'") && Catch::Contains("minimum 1"));
+  CHECK_THROWS_WITH(declare(given({{"obstacle_layer.windw", 2.0}})), Catch::Contains("'obstacle_layer.windw'"));
+}
+
+TEST_CASE("every launch file in params/ configures its costmap_builder with declared, valid keys") {
+  namespace fs = std::filesystem;
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(ALPHANAV_SOURCE_DIR) + "/params")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || name.find(".params.") != std::string::npos) continue;
+    INFO(name);
+    const auto launch = runtime::load_launch_file(entry.path().string());
+    for (const auto& spec : launch.components) {
+      if (spec.type != "costmap_builder") continue;
+      const std::string fqn = (spec.ns == "/" ? std::string() : spec.ns) + "/" + spec.name;
+      runtime::ParameterStore store(fqn, runtime::overrides_for(spec, {}));
+      CHECK_NOTHROW(components::declare_costmap_builder_params(store.scope()));
+      CHECK_NOTHROW(store.check_all_overrides_declared());
+      ++checked;
+    }
+  }
+  CHECK(checked >= 7);
 }

@@ -1,0 +1,170 @@
+// The costmap_builder's parameters: one struct per concern, each declared in
+// one place with its defaults (the struct's), ranges and description, as
+// Nav2's ParameterHandler does. The layers' structs are planning-free cores
+// (they know nothing of the runtime); declaring them is the adapter's job.
+//
+// Keys follow Nav2's costmap: robot_radius, track_unknown_space and the grid
+// at the top level, the layers' own parameters under their layer
+// (obstacle_layer.max_range, inflation_layer.inflation_radius).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "alphanav/planner_core/costmap_layers.hpp"
+#include "alphanav/runtime/parameters.hpp"
+
+namespace alphanav::components {
+
+/// Where the camera sits on the robot: camera_link in robot_base_frame (REP-103:
+/// x forward, y left, z up), as a URDF joint's origin.
+struct CameraMountParams {
+  std::vector<double> xyz = {0.1, 0.0, 0.1};  ///< [m]
+  std::vector<double> rpy = {0.0, 0.0, 0.0};  ///< [rad] roll, pitch, yaw (fixed axes x, y, z)
+};
+
+inline CameraMountParams declare_camera_mount_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  CameraMountParams out;
+  out.xyz = p.declare("xyz", out.xyz, describe("camera_link in robot_base_frame [m]").array_length(3));
+  out.rpy = p.declare("rpy", out.rpy, describe("camera_link roll, pitch, yaw [rad]").array_length(3));
+  return out;
+}
+
+inline planner_core::ObstacleParams declare_obstacle_layer_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  planner_core::ObstacleParams out;
+  out.min_range = p.declare("min_range", out.min_range, describe("[m] nearer depth is ignored").range(0.0, 100.0));
+  out.max_range = p.declare("max_range", out.max_range,
+                            describe("[m] rays clear up to here, farther points do not mark").range(0.01, 100.0));
+  out.min_obstacle_height = p.declare("min_obstacle_height", out.min_obstacle_height,
+                                      describe("[m] above the floor; lower points are floor").range(-10.0, 10.0));
+  out.max_obstacle_height = p.declare("max_obstacle_height", out.max_obstacle_height,
+                                      describe("[m] higher points do not mark").range(-10.0, 10.0));
+  out.window =
+      p.declare("window", out.window, describe("[m] marking/clearing half-size around the robot").range(0.1, 100.0));
+  out.pixel_stride = p.declare("pixel_stride", out.pixel_stride, describe("use every n-th pixel").range(1, 64));
+  out.min_points = p.declare("min_points", out.min_points, describe("points in a cell to mark it").range(1, 1e4));
+  out.mark_frames = p.declare("mark_frames", out.mark_frames,
+                              describe("frames in a row that must mark a cell before it turns lethal").range(1, 255));
+  out.clear_frames =
+      p.declare("clear_frames", out.clear_frames,
+                describe("frames in a row that must see through a cell before it turns free").range(1, 255));
+  if (out.min_range >= out.max_range)
+    throw p.invalid("min_range", "must be below " + p.key("max_range") + " (" + std::to_string(out.max_range) + ")");
+  if (out.min_obstacle_height >= out.max_obstacle_height)
+    throw p.invalid("min_obstacle_height", "must be below " + p.key("max_obstacle_height") + " (" +
+                                               std::to_string(out.max_obstacle_height) + ")");
+  return out;
+}
+
+/// `robot_radius` [m] is the inscribed radius (declared at the top level, as in Nav2).
+inline planner_core::InflationParams declare_inflation_layer_params(const runtime::ParameterScope& p,
+                                                                    double robot_radius) {
+  using runtime::describe;
+  planner_core::InflationParams out;
+  out.inscribed_radius = robot_radius;
+  out.inflation_radius = p.declare("inflation_radius", out.inflation_radius,
+                                   describe("[m] how far from a lethal cell costs reach").range(0.0, 50.0));
+  out.cost_scaling_factor = p.declare("cost_scaling_factor", out.cost_scaling_factor,
+                                      describe("[1/m] how fast costs fall off with distance").range(1e-6, 1e3));
+  if (out.inflation_radius < robot_radius)
+    throw p.invalid("inflation_radius", "must be >= robot_radius (" + std::to_string(robot_radius) + ")");
+  return out;
+}
+
+/// The layers: static + obstacles + inflation.
+inline planner_core::LayersParams declare_layers_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  planner_core::LayersParams out;
+  const double robot_radius = p.declare("robot_radius", out.inflation.inscribed_radius,
+                                        describe("[m] the robot's inscribed radius").range(0.0, 10.0));
+  out.track_unknown_space =
+      p.declare("track_unknown_space", out.track_unknown_space, describe("unseen cells are unknown, not free"));
+  out.static_match_distance = p.declare(
+      "static_match_distance", out.static_match_distance,
+      describe("[m] depth points this close to a static obstacle are that obstacle (0: off; at most robot_radius)")
+          .range(0.0, 1.0));
+  if (out.static_match_distance > robot_radius)
+    throw p.invalid("static_match_distance", "must be <= robot_radius " + std::to_string(robot_radius) +
+                                                 " (only cells the robot cannot enter anyway may be explained away)");
+  out.obstacles = declare_obstacle_layer_params(p.scope("obstacle_layer"));
+  out.inflation = declare_inflation_layer_params(p.scope("inflation_layer"), robot_radius);
+  return out;
+}
+
+/// Every parameter of the costmap_builder node.
+struct CostmapBuilderParams {
+  std::string global_frame = "map";
+  std::string robot_base_frame = "base_link";
+  std::string depth_topic = "/camera/camera/depth/image_rect_raw";
+  std::string camera_info_topic = "/camera/camera/depth/camera_info";
+  std::string depth_qos = "sensor_data";  ///< runtime::QoS::from_name
+  double depth_scale = 0.001;             ///< [m] per unit of 16UC1 depth
+  bool camera_from_tf = false;            ///< mount from /tf_static instead of camera_mount
+  CameraMountParams camera_mount;
+  std::string pose_source = "tf";  ///< "tf" or "odom"
+  std::string odom_topic = "odom";
+  double transform_tolerance = 0.5;  ///< [s] max pose age vs the image
+  bool use_static_map = true;
+  std::string map_topic = "map";
+  // The grid without a static map.
+  double width = 10.0, height = 10.0;       ///< [m]
+  double resolution = 0.05;                 ///< [m/cell]
+  double origin_x = -5.0, origin_y = -5.0;  ///< [m] the grid's lower-left corner in global_frame
+  planner_core::LayersParams layers;
+  double publish_frequency = 1.0;  ///< [Hz]
+  double depth_timeout = 0.0;      ///< [s] 0: off
+  std::string costmap_topic = "costmap";
+};
+
+/// Keys that moved when the layers' parameters went under their layer:
+/// values given under them are errors naming the new key. Drop once no
+/// params file uses them.
+inline void reject_old_costmap_builder_keys(const runtime::ParameterScope& p) {
+  for (const char* k : {"min_range", "max_range", "min_obstacle_height", "max_obstacle_height", "window",
+                        "pixel_stride", "min_points", "mark_frames", "clear_frames"})
+    p.renamed(k, "obstacle_layer." + std::string(k));
+  for (const char* k : {"inflation_radius", "cost_scaling_factor"}) p.renamed(k, "inflation_layer." + std::string(k));
+}
+
+inline CostmapBuilderParams declare_costmap_builder_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  reject_old_costmap_builder_keys(p);
+  CostmapBuilderParams out;
+  out.global_frame = p.declare("global_frame", out.global_frame, describe("frame of the costmap"));
+  out.robot_base_frame = p.declare("robot_base_frame", out.robot_base_frame, describe("the robot's base frame"));
+  out.depth_topic = p.declare("depth_topic", out.depth_topic, describe("sensor_msgs/Image, 16UC1 or 32FC1"));
+  out.camera_info_topic = p.declare("camera_info_topic", out.camera_info_topic, describe("sensor_msgs/CameraInfo"));
+  out.depth_qos = p.declare("depth_qos", out.depth_qos,
+                            describe("QoS of the depth subscription (best effort matches any camera)")
+                                .choices({"sensor_data", "default", "realsense_default"}));
+  out.depth_scale =
+      p.declare("depth_scale", out.depth_scale, describe("metres per unit of 16UC1 depth").range(1e-6, 1.0));
+  out.camera_from_tf =
+      p.declare("camera_from_tf", out.camera_from_tf, describe("camera mount from /tf_static instead of camera_mount"));
+  out.camera_mount = declare_camera_mount_params(p.scope("camera_mount"));
+  out.pose_source = p.declare("pose_source", out.pose_source,
+                              describe("robot pose from /tf or an Odometry topic").choices({"tf", "odom"}));
+  out.odom_topic = p.declare("odom_topic", out.odom_topic, describe("nav_msgs/Odometry, with pose_source odom"));
+  out.transform_tolerance = p.declare("transform_tolerance", out.transform_tolerance,
+                                      describe("max pose age vs the image [s]").range(0.0, 60.0));
+  out.use_static_map =
+      p.declare("use_static_map", out.use_static_map, describe("static layer from the latched map topic"));
+  out.map_topic = p.declare("map_topic", out.map_topic, describe("nav_msgs/OccupancyGrid, latched"));
+  out.width = p.declare("width", out.width, describe("costmap size without a static map [m]").range(0.1, 1e4));
+  out.height = p.declare("height", out.height, describe("[m]").range(0.1, 1e4));
+  out.resolution = p.declare("resolution", out.resolution, describe("[m/cell]").range(0.005, 10.0));
+  out.origin_x = p.declare("origin_x", out.origin_x, describe("[m]"));
+  out.origin_y = p.declare("origin_y", out.origin_y, describe("[m]"));
+  out.layers = declare_layers_params(p);
+  out.publish_frequency = p.declare("publish_frequency", out.publish_frequency, describe("[Hz]").range(0.01, 100.0));
+  out.depth_timeout = p.declare(
+      "depth_timeout", out.depth_timeout,
+      describe("no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)")
+          .range(0.0, 1e4));
+  out.costmap_topic = p.declare("costmap_topic", out.costmap_topic, describe("nav_msgs/OccupancyGrid, latched"));
+  return out;
+}
+
+}  // namespace alphanav::components
