@@ -36,7 +36,7 @@ struct DepthPlayerParams {
   std::vector<double> robot_pose = {0.0, 0.0, 0.0};  ///< x [m], y [m], yaw [rad] in map
 };
 
-DepthPlayerParams declare_depth_player_params(runtime::ParameterScope p) {
+DepthPlayerParams declare_depth_player_params(const runtime::ParameterScope& p) {
   using runtime::describe;
   DepthPlayerParams out;
   out.folder = p.declare("folder", out.folder, describe("folder of 16-bit PNG depth frames"));

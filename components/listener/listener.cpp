@@ -11,7 +11,7 @@ struct ListenerParams {
   std::int64_t expected_count = 0;  ///< shut the process down after hearing this many (0: never)
 };
 
-ListenerParams declare_listener_params(runtime::ParameterScope p) {
+ListenerParams declare_listener_params(const runtime::ParameterScope& p) {
   ListenerParams out;
   out.expected_count =
       p.declare("expected_count", out.expected_count,

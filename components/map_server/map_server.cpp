@@ -18,7 +18,7 @@ struct MapServerParams {
   std::string frame_id = "map";  ///< frame of the grid
 };
 
-MapServerParams declare_map_server_params(runtime::ParameterScope p) {
+MapServerParams declare_map_server_params(const runtime::ParameterScope& p) {
   MapServerParams out;
   out.yaml_filename = p.declare("yaml_filename", out.yaml_filename, runtime::describe("the map's map_server YAML"));
   out.topic_name = p.declare("topic_name", out.topic_name, runtime::describe("where to publish"));

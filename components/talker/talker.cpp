@@ -16,7 +16,7 @@ struct TalkerParams {
 
 // Every parameter of the struct in one place, with its default (the struct's)
 // and range, as Nav2's ParameterHandler declares a plugin's parameters.
-TalkerParams declare_talker_params(runtime::ParameterScope p) {
+TalkerParams declare_talker_params(const runtime::ParameterScope& p) {
   TalkerParams out;
   out.period = p.declare("period", out.period, runtime::describe("seconds between messages [s]").range(0.001, 3600.0));
   out.message = p.declare("message", out.message, runtime::describe("text before the counter"));

@@ -1,6 +1,10 @@
 // Node parameters, declared where they are used (with type, default, range) and
 // validated at once, as rclcpp does. Values given from params/launch files are
 // "overrides"; one that no declaration claims is an error naming the key.
+//
+// A component declares each of its parameter structs in one function beside
+// the struct, taking the ParameterScope to declare under (components/talker
+// is the smallest example, costmap_builder_params.hpp one with nested structs).
 #pragma once
 
 #include <cstddef>
