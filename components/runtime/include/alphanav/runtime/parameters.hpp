@@ -116,7 +116,8 @@ class ParameterStore {
   template <class T>
   T get(const std::string& name) const;
 
-  /// Declares under "<prefix>." (nested structs: scope("a").scope("b") is "a.b.").
+  /// Declares under "<prefix>." ("": the top level; nested structs:
+  /// scope("a").scope("b") declares "a.b.<name>").
   ParameterScope scope(const std::string& prefix = {});
 
   /// A ParameterError for a declared parameter whose value is valid alone but
@@ -146,8 +147,8 @@ class ParameterStore {
 /// beside each parameter struct (as Nav2's ParameterHandler) takes one, so the
 /// same struct can sit at the top level or nested ("obstacle_layer.max_range").
 ///
-///   ObstacleParams declare_obstacle_params(runtime::ParameterScope p);
-///   declare_obstacle_params(node.parameters().scope("obstacle_layer"));
+///   ObstacleParams declare_obstacle_layer_params(const runtime::ParameterScope& p);
+///   declare_obstacle_layer_params(node.parameters().scope("obstacle_layer"));
 class ParameterScope {
  public:
   ParameterScope(ParameterStore& store, std::string prefix) : store_(&store), prefix_(std::move(prefix)) {}
