@@ -19,7 +19,7 @@
 #include <map>
 #include <optional>
 
-#include "alphanav/planner_core/costmap_layers.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -30,20 +30,6 @@ namespace alphanav::components {
 
 using planner_core::Costmap;
 
-namespace {
-Eigen::Isometry3d mount_transform(const std::vector<double>& xyz, const std::vector<double>& rpy) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]));
-  t.rotate(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
-  // camera_link (x forward, y left, z up) → its optical frame (REP-103: x right, y down, z forward).
-  Eigen::Matrix3d optical;
-  optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  t.rotate(Eigen::Quaterniond(optical));
-  return t;
-}
-}  // namespace
-
 class CostmapBuilder : public runtime::Node {
  public:
   explicit CostmapBuilder(runtime::NodeOptions options) : Node(std::move(options)) {
@@ -52,7 +38,9 @@ class CostmapBuilder : public runtime::Node {
     base_frame_ = p.robot_base_frame;
     depth_scale_ = p.depth_scale;
     camera_from_tf_ = p.camera_from_tf;
-    base_T_camera_ = mount_transform(p.camera_mount.xyz, p.camera_mount.rpy);
+    const auto& xyz = p.camera_mount.xyz;
+    const auto& rpy = p.camera_mount.rpy;  // both 3 long (declared with array_length(3))
+    base_T_camera_ = costmap_2d::optical_in_base({xyz[0], xyz[1], xyz[2]}, {rpy[0], rpy[1], rpy[2]});
     transform_tolerance_ = p.transform_tolerance;
     depth_timeout_ = p.depth_timeout;
     params_ = p.layers;
@@ -117,7 +105,7 @@ class CostmapBuilder : public runtime::Node {
   }
 
   void on_camera_info(const sensor_msgs::msg::CameraInfo& c) {
-    intrinsics_ = planner_core::PinholeIntrinsics{
+    intrinsics_ = costmap_2d::PinholeIntrinsics{
         static_cast<int>(c.width()), static_cast<int>(c.height()), c.k()[0], c.k()[4], c.k()[2], c.k()[5]};
   }
 
@@ -134,7 +122,7 @@ class CostmapBuilder : public runtime::Node {
   void on_depth(const sensor_msgs::msg::Image& im) {
     if (!layers_) return drop("no_map", "no static map received yet on the map topic");
     if (!intrinsics_) return drop("no_camera_info", "no camera_info received yet");
-    planner_core::DepthImage d;
+    costmap_2d::DepthImage d;
     d.width = static_cast<int>(im.width());
     d.height = static_cast<int>(im.height());
     d.step = im.step();
@@ -142,12 +130,12 @@ class CostmapBuilder : public runtime::Node {
     d.big_endian = im.is_bigendian() != 0;
     d.depth_scale = depth_scale_;
     if (im.encoding() == "16UC1" || im.encoding() == "mono16")
-      d.encoding = planner_core::DepthEncoding::k16UC1;
+      d.encoding = costmap_2d::DepthEncoding::k16UC1;
     else if (im.encoding() == "32FC1")
-      d.encoding = planner_core::DepthEncoding::k32FC1;
+      d.encoding = costmap_2d::DepthEncoding::k32FC1;
     else
       return drop("encoding", "encoding '" + im.encoding() + "' (expected 16UC1 or 32FC1)");
-    const std::string bad = planner_core::validate_depth(d, im.data().size(), *intrinsics_);
+    const std::string bad = costmap_2d::validate_depth(d, im.data().size(), *intrinsics_);
     if (!bad.empty()) return drop("malformed", bad);
     const double stamp = ros_conversions::to_seconds(im.header().stamp());
     Eigen::Isometry3d map_T_base, base_T_cam = base_T_camera_;
@@ -207,9 +195,9 @@ class CostmapBuilder : public runtime::Node {
   double depth_scale_ = 0.001, transform_tolerance_ = 0.5;
   bool camera_from_tf_ = false;
   Eigen::Isometry3d base_T_camera_;
-  planner_core::LayersParams params_;
-  std::optional<planner_core::CostmapLayers> layers_;
-  std::optional<planner_core::PinholeIntrinsics> intrinsics_;
+  costmap_2d::LayersParams params_;
+  std::optional<costmap_2d::CostmapLayers> layers_;
+  std::optional<costmap_2d::PinholeIntrinsics> intrinsics_;
   tf_buffer::TransformBuffer tf_;
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;

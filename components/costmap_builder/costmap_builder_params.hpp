@@ -1,7 +1,7 @@
 // The costmap_builder's parameters: one struct per concern, each declared in
 // one place with its defaults (the struct's), ranges and description, as
-// Nav2's ParameterHandler does. The layers' structs are planning-free cores
-// (they know nothing of the runtime); declaring them is the adapter's job.
+// Nav2's ParameterHandler does. The layers' structs are costmap_2d's pure
+// cores (they know nothing of the runtime); declaring them is the adapter's job.
 //
 // Keys follow Nav2's costmap: robot_radius, track_unknown_space and the grid
 // at the top level, the layers' own parameters under their layer
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "alphanav/planner_core/costmap_layers.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/runtime/parameters.hpp"
 
 namespace alphanav::components {
@@ -31,9 +31,9 @@ inline CameraMountParams declare_camera_mount_params(const runtime::ParameterSco
   return out;
 }
 
-inline planner_core::ObstacleParams declare_obstacle_layer_params(const runtime::ParameterScope& p) {
+inline costmap_2d::ObstacleParams declare_obstacle_layer_params(const runtime::ParameterScope& p) {
   using runtime::describe;
-  planner_core::ObstacleParams out;
+  costmap_2d::ObstacleParams out;
   out.min_range = p.declare("min_range", out.min_range, describe("[m] nearer depth is ignored").range(0.0, 100.0));
   out.max_range = p.declare("max_range", out.max_range,
                             describe("[m] rays clear up to here, farther points do not mark").range(0.01, 100.0));
@@ -59,10 +59,10 @@ inline planner_core::ObstacleParams declare_obstacle_layer_params(const runtime:
 }
 
 /// `robot_radius` [m] is the inscribed radius (declared at the top level, as in Nav2).
-inline planner_core::InflationParams declare_inflation_layer_params(const runtime::ParameterScope& p,
-                                                                    double robot_radius) {
+inline costmap_2d::InflationParams declare_inflation_layer_params(const runtime::ParameterScope& p,
+                                                                  double robot_radius) {
   using runtime::describe;
-  planner_core::InflationParams out;
+  costmap_2d::InflationParams out;
   out.inscribed_radius = robot_radius;
   out.inflation_radius = p.declare("inflation_radius", out.inflation_radius,
                                    describe("[m] how far from a lethal cell costs reach").range(0.0, 50.0));
@@ -74,9 +74,9 @@ inline planner_core::InflationParams declare_inflation_layer_params(const runtim
 }
 
 /// The layers: static + obstacles + inflation.
-inline planner_core::LayersParams declare_layers_params(const runtime::ParameterScope& p) {
+inline costmap_2d::LayersParams declare_layers_params(const runtime::ParameterScope& p) {
   using runtime::describe;
-  planner_core::LayersParams out;
+  costmap_2d::LayersParams out;
   const double robot_radius = p.declare("robot_radius", out.inflation.inscribed_radius,
                                         describe("[m] the robot's inscribed radius").range(0.0, 10.0));
   out.track_unknown_space =
@@ -112,7 +112,7 @@ struct CostmapBuilderParams {
   double width = 10.0, height = 10.0;       ///< [m]
   double resolution = 0.05;                 ///< [m/cell]
   double origin_x = -5.0, origin_y = -5.0;  ///< [m] the grid's lower-left corner in global_frame
-  planner_core::LayersParams layers;
+  costmap_2d::LayersParams layers;
   double publish_frequency = 1.0;  ///< [Hz]
   double depth_timeout = 0.0;      ///< [s] 0: off
   std::string costmap_topic = "costmap";

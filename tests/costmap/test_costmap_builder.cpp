@@ -16,6 +16,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../sim_world/synthetic_depth.hpp"
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
@@ -23,7 +24,6 @@
 #include "alphanav/runtime/launch.hpp"
 #include "alphanav/runtime/logging.hpp"
 #include "costmap_builder/costmap_builder_params.hpp"
-#include "synthetic_depth.hpp"
 
 using namespace alphanav;
 using namespace std::chrono_literals;
@@ -258,11 +258,11 @@ TEST_CASE("costmap_builder parameters: the layers' under their layer, defaults f
   CHECK(p.layers.inflation.inscribed_radius == 0.15);
   CHECK(p.camera_mount.rpy == std::vector<double>{0.0, 0.1, 0.0});
   // What was not given is the core struct's default, so the two cannot drift apart.
-  const planner_core::ObstacleParams ob;
+  const costmap_2d::ObstacleParams ob;
   CHECK(p.layers.obstacles.min_range == ob.min_range);
   CHECK(p.layers.obstacles.window == ob.window);
   CHECK(p.layers.obstacles.clear_frames == ob.clear_frames);
-  CHECK(p.layers.inflation.cost_scaling_factor == planner_core::InflationParams{}.cost_scaling_factor);
+  CHECK(p.layers.inflation.cost_scaling_factor == costmap_2d::InflationParams{}.cost_scaling_factor);
   CHECK(store.has("obstacle_layer.pixel_stride"));
   CHECK_FALSE(store.has("pixel_stride"));
 }
