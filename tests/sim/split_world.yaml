@@ -20,8 +20,8 @@ components:
       - {driver: sim, step_pause: 0.02, max_linear: 0.3}
   - type: costmap_builder
     parameters:
-      - {publish_frequency: 2.0, robot_radius: 0.15, inflation_radius: 0.5, max_range: 3.0, window: 2.0,
-         depth_timeout: 1.0}
+      - {publish_frequency: 2.0, robot_radius: 0.15, depth_timeout: 1.0, obstacle_layer: {max_range: 3.0, window: 2.0},
+         inflation_layer: {inflation_radius: 0.5}}
   - type: navigator
     parameters:
       - {goal: [1.5, 0.0, 0.0], planner_frequency: 2.0, max_linear: 0.25, exit_on_goal: true, goal_timeout: 90.0, plan_timeout: 0.5}
