@@ -49,7 +49,9 @@ alphanav_add_catch_test(test_registry SOURCES runtime/test_registry.cpp LIBS alp
 string(REPLACE ";" "," component_names "${ALPHANAV_COMPONENTS}")
 target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${component_names}")
 
-alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
+alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp
+          runtime/test_service_client.cpp runtime/test_worker.cpp
+  LIBS alphanav_runtime)
 
 alphanav_script_test(cli 180 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
 

@@ -24,6 +24,7 @@ add_library(alphanav_runtime STATIC
   src/service.cpp
   src/strand.cpp
   src/subscription.cpp
+  src/worker.cpp
 )
 target_include_directories(alphanav_runtime PUBLIC include)
 target_link_libraries(alphanav_runtime

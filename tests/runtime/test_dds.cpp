@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <future>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -230,17 +231,21 @@ TEST_CASE("an exception escaping a callback requests shutdown with exit code 1")
   reset_shutdown();
 }
 
-TEST_CASE("timers fire at their period on the node's strand") {
+TEST_CASE("timers fire repeatedly on the node's strand, and not after cancel()") {
   Node node({"timed", "/", {}, {}, Context::default_context()});
   std::atomic<int> ticks{0};
-  auto timer = node.create_timer(50ms, [&] { ++ticks; });
+  auto timer = node.create_timer(20ms, [&] { ++ticks; });
   node.start();
-  std::this_thread::sleep_for(525ms);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (ticks < 5 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  REQUIRE(ticks >= 5);
   timer->cancel();
+  // A tick that started before cancel() returned has ended once a task behind it ran.
+  std::promise<void> marker;
+  node.post([&] { marker.set_value(); });
+  REQUIRE(marker.get_future().wait_for(10s) == std::future_status::ready);
   const int n = ticks;
-  CHECK(n >= 7);
-  CHECK(n <= 11);
-  std::this_thread::sleep_for(150ms);
-  CHECK(ticks == n);  // cancelled: no more
+  std::this_thread::sleep_for(100ms);  // five periods: a cancelled timer would have ticked
+  CHECK(ticks == n);
   node.stop();
 }

@@ -2,6 +2,8 @@
 
 #include <condition_variable>
 
+#include "alphanav/runtime/clock.hpp"
+
 #include "alphanav/runtime/graph.hpp"
 #include "alphanav/runtime/names.hpp"
 
@@ -80,8 +82,55 @@ Node::Node(NodeOptions options)
 }
 
 Node::~Node() {
-  strand_->stop();
+  stop();
   context_->graph().remove_node(ns_, name_);
+}
+
+Time Node::now() const {
+  return Time(node_clock::now_ns());
+}
+
+void Node::add_client(const std::shared_ptr<ClientBase>& client) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (stopped_) client->shutdown();
+  clients_.push_back(client);
+}
+
+void Node::create_worker(const std::string& name, Worker::Function fn) {
+  const Logger logger = logger_;
+  auto worker = std::make_unique<Worker>(name, std::move(fn), [logger, name](const std::string& what) {
+    logger.fatal("uncaught exception in worker " + name + ": " + what + "; shutting down");
+    request_shutdown("uncaught exception in node " + logger.name() + " (worker " + name + "): " + what, 1);
+  });
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (started_ && !stopped_) worker->start();
+  workers_.push_back(std::move(worker));
+}
+
+void Node::start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (started_ || stopped_) return;
+  started_ = true;
+  strand_->start();
+  for (auto& w : workers_) w->start();
+}
+
+void Node::stop() {
+  std::vector<std::shared_ptr<ClientBase>> clients;
+  std::vector<Worker*> workers;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopped_ = true;
+    for (auto& w : workers_) {
+      w->request_stop();  // all at once: they stop in parallel
+      workers.push_back(w.get());
+    }
+    for (auto& c : clients_)
+      if (auto client = c.lock()) clients.push_back(std::move(client));
+  }
+  for (auto& c : clients) c->shutdown();  // wakes blocking calls, which a callback or worker may be in
+  strand_->stop();
+  for (auto* w : workers) w->stop();  // joins
 }
 
 std::string Node::fqn() const {

@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/rtps/common/WriteParams.h>
+#include <cmath>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -10,7 +11,9 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <thread>
+#include <vector>
 
+#include "alphanav/runtime/clock.hpp"
 #include "alphanav/runtime/context.hpp"
 #include "alphanav/runtime/graph.hpp"
 #include "alphanav/runtime/logging.hpp"
@@ -44,7 +47,8 @@ ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& servi
       writer_topic_, wqos, writer_listener,
       writer_listener ? dds::StatusMask::publication_matched() : dds::StatusMask::none());
   reader_ =
-      ctx.subscriber()->create_datareader(reader_topic_, rqos, reader_listener, dds::StatusMask::data_available());
+      ctx.subscriber()->create_datareader(reader_topic_, rqos, reader_listener,
+                                          dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
   if (writer_ == nullptr || reader_ == nullptr) {
     if (writer_) ctx.publisher()->delete_datawriter(writer_);
     if (reader_) ctx.subscriber()->delete_datareader(reader_);
@@ -156,6 +160,40 @@ void ServiceBase::process_requests() {
 
 // ------------------------------------------------------------ client
 
+const char* to_string(CallStatus status) {
+  switch (status) {
+    case CallStatus::kOk:
+      return "ok";
+    case CallStatus::kTimeout:
+      return "timeout";
+    case CallStatus::kUnavailable:
+      return "unavailable";
+    case CallStatus::kServerGone:
+      return "server gone";
+    case CallStatus::kShutdown:
+      return "shutdown";
+    case CallStatus::kDdsError:
+      return "dds error";
+  }
+  return "unknown";
+}
+
+void throw_call_error(CallStatus status, const std::string& message) {
+  switch (status) {
+    case CallStatus::kTimeout:
+      throw ServiceTimeout(message);
+    case CallStatus::kUnavailable:
+    case CallStatus::kServerGone:
+      throw ServiceUnavailable(message);
+    case CallStatus::kShutdown:
+      throw ServiceCancelled(message);
+    case CallStatus::kDdsError:
+    case CallStatus::kOk:
+      break;
+  }
+  throw DdsError(message);
+}
+
 ClientBase::ClientBase(EndpointOwner owner, std::string service_fqn, dds::TypeSupport request_type,
                        dds::TypeSupport response_type)
     : owner_(std::move(owner)),
@@ -164,15 +202,16 @@ ClientBase::ClientBase(EndpointOwner owner, std::string service_fqn, dds::TypeSu
       response_type_(std::move(response_type)) {}
 
 void ClientBase::init() {
-  endpoints_ =
-      std::make_unique<ServiceEndpoints>(owner_, name_, dds_request_topic(name_), request_type_, dds_reply_topic(name_),
-                                         response_type_, static_cast<dds::DataReaderListener*>(this), nullptr);
+  endpoints_ = std::make_unique<ServiceEndpoints>(
+      owner_, name_, dds_request_topic(name_), request_type_, dds_reply_topic(name_), response_type_,
+      static_cast<dds::DataReaderListener*>(this), static_cast<dds::DataWriterListener*>(this));
   reader_guid_ = endpoints_->reader()->guid();
   writer_guid_ = endpoints_->writer()->guid();
 }
 
 ClientBase::~ClientBase() {
-  endpoints_.reset();
+  shutdown();
+  endpoints_.reset();  // no listener runs after this
 }
 
 bool ClientBase::service_is_ready() const {
@@ -188,6 +227,39 @@ bool ClientBase::wait_for_service(std::chrono::milliseconds timeout) const {
   return true;
 }
 
+void ClientBase::shutdown() {
+  std::map<RequestId, AsyncCall> dropped;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    shut_down_ = true;
+    dropped.swap(calls_);
+    by_sequence_.clear();
+  }
+  cv_.notify_all();
+  for (auto& [id, c] : dropped) owner_.strand->cancel_timer(c.deadline_timer);
+  // `dropped` goes out of scope here, outside the lock: a future's state sets
+  // ServiceCancelled as its completion is destroyed unrun.
+}
+
+std::size_t ClientBase::pending_requests() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return calls_.size();
+}
+
+bool ClientBase::cancel(RequestId id) {
+  AsyncCall c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = calls_.find(id);
+    if (it == calls_.end()) return false;
+    c = std::move(it->second);
+    calls_.erase(it);
+    if (c.sent) by_sequence_.erase(c.sequence);
+  }
+  owner_.strand->cancel_timer(c.deadline_timer);
+  return true;
+}
+
 void ClientBase::call_raw(void* request, std::chrono::milliseconds timeout,
                           const std::function<void(std::shared_ptr<void>)>& deliver) {
   const auto start = std::chrono::steady_clock::now();
@@ -196,14 +268,17 @@ void ClientBase::call_raw(void* request, std::chrono::milliseconds timeout,
     throw ServiceUnavailable("service " + name_ + ": no server available (waited " + std::to_string(timeout.count()) +
                              " ms)");
   std::unique_lock<std::mutex> lock(mutex_);  // held across write: the reply cannot overtake the bookkeeping
+  if (shut_down_) throw ServiceCancelled("service " + name_ + ": the node stopped");
   rtps::WriteParams params;
   params.related_sample_identity().writer_guid(reader_guid_);
   if (!endpoints_->writer()->write(request, params)) throw DdsError("service " + name_ + ": DDS refused the request");
   const std::int64_t seq = sequence_to_int(params.sample_identity().sequence_number());
   pending_[seq];
-  const bool done = cv_.wait_until(lock, deadline, [&] { return pending_[seq].done; });
+  const bool done = cv_.wait_until(lock, deadline, [&] { return pending_[seq].done || shut_down_; });
   auto reply = std::move(pending_[seq].reply);
+  const bool replied = pending_[seq].done;
   pending_.erase(seq);
+  if (!replied && shut_down_) throw ServiceCancelled("service " + name_ + ": the node stopped before the reply");
   if (!done) {
     const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
     throw ServiceTimeout("service " + name_ + ": no reply within " + std::to_string(waited.count()) + " ms");
@@ -212,14 +287,146 @@ void ClientBase::call_raw(void* request, std::chrono::milliseconds timeout,
   deliver(std::move(reply));
 }
 
+bool ClientBase::write_locked(RequestId id, AsyncCall& c) {
+  rtps::WriteParams params;
+  params.related_sample_identity().writer_guid(reader_guid_);
+  if (!endpoints_->writer()->write(c.request.get(), params)) return false;
+  c.refused = false;
+  c.sent = true;
+  c.request.reset();
+  c.sequence = sequence_to_int(params.sample_identity().sequence_number());
+  c.epoch = servers_gone_.load();
+  by_sequence_[c.sequence] = id;
+  return true;
+}
+
+ClientBase::RequestId ClientBase::send_async(std::shared_ptr<void> request, std::chrono::duration<double> timeout,
+                                             Completion done) {
+  // Asked before taking mutex_: a DDS listener may hold the reader's lock while it waits for mutex_.
+  const bool ready = service_is_ready();
+  const std::int64_t deadline =
+      node_clock::now_ns() + std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+  std::weak_ptr<ClientBase> weak = weak_from_this();
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (shut_down_) throw ServiceCancelled("service " + name_ + ": the node stopped; no more calls");
+  const RequestId id = next_id_++;
+  AsyncCall& c = calls_[id];
+  c.request = std::move(request);
+  c.timeout = timeout;
+  c.done = std::move(done);
+  // The deadline runs on the strand, as the callback does; the timer is
+  // cancelled when the call ends first.
+  c.deadline_timer = owner_.strand->add_node_deadline(deadline, [weak, id] {
+    if (auto self = weak.lock()) self->expire(id);
+  });
+  if (ready && !write_locked(id, c)) c.refused = true;  // stays waiting: retried at the next match
+  return id;
+}
+
+void ClientBase::send_waiting() {
+  if (!service_is_ready()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& [id, c] : calls_)
+    if (!c.sent && !write_locked(id, c)) c.refused = true;
+}
+
+void ClientBase::finish(RequestId id) {
+  AsyncCall c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = calls_.find(id);
+    if (it == calls_.end() || !it->second.replied) return;  // cancelled meanwhile
+    c = std::move(it->second);
+    calls_.erase(it);
+  }
+  owner_.strand->cancel_timer(c.deadline_timer);
+  c.done(CallStatus::kOk, "", std::move(c.reply));
+}
+
+void ClientBase::expire(RequestId id) {
+  AsyncCall c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = calls_.find(id);
+    if (it == calls_.end() || it->second.replied) return;  // the reply won: its callback is queued
+    c = std::move(it->second);
+    calls_.erase(it);
+    if (c.sent) by_sequence_.erase(c.sequence);
+  }
+  const std::string waited = std::to_string(std::lround(c.timeout.count() * 1000));
+  if (c.sent)
+    c.done(CallStatus::kTimeout, "service " + name_ + ": no reply within " + waited + " ms", nullptr);
+  else if (c.refused)
+    c.done(CallStatus::kDdsError, "service " + name_ + ": DDS refused the request", nullptr);
+  else
+    c.done(CallStatus::kUnavailable, "service " + name_ + ": no server available (waited " + waited + " ms)", nullptr);
+}
+
+void ClientBase::fail_sent_before(std::uint64_t epoch) {
+  std::vector<AsyncCall> failed;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = calls_.begin(); it != calls_.end();) {
+      AsyncCall& c = it->second;
+      if (c.sent && !c.replied && c.epoch < epoch) {
+        by_sequence_.erase(c.sequence);
+        failed.push_back(std::move(c));
+        it = calls_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  for (auto& c : failed) {
+    owner_.strand->cancel_timer(c.deadline_timer);
+    c.done(CallStatus::kServerGone, "service " + name_ + ": the server went away before replying", nullptr);
+  }
+}
+
+void ClientBase::matched_changed(int current_count, int change) {
+  std::weak_ptr<ClientBase> weak = weak_from_this();
+  if (change > 0) {
+    owner_.strand->post([weak] {
+      if (auto self = weak.lock()) self->send_waiting();
+    });
+  } else if (change < 0 && current_count == 0) {
+    // No server left on this side: calls sent so far cannot be answered.
+    const std::uint64_t epoch = ++servers_gone_;
+    owner_.strand->post([weak, epoch] {
+      if (auto self = weak.lock()) self->fail_sent_before(epoch);
+    });
+  }
+}
+
+void ClientBase::on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& info) {
+  matched_changed(info.current_count, info.current_count_change);
+}
+
+void ClientBase::on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) {
+  matched_changed(info.current_count, info.current_count_change);
+}
+
 void ClientBase::on_data_available(dds::DataReader*) {
   dds::SampleInfo info;
+  std::weak_ptr<ClientBase> weak = weak_from_this();
   while (auto reply = take_reply(info)) {
     if (!info.valid_data) continue;
     const rtps::GUID_t& related = info.related_sample_identity.writer_guid();
     if (related != reader_guid_ && related != writer_guid_) continue;  // another client's reply
     const std::int64_t seq = sequence_to_int(info.related_sample_identity.sequence_number());
     std::lock_guard<std::mutex> lock(mutex_);
+    if (auto a = by_sequence_.find(seq); a != by_sequence_.end()) {
+      const RequestId id = a->second;
+      by_sequence_.erase(a);
+      auto it = calls_.find(id);
+      if (it == calls_.end()) continue;
+      it->second.replied = true;
+      it->second.reply = std::move(reply);
+      owner_.strand->post([weak, id] {
+        if (auto self = weak.lock()) self->finish(id);
+      });
+      continue;
+    }
     auto it = pending_.find(seq);
     if (it == pending_.end()) continue;  // late reply to a call that timed out
     it->second.reply = std::move(reply);

@@ -49,6 +49,12 @@ class ServiceTimeout : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
+/// A service call that ended because its node stopped.
+class ServiceCancelled : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
 /// A component type that is not registered.
 class UnknownComponent : public RuntimeError {
  public:

@@ -1,9 +1,16 @@
 // A ROS 2-style node: a name and namespace, parameters, remappings, a logger and
 // a strand that runs its callbacks one at a time. Components derive from Node.
 //
-// Lifecycle: construct (declare parameters, create endpoints) -> start()
-// (callbacks begin) -> on_shutdown() (e.g. zero the motors) -> stop() -> destroy.
-// The container drives it; tests can too.
+// Lifecycle: construct (declare parameters, create endpoints, timers and
+// workers; nothing runs yet) -> start() (callbacks and workers begin) ->
+// on_shutdown() (e.g. zero the motors) -> stop() (workers joined, nothing runs
+// after it) -> destroy. The container drives it; tests can too. A node whose
+// callbacks or workers use its own members must be stopped before it is
+// destroyed (the container and the tests do): ~Node stops it too, but only
+// after the derived class' members are gone.
+//
+// Time comes from the node: now() for stamps and ages, create_timer for
+// periods in node time, StopToken::sleep_until in workers.
 #pragma once
 
 #include <chrono>
@@ -23,6 +30,8 @@
 #include "alphanav/runtime/service.hpp"
 #include "alphanav/runtime/strand.hpp"
 #include "alphanav/runtime/subscription.hpp"
+#include "alphanav/runtime/time.hpp"
+#include "alphanav/runtime/worker.hpp"
 
 namespace alphanav::runtime {
 
@@ -39,7 +48,7 @@ struct NodeOptions {
   std::shared_ptr<Context> context;  ///< null: the process' default context
 };
 
-/// A cancellable periodic callback on the node's strand.
+/// A cancellable periodic callback on the node's strand (cancelled when destroyed).
 class Timer {
  public:
   Timer(std::shared_ptr<Strand> strand, int id) : strand_(std::move(strand)), id_(id) {}
@@ -98,32 +107,55 @@ class Node {
     return srv;
   }
 
+  /// A service client; its asynchronous calls' callbacks run on this node's
+  /// strand, and stop() ends them (no callback runs after it).
   template <class S>
   std::shared_ptr<Client<S>> create_client(const std::string& name) {
     auto client = std::make_shared<Client<S>>(owner(), resolve_name(name));
     client->init();
+    add_client(client);
     return client;
   }
 
+  /// The node time now: for stamps, ages and deadlines.
+  Time now() const;
+
+  /// A periodic callback on the strand every `period` of node time (it follows
+  /// time_scale and /clock). Periods count from start().
   template <class Rep, class Period>
   std::unique_ptr<Timer> create_timer(std::chrono::duration<Rep, Period> period, std::function<void()> callback) {
-    const auto p = node_clock::to_wall(std::chrono::duration<double>(period));
+    const auto p = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(period));
+    return std::make_unique<Timer>(strand_, strand_->add_node_timer(p, std::move(callback)));
+  }
+  /// The same on the steady (wall) clock: for waits that must not shrink with
+  /// time_scale (allowances for a loaded machine).
+  template <class Rep, class Period>
+  std::unique_ptr<Timer> create_wall_timer(std::chrono::duration<Rep, Period> period, std::function<void()> callback) {
+    const auto p = std::chrono::duration_cast<Strand::Clock::duration>(period);
     return std::make_unique<Timer>(strand_, strand_->add_timer(p, std::move(callback)));
   }
+
+  /// A thread of this node that start() starts and stop() stops and joins
+  /// (runtime/worker.hpp). `name` names it in logs. An exception escaping `fn`
+  /// is fatal, as one escaping a callback is.
+  void create_worker(const std::string& name, Worker::Function fn);
 
   /// Runs `task` on this node's strand.
   void post(std::function<void()> task) { strand_->post(std::move(task)); }
 
-  /// Begins running callbacks (queued ones first).
-  void start() { strand_->start(); }
+  /// Begins running callbacks (queued ones first) and starts the workers.
+  void start();
   /// Called once by the container before stop(): components put hardware in a
-  /// safe state here (motors off). Runs on the caller's thread.
+  /// safe state here (motors off). Runs on the caller's thread, while the
+  /// callbacks and workers still run.
   virtual void on_shutdown() {}
-  /// Stops callbacks and joins the strand; no callback runs after it returns.
-  void stop() { strand_->stop(); }
+  /// Stops callbacks and workers and joins them; ends the clients' calls; no
+  /// callback runs after it returns. Safe to call twice.
+  void stop();
 
  private:
   EndpointOwner owner() const { return {context_, strand_, ns_, name_}; }
+  void add_client(const std::shared_ptr<ClientBase>& client);
 
   std::shared_ptr<Context> context_;
   std::string name_;
@@ -132,6 +164,10 @@ class Node {
   Logger logger_;
   ParameterStore params_;
   std::shared_ptr<Strand> strand_;
+  std::mutex mutex_;  // guards what follows
+  bool started_ = false, stopped_ = false;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<std::weak_ptr<ClientBase>> clients_;
 };
 
 /// Process-wide shutdown request (signals, a callback's uncaught exception, or

@@ -9,10 +9,12 @@
 // ROS 2 (rmw_fastrtps) server.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,6 +23,8 @@
 
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/SampleIdentity.h>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -134,8 +138,35 @@ class Service : public ServiceBase {
 
 // ---------------------------------------------------------------- client
 
-class ClientBase : public std::enable_shared_from_this<ClientBase>, private eprosima::fastdds::dds::DataReaderListener {
+/// How a service call ended.
+enum class CallStatus {
+  kOk,           ///< the reply arrived
+  kTimeout,      ///< sent, but no reply within the timeout
+  kUnavailable,  ///< no server matched within the timeout: never sent
+  kServerGone,   ///< sent, then every server went away before replying
+  kShutdown,     ///< the node stopped (only blocking and future callers see it)
+  kDdsError,     ///< DDS refused to send the request until the timeout
+};
+const char* to_string(CallStatus status);
+
+/// What an asynchronous call hands its callback.
+template <class Response>
+struct CallResult {
+  CallStatus status = CallStatus::kOk;
+  std::string message;  ///< what went wrong, naming the service; empty when ok
+  Response response;    ///< the reply when ok()
+  bool ok() const { return status == CallStatus::kOk; }
+};
+
+/// Throws the typed error for a failed call: ServiceTimeout, ServiceUnavailable
+/// (also when the server went away), ServiceCancelled or DdsError.
+[[noreturn]] void throw_call_error(CallStatus status, const std::string& message);
+
+class ClientBase : public std::enable_shared_from_this<ClientBase>,
+                   private eprosima::fastdds::dds::DataReaderListener,
+                   private eprosima::fastdds::dds::DataWriterListener {
  public:
+  using RequestId = std::uint64_t;
   ClientBase(EndpointOwner owner, std::string service_fqn, eprosima::fastdds::dds::TypeSupport request_type,
              eprosima::fastdds::dds::TypeSupport response_type);
   ~ClientBase() override;
@@ -144,30 +175,77 @@ class ClientBase : public std::enable_shared_from_this<ClientBase>, private epro
   /// True once a server's request reader and reply writer both matched.
   bool service_is_ready() const;
   bool wait_for_service(std::chrono::milliseconds timeout) const;
+  /// Forgets an asynchronous call: its callback does not run after this
+  /// returns (called from the node's callbacks). False when it already ended.
+  bool cancel(RequestId id);
+  /// Asynchronous calls not yet ended (or whose callback is queued).
+  std::size_t pending_requests() const;
+  /// The node stopped: asynchronous calls are dropped without their callbacks,
+  /// blocking calls end with kShutdown, and new calls are refused. Node::stop()
+  /// calls it.
+  void shutdown();
 
  protected:
+  using Completion = std::function<void(CallStatus, const std::string&, std::shared_ptr<void>)>;
   /// Sends `request`, waits for the reply and moves it into `response` via
-  /// `take_reply`. Throws ServiceUnavailable / ServiceTimeout.
+  /// `take_reply`. Throws ServiceUnavailable / ServiceTimeout / ServiceCancelled.
   void call_raw(void* request, std::chrono::milliseconds timeout,
                 const std::function<void(std::shared_ptr<void>)>& deliver);
+  /// Queues `request` (sent now, or as soon as a server matches) and returns
+  /// at once; `done` runs on the node's strand. Throws ServiceCancelled after shutdown().
+  RequestId send_async(std::shared_ptr<void> request, std::chrono::duration<double> timeout, Completion done);
   /// Takes one reply sample; returns it (type-erased) or nullptr when none is left.
   virtual std::shared_ptr<void> take_reply(eprosima::fastdds::dds::SampleInfo& info) = 0;
   eprosima::fastdds::dds::DataReader* reply_reader() const { return endpoints_->reader(); }
 
  private:
+  // DDS listener threads: they never run a callback, they post to the strand.
   void on_data_available(eprosima::fastdds::dds::DataReader*) override;
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
+  void matched_changed(int current_count, int change);
+  // On the strand.
+  void send_waiting();
+  void finish(RequestId id);
+  void expire(RequestId id);
+  void fail_sent_before(std::uint64_t epoch);
+
+  /// One asynchronous call.
+  struct AsyncCall {
+    std::shared_ptr<void> request;  // held until sent
+    bool sent = false;
+    bool refused = false;  // DDS refused the write: still waiting to be sent
+    std::int64_t sequence = 0;
+    std::uint64_t epoch = 0;  // servers_gone_ when sent
+    bool replied = false;
+    std::shared_ptr<void> reply;
+    int deadline_timer = 0;
+    std::chrono::duration<double> timeout{};  // [s] node time, for messages
+    Completion done;
+  };
+  /// One blocking call.
   struct Pending {
     std::shared_ptr<void> reply;
     bool done = false;
   };
+  // Writes call `c` (the caller holds mutex_); false when DDS refused.
+  bool write_locked(RequestId id, AsyncCall& c);
+
   EndpointOwner owner_;
   std::string name_;
   eprosima::fastdds::dds::TypeSupport request_type_, response_type_;
   std::unique_ptr<ServiceEndpoints> endpoints_;
   eprosima::fastrtps::rtps::GUID_t reader_guid_, writer_guid_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
-  std::map<std::int64_t, Pending> pending_;
+  bool shut_down_ = false;
+  std::map<std::int64_t, Pending> pending_;  // blocking calls by sequence number
+  std::map<RequestId, AsyncCall> calls_;
+  std::map<std::int64_t, RequestId> by_sequence_;
+  RequestId next_id_ = 1;
+  std::atomic<std::uint64_t> servers_gone_{0};  // times the last server went away
 };
 
 template <class S>
@@ -175,14 +253,48 @@ class Client : public ClientBase {
  public:
   using Request = typename S::Request;
   using Response = typename S::Response;
+  using Result = CallResult<Response>;
+  using Callback = std::function<void(Result&&)>;
 
   Client(EndpointOwner owner, std::string service_fqn)
       : ClientBase(std::move(owner), std::move(service_fqn),
                    eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<Request>::type()),
                    eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<Response>::type())) {}
 
+  /// Sends `request` without blocking: now, or as soon as a server matches.
+  /// `callback` runs once on the node's strand with the reply or the failure:
+  /// kUnavailable (no server within `timeout`), kTimeout (no reply within
+  /// `timeout` of node time since this call), kServerGone, kDdsError. It does
+  /// not run after cancel(id) or after the node stopped.
+  RequestId async_send_request(const Request& request, std::chrono::duration<double> timeout, Callback callback) {
+    return send_async(
+        std::make_shared<Request>(request), timeout,
+        [cb = std::move(callback)](CallStatus status, const std::string& message, std::shared_ptr<void> reply) {
+          Result r;
+          r.status = status;
+          r.message = message;
+          if (reply) r.response = std::move(*std::static_pointer_cast<Response>(reply));
+          cb(std::move(r));
+        });
+  }
+
+  /// The same as a future, for code outside the node's callbacks (the
+  /// result is set on the strand: waiting for it on the strand never ends).
+  /// get() throws the failure as ServiceTimeout / ServiceUnavailable /
+  /// ServiceCancelled (the node stopped first) / DdsError.
+  std::future<Response> async_send_request(const Request& request, std::chrono::duration<double> timeout) {
+    auto promise = std::make_shared<std::promise<Response>>();
+    auto future = promise->get_future();
+    auto state = std::make_shared<FutureState>(promise);
+    send_async(std::make_shared<Request>(request), timeout,
+               [state](CallStatus status, const std::string& message, std::shared_ptr<void> reply) {
+                 state->set(status, message, std::move(reply));
+               });
+    return future;
+  }
+
   /// Blocking call; safe from a node callback (replies do not need the strand).
-  /// The timeout covers waiting for a server and for the reply.
+  /// The timeout [wall] covers waiting for a server and for the reply.
   Response call(const Request& request, std::chrono::milliseconds timeout) {
     Response out;
     call_raw(const_cast<Request*>(&request), timeout,
@@ -196,6 +308,30 @@ class Client : public ClientBase {
     if (reply_reader()->take_next_sample(reply.get(), &info) != ReturnCode_t::RETCODE_OK) return nullptr;
     return reply;
   }
+
+ private:
+  // A promise that is always satisfied: by the call, or (when the node
+  // stops and the completion is dropped unrun) with ServiceCancelled.
+  struct FutureState {
+    explicit FutureState(std::shared_ptr<std::promise<Response>> p) : promise(std::move(p)) {}
+    ~FutureState() {
+      if (!set_) set(CallStatus::kShutdown, "the node stopped before the call ended", nullptr);
+    }
+    void set(CallStatus status, const std::string& message, std::shared_ptr<void> reply) {
+      set_ = true;
+      if (status == CallStatus::kOk) {
+        promise->set_value(std::move(*std::static_pointer_cast<Response>(reply)));
+        return;
+      }
+      try {
+        throw_call_error(status, message);
+      } catch (...) {
+        promise->set_exception(std::current_exception());
+      }
+    }
+    std::shared_ptr<std::promise<Response>> promise;
+    bool set_ = false;
+  };
 };
 
 /// (high << 32) | low, as rmw_fastrtps reports sequence numbers.
