@@ -207,6 +207,7 @@ void ClientBase::init() {
       static_cast<dds::DataReaderListener*>(this), static_cast<dds::DataWriterListener*>(this));
   reader_guid_ = endpoints_->reader()->guid();
   writer_guid_ = endpoints_->writer()->guid();
+  initialized_.store(true);  // matches reported while the endpoints were made are acted on from here
 }
 
 ClientBase::~ClientBase() {
@@ -384,6 +385,8 @@ void ClientBase::fail_sent_before(std::uint64_t epoch) {
 }
 
 void ClientBase::matched_changed(int current_count, int change) {
+  // Before init() returned there is no call yet (and endpoints_ may not be set).
+  if (!initialized_.load()) return;
   std::weak_ptr<ClientBase> weak = weak_from_this();
   if (change > 0) {
     owner_.strand->post([weak] {

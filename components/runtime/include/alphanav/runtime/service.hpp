@@ -246,6 +246,7 @@ class ClientBase : public std::enable_shared_from_this<ClientBase>,
   std::map<std::int64_t, RequestId> by_sequence_;
   RequestId next_id_ = 1;
   std::atomic<std::uint64_t> servers_gone_{0};  // times the last server went away
+  std::atomic<bool> initialized_{false};
 };
 
 template <class S>
