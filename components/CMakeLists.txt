@@ -34,8 +34,13 @@ add_library(alphanav_step_controller STATIC motor_step_controller/step_controlle
 target_include_directories(alphanav_step_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/motor_step_controller)
 target_link_libraries(alphanav_step_controller PUBLIC alphanav_hardware PRIVATE alphanav_warnings)
 
+# The navigator's goal checker and pure pursuit (no DDS).
+add_library(alphanav_path_follower STATIC navigator/path_follower.cpp)
+target_include_directories(alphanav_path_follower PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/navigator)
+target_link_libraries(alphanav_path_follower PRIVATE alphanav_warnings)
+
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_planner_client alphanav_json PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

@@ -102,6 +102,7 @@ alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_o
   LIBS alphanav_components)
 target_include_directories(test_simulator PRIVATE ${PROJECT_SOURCE_DIR}/components)
 alphanav_add_catch_test(test_navigator SOURCES sim/test_navigator.cpp LIBS alphanav_components)
+alphanav_add_catch_test(test_path_follower SOURCES navigator/test_path_follower.cpp LIBS alphanav_path_follower)
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
@@ -38,7 +39,7 @@ struct World {
   std::optional<nav_msgs::msg::Path> path;
   std::optional<alphanav_msgs::msg::NavigationResult> result;
   geometry_msgs::msg::Twist cmd;
-  std::size_t cmds = 0;
+  std::size_t cmds = 0, moving_cmds = 0;  // all cmd_vel messages, and those that are not zero
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::Path>> path_sub = node.create_subscription<nav_msgs::msg::Path>(
       "/nav_test/plan", runtime::QoS::default_profile(), [this](const nav_msgs::msg::Path& p) {
         std::lock_guard<std::mutex> lock(m);
@@ -58,6 +59,8 @@ struct World {
                                                             std::lock_guard<std::mutex> lock(m);
                                                             cmd = t;
                                                             ++cmds;
+                                                            if (t.linear().x() != 0.0 || t.angular().z() != 0.0)
+                                                              ++moving_cmds;
                                                             cv.notify_all();
                                                           });
   // map -> odom is (1, 0.5), the robot at odom (rx, ry, ryaw): a thread keeps /tf fresh.
@@ -66,7 +69,7 @@ struct World {
   std::thread tf_thread;
   std::unique_ptr<runtime::Node> planner, navigator;
 
-  World() {
+  explicit World(bool start_navigator = true, std::vector<double> initial_goal = {}) {
     node.start();
     costmap->publish(ros_conversions::to_occupancy_grid(planner_core::Costmap(120, 80, 0.05, -1.0, -1.0), "map",
                                                         ros_conversions::now()));
@@ -81,9 +84,10 @@ struct World {
     runtime::NodeOptions n{"navigator", "/nav_test", {}, {}, nullptr};
     n.parameters["xy_goal_tolerance"] = {0.1, "test"};
     n.parameters["yaw_goal_tolerance"] = {0.2, "test"};
+    if (!initial_goal.empty()) n.parameters["goal"] = {initial_goal, "test"};
     navigator = runtime::ComponentRegistry::instance().create("navigator", n);
     planner->start();
-    navigator->start();
+    if (start_navigator) navigator->start();
   }
   ~World() {
     navigator->stop();
@@ -144,4 +148,29 @@ TEST_CASE("navigator: at the goal it turns to the goal's yaw, then reports reach
   CHECK(w.result->reached());
   CHECK(w.result->outcome() == "reached");
   CHECK(w.result->remaining_m() < 0.1);
+}
+
+TEST_CASE("navigator: nothing is planned before the node is started") {
+  World w(false, {2.0, 0.5, 0.0});  // a goal from the parameter, the node not started
+  CHECK_FALSE(w.wait([&] { return w.path.has_value(); }, 1500ms));
+  w.navigator->start();
+  CHECK(w.wait([&] { return w.path.has_value(); }, 10000ms));
+}
+
+TEST_CASE("navigator: when the planner stops answering, the robot stops (no driving on a stale plan)") {
+  World w;
+  w.send_goal("map", 2.5, 0.5, 0.0);  // the robot at map (1, 0.5), facing the goal
+  REQUIRE(w.wait([&] { return w.cmd.linear().x() > 0.0; }, 10000ms));
+  w.planner->stop();  // its service stays matched, but no reply comes: calls time out
+  REQUIRE(w.wait([&] { return w.cmd.linear().x() == 0.0 && w.cmd.angular().z() == 0.0; }, 20000ms));
+  // And it stays stopped: every later command is zero.
+  std::size_t seen = 0, moving = 0;
+  {
+    std::lock_guard<std::mutex> lock(w.m);
+    seen = w.cmds;
+    moving = w.moving_cmds;
+  }
+  REQUIRE(w.wait([&] { return w.cmds >= seen + 10; }, 20000ms));
+  std::lock_guard<std::mutex> lock(w.m);
+  CHECK(w.moving_cmds == moving);
 }
