@@ -14,12 +14,15 @@
 // drift as a localizer would (or, with odometry.localization false, stays at
 // the start pose, so the robot navigates on dead reckoning alone).
 //
-// Time: everything runs on the node clock (runtime/clock.hpp). With the
-// launch file's time_scale > 1 physics, camera and every other component of
-// the process run that much faster than the wall clock; the simulator
-// publishes the node time on /clock for processes and ROS 2 tools that use
-// sim time. Physics integrates in substeps of at most 5 ms of node time, so a
-// CPU that falls behind slows the camera rate, never the physics' accuracy.
+// Time: everything runs on the node clock (runtime/clock.hpp), taken from the
+// node. With the launch file's time_scale > 1 physics, camera and every other
+// component of the process run that much faster than the wall clock; the
+// simulator publishes the node time on /clock for processes and ROS 2 tools
+// that use sim time. Physics integrates in substeps of at most 5 ms of node
+// time, so a CPU that falls behind slows the camera rate, never the physics'
+// accuracy. Physics is a timer on the node's strand; the camera renders on a
+// runtime worker (its frames take long), which the runtime starts with the
+// node and stops and joins at stop().
 #include <geometry_msgs/msg/TransformStamped.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
@@ -28,15 +31,12 @@
 #include <sensor_msgs/msg/Image.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
 #include <mutex>
 #include <optional>
 #include <random>
-#include <thread>
 
 #include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/map_io/map_io.hpp"
@@ -155,33 +155,24 @@ class Simulator : public runtime::Node {
                                                                runtime::QoS::realsense_default());
     publish_static();
     publish_world();
-    start_ = last_ = runtime::node_clock::now_s();
+    start_ = last_ = now().seconds();
     start_pose_ = {x_, y_, yaw_};
     physics_timer_ = create_timer(std::chrono::duration<double>(1.0 / physics_rate), [this] { step_physics(); });
-    camera_thread_ = std::thread([this] { camera_loop(); });
+    create_worker("camera", [this](runtime::StopToken& stop) { camera_loop(stop); });
     logger().info("world " + world + ": " + std::to_string(truth_.width) + " x " + std::to_string(truth_.height) +
                   " cells, " + std::to_string(obstacles_->size()) + " scheduled obstacle(s)");
   }
 
-  ~Simulator() override { stop_camera(); }
+  // The camera worker uses this class' members: join it before they go.
+  ~Simulator() override { stop(); }
   void on_shutdown() override {
     robot_.motors->stop();
-    stop_camera();
     std::lock_guard<std::mutex> lock(mutex_);
     logger().info("final pose (" + std::to_string(x_) + ", " + std::to_string(y_) + ", yaw " + std::to_string(yaw_) +
                   "), collisions " + std::to_string(collisions_));
   }
 
  private:
-  void stop_camera() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      running_ = false;
-    }
-    cv_.notify_all();
-    if (camera_thread_.joinable()) camera_thread_.join();
-  }
-
   bool blocked(double x, double y) const {
     // The robot's footprint: its centre and 8 points on its radius must be in free cells of the true world.
     for (int i = -1; i < 8; ++i) {
@@ -196,11 +187,11 @@ class Simulator : public runtime::Node {
   }
 
   void step_physics() {
-    const double now = runtime::node_clock::now_s();
-    const double elapsed = now - last_;
-    last_ = now;
+    const double t_now = now().seconds();
+    const double elapsed = t_now - last_;
+    last_ = t_now;
     if (elapsed <= 0) return;  // the node clock stepped back (a /clock source restarted): start from here
-    const double t = now - start_;
+    const double t = t_now - start_;
     std::lock_guard<std::mutex> lock(mutex_);
     const int substeps = std::max(1, static_cast<int>(std::ceil(elapsed / kMaxSubstep)));
     for (int i = 0; i < substeps; ++i) integrate(elapsed / substeps);
@@ -238,7 +229,7 @@ class Simulator : public runtime::Node {
   }
 
   void publish_pose() {
-    const auto stamp = ros_conversions::now();
+    const auto stamp = now().to_msg();
     rosgraph_msgs::msg::Clock clock;
     clock.clock(stamp);
     clock_pub_->publish(clock);
@@ -262,14 +253,14 @@ class Simulator : public runtime::Node {
     planner_core::Costmap c(world_.width, world_.height, world_.resolution, world_.origin_x, world_.origin_y);
     for (std::size_t i = 0; i < c.size(); ++i)
       c.cells[i] = world_.heights[i] > 0.02f ? planner_core::cost::kLethal : planner_core::cost::kFree;
-    world_pub_->publish(ros_conversions::to_occupancy_grid(c, "map", ros_conversions::now()));
+    world_pub_->publish(ros_conversions::to_occupancy_grid(c, "map", now().to_msg()));
   }
 
   void publish_static() {
     tf2_msgs::msg::TFMessage m;
     geometry_msgs::msg::TransformStamped t;
     t.header().frame_id("base_link");
-    t.header().stamp(ros_conversions::now());
+    t.header().stamp(now().to_msg());
     t.child_frame_id("camera_depth_optical_frame");
     t.transform().translation().x(mount_.x());
     t.transform().translation().y(mount_.y());
@@ -289,21 +280,17 @@ class Simulator : public runtime::Node {
     return r;
   }
 
-  void camera_loop() {
+  // The camera worker: a frame every 1 / camera.rate of node time until stopped.
+  void camera_loop(runtime::StopToken& stop) {
     std::mt19937 rng(7);
     std::normal_distribution<double> gauss(0.0, 1.0);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::vector<float> depth;
-    auto next = std::chrono::steady_clock::now();
-    const auto period = runtime::node_clock::to_wall(std::chrono::duration<double>(1.0 / camera_rate_));
-    while (true) {
-      {
-        std::unique_lock<std::mutex> lock(mutex_);
-        if (cv_.wait_until(lock, next, [&] { return !running_; })) return;
-      }
-      next += period;
-      if (std::chrono::steady_clock::now() > next) next = std::chrono::steady_clock::now() + period;
-      if (camera_stop_after_ > 0 && runtime::node_clock::now_s() - start_ > camera_stop_after_) {
+    const std::chrono::duration<double> period(1.0 / camera_rate_);  // [s] node time
+    for (runtime::Time next = now(); stop.sleep_until(next);) {
+      next = next + period;
+      if (now() > next) next = now() + period;  // frames a slow CPU missed are skipped, not caught up
+      if (camera_stop_after_ > 0 && now().seconds() - start_ > camera_stop_after_) {
         std::lock_guard<std::mutex> lock(mutex_);
         logger().warn("camera stopped (failure injection) with the robot at (" + std::to_string(x_) + ", " +
                       std::to_string(y_) + ")");
@@ -317,7 +304,7 @@ class Simulator : public runtime::Node {
         cam.translate(Eigen::Vector3d(x_, y_, 0)).rotate(Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()));
         cam.translate(mount_).rotate(Eigen::Quaterniond(optical()));
         snapshot = camera_world_;  // the world changes only when a box drops: no copy per frame
-        stamp = ros_conversions::now();
+        stamp = now().to_msg();
       }
       planner_core::render(*snapshot, k_, cam, max_range_, depth);
       sensor_msgs::msg::CameraInfo ci;
@@ -368,10 +355,7 @@ class Simulator : public runtime::Node {
   DriftingOdometry odometry_;
   PlanarPose start_pose_;
   bool localization_ = true;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  bool running_ = true;
-  std::thread camera_thread_;
+  std::mutex mutex_;  // the robot's state and world, shared by physics and the camera worker
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_, tf_static_pub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> truth_pub_;
   std::shared_ptr<runtime::Publisher<rosgraph_msgs::msg::Clock>> clock_pub_;

@@ -7,6 +7,7 @@
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/Image.h>
 
+#include <condition_variable>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -26,7 +27,8 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   so.parameters["camera.dropout"] = {0.0, "test"};
   so.parameters["camera.rate"] = {5.0, "test"};
   so.parameters["obstacles.boxes"] = {std::vector<double>{0.0, -0.15, 0.3, 0.15, 0.2}, "test"};
-  so.parameters["obstacles.appear_after"] = {std::vector<double>{1.5}, "test"};
+  // Late enough that the first frames see the wall behind it even on a loaded machine.
+  so.parameters["obstacles.appear_after"] = {std::vector<double>{6.0}, "test"};
   auto sim = registry.create("simulator", so);
   runtime::NodeOptions mo{"motor_step_controller", "/", {}, {}, nullptr};
   mo.parameters["driver"] = {std::string("sim"), "test"};
@@ -37,12 +39,19 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
 
   runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
   std::mutex m;
+  std::condition_variable cv;
+  auto wait = [&](auto pred, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(m);
+    return cv.wait_for(lock, timeout, pred);
+  };
   double x = -99, centre_depth = -1;
   int images = 0;
+  std::string encoding, frame;
   auto truth = peer.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile(),
                                                                  [&](const nav_msgs::msg::Odometry& o) {
                                                                    std::lock_guard<std::mutex> lock(m);
                                                                    x = o.pose().pose().position().x();
+                                                                   cv.notify_all();
                                                                  });
   auto depth = peer.create_subscription<sensor_msgs::msg::Image>(
       "/camera/camera/depth/image_rect_raw", runtime::QoS::sensor_data(), [&](const sensor_msgs::msg::Image& im) {
@@ -51,18 +60,21 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
         std::lock_guard<std::mutex> lock(m);
         ++images;
         centre_depth = mm * 0.001;
-        CHECK(im.encoding() == "16UC1");
-        CHECK(im.header().frame_id() == "camera_depth_optical_frame");
+        encoding = im.encoding();
+        frame = im.header().frame_id();
+        cv.notify_all();
       });
   auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
   peer.start();
-  REQUIRE(cmd->wait_for_matched(1, 5s));
-  std::this_thread::sleep_for(800ms);
+  REQUIRE(cmd->wait_for_matched(1, 10s));
+  REQUIRE(wait([&] { return images >= 1 && x != -99; }, 10000ms));
   double x0, before;
   {
     std::lock_guard<std::mutex> lock(m);
     x0 = x;
     before = centre_depth;
+    CHECK(encoding == "16UC1");
+    CHECK(frame == "camera_depth_optical_frame");
   }
   CHECK(x0 == Approx(-1.5).margin(0.01));
   CHECK(before == Approx(3.3).margin(0.05));  // the east wall at x = 1.9, seen from x = -1.4
@@ -73,16 +85,50 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
     std::this_thread::sleep_for(50ms);
   }
   cmd->publish(geometry_msgs::msg::Twist());
-  std::this_thread::sleep_for(800ms);
-  std::lock_guard<std::mutex> lock(m);
-  CHECK(x > x0 + 0.08);  // it moved, less than commanded (pulses, pauses, ramp, deadband)
-  CHECK(x < x0 + 0.3);
-  CHECK(images >= 5);
-  CHECK(centre_depth < 1.5);  // the dropped box, now ≈ 1.2–1.4 m ahead
-  CHECK(centre_depth > 0.5);
+  // The box drops at 6 s; by then the robot has long stopped.
+  CHECK(wait([&] { return centre_depth > 0 && centre_depth < 1.5; }, 20000ms));
+  {
+    std::lock_guard<std::mutex> lock(m);
+    CHECK(x > x0 + 0.08);  // it moved, less than commanded (pulses, pauses, ramp, deadband)
+    CHECK(x < x0 + 0.3);
+    CHECK(images >= 5);
+    CHECK(centre_depth < 1.5);  // the dropped box, now ≈ 1.2–1.4 m ahead
+    CHECK(centre_depth > 0.5);
+  }
   peer.stop();
   motor->on_shutdown();
   sim->on_shutdown();
   motor->stop();
   sim->stop();
+}
+
+TEST_CASE("simulator: the camera renders from start() until stop(), not from construction") {
+  runtime::NodeOptions so{"simulator", "/sim_camera_test", {}, {}, nullptr};
+  so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
+  so.parameters["sim_robot"] = {std::string("sim_camera_test"), "test"};
+  so.parameters["camera.rate"] = {10.0, "test"};
+  auto sim = runtime::ComponentRegistry::instance().create("simulator", so);
+
+  runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
+  std::mutex m;
+  std::condition_variable cv;
+  int images = 0;
+  auto depth = peer.create_subscription<sensor_msgs::msg::Image>(
+      "/camera/camera/depth/image_rect_raw", runtime::QoS::sensor_data(), [&](const sensor_msgs::msg::Image&) {
+        std::lock_guard<std::mutex> lock(m);
+        ++images;
+        cv.notify_all();
+      });
+  peer.start();
+  REQUIRE(depth->wait_for_matched(1, 10s));
+  auto wait_images = [&](int n, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(m);
+    return cv.wait_for(lock, timeout, [&] { return images >= n; });
+  };
+  CHECK_FALSE(wait_images(1, 1000ms));  // ten frames' time: none before start()
+  sim->start();
+  CHECK(wait_images(2, 10000ms));
+  sim->on_shutdown();
+  sim->stop();  // joins the camera worker
+  peer.stop();
 }
