@@ -193,7 +193,9 @@ TEST_CASE("async_send_request: no callback after cancel(), the client's destruct
     ClockJump jump(std::chrono::hours(2));  // past the last call's deadline
     CHECK_FALSE(outcomes.wait_for(1, 300ms));
   }
-  CHECK_THROWS_AS(client->async_send_request(request("late"), 1s, outcomes.callback()), ServiceCancelled);
+  // A call made while the node stops (a callback that was running) is dropped, not an error.
+  CHECK(client->async_send_request(request("late"), 1ms, outcomes.callback()) == 0);
+  CHECK(client->pending_requests() == 0);
 }
 
 TEST_CASE("the future form: the reply, or the failure as the typed exception") {
@@ -214,6 +216,9 @@ TEST_CASE("the future form: the reply, or the failure as the typed exception") {
   client_node.stop();
   REQUIRE(cancelled.wait_for(10s) == std::future_status::ready);
   CHECK_THROWS_AS(cancelled.get(), ServiceCancelled);
+  auto after_stop = missing->async_send_request(request("f"), 1s);
+  REQUIRE(after_stop.wait_for(10s) == std::future_status::ready);
+  CHECK_THROWS_AS(after_stop.get(), ServiceCancelled);
   server_node.stop();
 }
 
@@ -228,4 +233,29 @@ TEST_CASE("a blocking call() ends with ServiceCancelled when its node stops") {
   client_node.stop();
   REQUIRE(call.wait_for(10s) == std::future_status::ready);
   CHECK_THROWS_AS(call.get(), ServiceCancelled);
+}
+
+TEST_CASE("a callback that is running as its node stops may still call: the call is dropped, not fatal") {
+  reset_shutdown();
+  Node client_node({"stopping_client", "/", {}, {}, Context::default_context()});
+  auto client = client_node.create_client<GetPlan>("test_async_stopping");
+  std::promise<void> running;
+  std::atomic<bool> dropped{false};
+  client_node.post([&] {
+    running.set_value();
+    // Calls until the node's stop() has shut the client down (as a timer tick might, once).
+    while (true) {
+      const auto id = client->async_send_request(request("x"), 1s, [](Client<GetPlan>::Result&&) {});
+      if (id == 0) break;
+      client->cancel(id);
+      std::this_thread::sleep_for(1ms);
+    }
+    dropped = true;
+  });
+  client_node.start();
+  running.get_future().wait();
+  client_node.stop();  // waits for the callback, which ends once the client is shut down
+  CHECK(dropped);
+  CHECK_FALSE(shutdown_requested());  // no exception escaped the callback
+  reset_shutdown();
 }

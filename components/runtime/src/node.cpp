@@ -121,6 +121,8 @@ void Node::stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopped_ = true;
+    // First: no callback starts any more, so none can make a call on a client shut down below.
+    strand_->request_stop();
     for (auto& w : workers_) {
       w->request_stop();  // all at once: they stop in parallel
       workers.push_back(w.get());

@@ -309,7 +309,9 @@ ClientBase::RequestId ClientBase::send_async(std::shared_ptr<void> request, std:
       node_clock::now_ns() + std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
   std::weak_ptr<ClientBase> weak = weak_from_this();
   std::unique_lock<std::mutex> lock(mutex_);
-  if (shut_down_) throw ServiceCancelled("service " + name_ + ": the node stopped; no more calls");
+  // The node is stopping: the callback could never run. A callback that was
+  // running as stop() began may still get here, so this is not an error.
+  if (shut_down_) return 0;
   const RequestId id = next_id_++;
   AsyncCall& c = calls_[id];
   c.request = std::move(request);

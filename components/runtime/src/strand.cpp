@@ -85,13 +85,19 @@ void Strand::start() {
   worker_ = std::thread([this] { run(); });
 }
 
-void Strand::stop() {
+void Strand::request_stop() {
+  std::deque<std::function<void()>> dropped;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
-    tasks_.clear();
+    dropped.swap(tasks_);
   }
   cv_.notify_all();
+  // `dropped` is destroyed here, outside the lock: a task's captures may post or cancel.
+}
+
+void Strand::stop() {
+  request_stop();
   if (worker_.joinable() && std::this_thread::get_id() != worker_.get_id()) worker_.join();
 }
 

@@ -192,7 +192,8 @@ class ClientBase : public std::enable_shared_from_this<ClientBase>,
   void call_raw(void* request, std::chrono::milliseconds timeout,
                 const std::function<void(std::shared_ptr<void>)>& deliver);
   /// Queues `request` (sent now, or as soon as a server matches) and returns
-  /// at once; `done` runs on the node's strand. Throws ServiceCancelled after shutdown().
+  /// at once; `done` runs on the node's strand. After shutdown() it returns 0
+  /// and drops `done` unrun.
   RequestId send_async(std::shared_ptr<void> request, std::chrono::duration<double> timeout, Completion done);
   /// Takes one reply sample; returns it (type-erased) or nullptr when none is left.
   virtual std::shared_ptr<void> take_reply(eprosima::fastdds::dds::SampleInfo& info) = 0;
@@ -266,7 +267,8 @@ class Client : public ClientBase {
   /// `callback` runs once on the node's strand with the reply or the failure:
   /// kUnavailable (no server within `timeout`), kTimeout (no reply within
   /// `timeout` of node time since this call), kServerGone, kDdsError. It does
-  /// not run after cancel(id) or after the node stopped.
+  /// not run after cancel(id) or after the node stopped; a call made once the
+  /// node is stopping returns 0 and its callback never runs.
   RequestId async_send_request(const Request& request, std::chrono::duration<double> timeout, Callback callback) {
     return send_async(
         std::make_shared<Request>(request), timeout,

@@ -55,15 +55,18 @@ class Strand {
 
   /// Starts the worker; tasks posted earlier run now, in order.
   void start();
-  /// Stops the worker after the running callback returns and joins it; pending
-  /// tasks are dropped. Safe to call twice, not from the worker itself.
+  /// No callback starts after this (the running one finishes); pending tasks
+  /// are dropped. Does not wait.
+  void request_stop();
+  /// request_stop(), then joins the worker. Safe to call twice; from the
+  /// worker itself it does not join.
   void stop();
   bool running_on_worker() const { return std::this_thread::get_id() == worker_id_; }
   const std::string& name() const { return name_; }
-  /// Runs `fn` as a callback would: an exception goes to the error handler.
-  void invoke(const std::function<void()>& fn);
 
  private:
+  // Runs `fn` as a callback: an exception goes to the error handler.
+  void invoke(const std::function<void()>& fn);
   struct Timer {
     bool node_clock = false;  // false: steady clock
     bool once = false;
