@@ -50,7 +50,9 @@ alphanav_add_catch_test(test_registry SOURCES runtime/test_registry.cpp LIBS alp
 string(REPLACE ";" "," component_names "${ALPHANAV_COMPONENTS}")
 target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${component_names}")
 
-alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp LIBS alphanav_runtime)
+alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp
+          runtime/test_service_client.cpp runtime/test_worker.cpp
+  LIBS alphanav_runtime)
 
 # What script tests wait for on the DDS graph (a latched costmap, the robot standing still), with a deadline.
 add_executable(dds_probe support/dds_probe.cpp)
@@ -120,6 +122,7 @@ alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_o
   LIBS alphanav_components)
 target_include_directories(test_simulator PRIVATE ${PROJECT_SOURCE_DIR}/components)
 alphanav_add_catch_test(test_navigator SOURCES sim/test_navigator.cpp LIBS alphanav_components)
+alphanav_add_catch_test(test_path_follower SOURCES navigator/test_path_follower.cpp LIBS alphanav_path_follower)
 target_compile_definitions(test_simulator PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphanav_script_test(sim_demo 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_demo.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/sim_demo.yaml)

@@ -7,6 +7,7 @@
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/Image.h>
 
+#include <condition_variable>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -43,7 +44,8 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
   std::mutex m;
   double x = -99, centre_depth = -1, first_depth = -1;
-  int images = 0, still = 0;  // still: ground-truth messages in a row with x unchanged
+  int images = 0, still = 0;
+  std::string encoding, frame;  // still: ground-truth messages in a row with x unchanged
   auto truth = peer.create_subscription<nav_msgs::msg::Odometry>("sim/ground_truth", runtime::QoS::default_profile(),
                                                                  [&](const nav_msgs::msg::Odometry& o) {
                                                                    std::lock_guard<std::mutex> lock(m);
@@ -58,8 +60,8 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
         std::lock_guard<std::mutex> lock(m);
         if (++images == 1) first_depth = mm * 0.001;  // the robot has not moved: no box yet
         centre_depth = mm * 0.001;
-        CHECK(im.encoding() == "16UC1");
-        CHECK(im.header().frame_id() == "camera_depth_optical_frame");
+        encoding = im.encoding();
+        frame = im.header().frame_id();
       });
   auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
   peer.start();
@@ -74,6 +76,8 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
     std::lock_guard<std::mutex> lock(m);
     x0 = x;
     before = first_depth;
+    CHECK(encoding == "16UC1");
+    CHECK(frame == "camera_depth_optical_frame");
   }
   CHECK(x0 == Approx(-1.5).margin(0.01));
   CHECK(before == Approx(3.3).margin(0.05));  // the east wall at x = 1.9, seen from x = -1.4
@@ -100,4 +104,35 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   sim->on_shutdown();
   motor->stop();
   sim->stop();
+}
+
+TEST_CASE("simulator: the camera renders from start() until stop(), not from construction") {
+  runtime::NodeOptions so{"simulator", "/sim_camera_test", {}, {}, nullptr};
+  so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
+  so.parameters["sim_robot"] = {std::string("sim_camera_test"), "test"};
+  so.parameters["camera.rate"] = {10.0, "test"};
+  auto sim = runtime::ComponentRegistry::instance().create("simulator", so);
+
+  runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
+  std::mutex m;
+  std::condition_variable cv;
+  int images = 0;
+  auto depth = peer.create_subscription<sensor_msgs::msg::Image>(
+      "/camera/camera/depth/image_rect_raw", runtime::QoS::sensor_data(), [&](const sensor_msgs::msg::Image&) {
+        std::lock_guard<std::mutex> lock(m);
+        ++images;
+        cv.notify_all();
+      });
+  peer.start();
+  REQUIRE(depth->wait_for_matched(1, 10s));
+  auto wait_images = [&](int n, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(m);
+    return cv.wait_for(lock, timeout, [&] { return images >= n; });
+  };
+  CHECK_FALSE(wait_images(1, 1000ms));  // ten frames' time: none before start()
+  sim->start();
+  CHECK(wait_images(2, 10000ms));
+  sim->on_shutdown();
+  sim->stop();  // joins the camera worker
+  peer.stop();
 }
