@@ -3,6 +3,7 @@
 # the OutputLines seam; only open_gpiod_lines needs a real GPIO chip.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GPIODCXX REQUIRED IMPORTED_TARGET libgpiodcxx)
-add_library(alphanav_hardware STATIC src/tb6612.cpp src/gpiod_lines.cpp src/ir_sensors.cpp src/sysfs_pwm.cpp)
+add_library(alphanav_hardware STATIC src/tb6612.cpp src/gpiod_lines.cpp src/ir_sensors.cpp src/sysfs_pwm.cpp
+            src/sim_hardware.cpp)
 target_include_directories(alphanav_hardware PUBLIC include)
 target_link_libraries(alphanav_hardware PUBLIC Threads::Threads PRIVATE PkgConfig::GPIODCXX alphanav_warnings)

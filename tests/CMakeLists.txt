@@ -94,6 +94,7 @@ alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner
 alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/test_tb6612.cpp
   LIBS alphanav_step_controller)
 alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.cpp LIBS alphanav_components alphanav_hardware)
+target_compile_definitions(test_motor_component PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # --- simulation -------------------------------------------------------------------
 alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_odometry_drift.cpp sim/test_obstacle_schedule.cpp

@@ -74,14 +74,31 @@ class MotorStepController : public runtime::Node {
         throw runtime::ConfigError("node " + fqn() + ": driver tb6612: " + e.what());
       }
     } else {
+      // The simulated motors' true model (what the calibration above tries to
+      // match): declared here, where the backend is chosen, as tb6612.* is.
+      // The simulator only attaches to the robot by name (its sim_robot).
       hardware::SimMotorParams sp;
-      sp.max_wheel_speed = declare_parameter("sim.max_wheel_speed", p.max_wheel_speed, {"[m/s]", 0.01, 10.0, {}});
-      sp.deadband = declare_parameter("sim.deadband", p.min_duty, {"", 0.0, 0.95, {}});
-      sp.time_constant = declare_parameter("sim.time_constant", 0.03, {"[s]", 1e-4, 5.0, {}});
-      sp.gain_left = declare_parameter("sim.gain_left", 1.0, {"", 0.1, 2.0, {}});
-      sp.gain_right = declare_parameter("sim.gain_right", 1.0, {"", 0.1, 2.0, {}});
+      sp.max_wheel_speed = declare_parameter("sim.max_wheel_speed", p.max_wheel_speed,
+                                             {"true speed at full duty [m/s]", 0.01, 10.0, {}});
+      sp.deadband = declare_parameter("sim.deadband", p.min_duty, {"true deadband (duty)", 0.0, 0.95, {}});
+      sp.time_constant = declare_parameter("sim.time_constant", sp.time_constant, {"[s]", 1e-4, 5.0, {}});
+      sp.gain_left = declare_parameter("sim.gain_left", sp.gain_left, {"true/ideal left speed", 0.1, 2.0, {}});
+      sp.gain_right = declare_parameter("sim.gain_right", sp.gain_right, {"true/ideal right speed", 0.1, 2.0, {}});
       sim_name_ = declare_parameter<std::string>("sim.robot", "alphabot2", {"the simulated robot to drive"});
-      sim_motors_ = hardware::sim_robot(sim_name_, sp).motors;
+      try {
+        sim_owner_ = hardware::own_sim_motors(sim_name_, sp, "node " + fqn());
+      } catch (const hardware::SimMotorsConflict& e) {
+        std::string keys;
+        for (const auto& d : e.differences())
+          keys += std::string(keys.empty() ? "" : "; ") + "sim." + d.field + " " +
+                  runtime::parameter_value_text(runtime::ParameterValue(d.a)) + " here, " +
+                  runtime::parameter_value_text(runtime::ParameterValue(d.b)) + " there";
+        throw runtime::ConfigError("node " + fqn() + ": sim.robot '" + sim_name_ + "' is already driven by " +
+                                   e.other_owner() + " with another motor model (" + keys +
+                                   "); one simulated robot has one motor model: give both the same sim.* or "
+                                   "another sim.robot");
+      }
+      sim_motors_ = sim_owner_->robot().motors;
       driver_ = std::make_unique<SharedDriver>(sim_motors_);
     }
     const auto estop = declare_parameter<std::string>(
@@ -181,6 +198,7 @@ class MotorStepController : public runtime::Node {
   std::unique_ptr<StepController> controller_;
   std::unique_ptr<hardware::ObstacleSensors> estop_;
   std::string sim_name_;
+  std::unique_ptr<hardware::SimMotorsOwnership> sim_owner_;
   std::shared_ptr<hardware::SimMotorDriver> sim_motors_;
   std::shared_ptr<hardware::SimObstacleSensors> sim_ir_;
   bool estopped_ = false;

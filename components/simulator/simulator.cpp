@@ -57,7 +57,9 @@ class Simulator : public runtime::Node {
     const auto pose = declare_parameter<std::vector<double>>("initial_pose", {0.0, 0.0, 0.0}, {"x, y [m], yaw [rad]"});
     wheel_separation_ = declare_parameter("wheel_separation", 0.088, {"true track width [m]", 0.01, 2.0, {}});
     robot_radius_ = declare_parameter("robot_radius", 0.1, {"collision radius [m]", 0.01, 2.0, {}});
-    const auto robot = declare_parameter<std::string>("sim_robot", "alphabot2", {"the simulated robot's devices"});
+    const auto robot = declare_parameter<std::string>(
+        "sim_robot", "alphabot2",
+        {"the simulated robot whose motors it moves (their model: the motor controller's sim.*)"});
     const double physics_rate = declare_parameter("physics_rate", 200.0, {"[Hz]", 10.0, 2000.0, {}});
     camera_rate_ = declare_parameter("camera.rate", 15.0, {"[Hz]", 0.1, 90.0, {}});
     k_.width = static_cast<int>(declare_parameter<std::int64_t>("camera.width", 640, {"[px]", 16.0, 4096.0, {}}));

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "alphanav/hardware/sim_hardware.hpp"
@@ -99,4 +100,81 @@ TEST_CASE("motor_step_controller: the emergency stop and shutdown leave the moto
   motor->on_shutdown();  // what the container does on SIGINT/SIGTERM
   CHECK_FALSE(driving());
   motor->stop();
+}
+
+namespace {
+runtime::NodeOptions motor_options(const std::string& name, const std::string& ns, const std::string& robot) {
+  runtime::NodeOptions o{name, ns, {}, {}, nullptr};
+  o.parameters["driver"] = {std::string("sim"), "test"};
+  o.parameters["sim.robot"] = {robot, "test"};
+  return o;
+}
+}  // namespace
+
+TEST_CASE("motor_step_controller: its sim.* motor model holds with the simulator created first") {
+  // As in every sim launch file: the simulator attaches to the robot before the motor controller sets its model.
+  auto& registry = runtime::ComponentRegistry::instance();
+  runtime::NodeOptions so{"simulator", "/gain_test", {}, {}, nullptr};
+  so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
+  so.parameters["initial_pose"] = {std::vector<double>{-1.5, 0.0, 0.0}, "test"};
+  so.parameters["sim_robot"] = {std::string("gain_robot"), "test"};
+  so.parameters["camera.rate"] = {1.0, "test"};
+  so.parameters["camera.width"] = {std::int64_t{64}, "test"};
+  so.parameters["camera.height"] = {std::int64_t{48}, "test"};
+  auto sim = registry.create("simulator", so);
+  auto mo = motor_options("motor_step_controller", "/gain_test", "gain_robot");
+  mo.parameters["sim.gain_left"] = {0.5, "test"};  // a left motor half as strong
+  auto motor = registry.create("motor_step_controller", mo);
+  sim->start();
+  motor->start();
+  runtime::Node peer({"teleop", "/gain_test", {}, {}, std::make_shared<runtime::Context>()});
+  auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+  peer.start();
+  REQUIRE(cmd->wait_for_matched(1, 5s));
+  geometry_msgs::msg::Twist t;
+  t.linear().x(0.2);  // straight: equal duties on both wheels
+  auto& robot = hardware::sim_robot("gain_robot");
+  double left = 0, right = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (right < 0.05 && std::chrono::steady_clock::now() < deadline) {
+    cmd->publish(t);
+    std::this_thread::sleep_for(20ms);
+    robot.motors->wheel_speeds(left, right);  // one consistent pair
+  }
+  REQUIRE(right >= 0.05);
+  // Equal duties through the same first-order model: the speeds keep the gains' ratio at every instant.
+  CHECK(left / right == Approx(0.5).margin(0.01));
+  peer.stop();
+  motor->on_shutdown();
+  sim->on_shutdown();
+  motor->stop();
+  sim->stop();
+}
+
+TEST_CASE("motor_step_controller: two motor controllers that disagree about one simulated robot's model fail") {
+  auto& registry = runtime::ComponentRegistry::instance();
+  auto a = registry.create("motor_step_controller", motor_options("motor_a", "/owner_test", "owned_robot"));
+  auto bo = motor_options("motor_b", "/owner_test", "owned_robot");
+  bo.parameters["sim.gain_left"] = {0.5, "test"};
+  std::string message;
+  try {
+    registry.create("motor_step_controller", bo)->stop();
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  INFO(message);
+  CHECK(message.find("/owner_test/motor_b") != std::string::npos);
+  CHECK(message.find("/owner_test/motor_a") != std::string::npos);
+  CHECK(message.find("sim.gain_left") != std::string::npos);
+  CHECK(message.find("owned_robot") != std::string::npos);
+  // The same model is no conflict: both drive one robot.
+  auto same = registry.create("motor_step_controller", motor_options("motor_c", "/owner_test", "owned_robot"));
+  same->stop();
+  same.reset();
+  // Ownership ends with the owner: then another model is fine.
+  a->stop();
+  a.reset();
+  auto b = registry.create("motor_step_controller", bo);
+  CHECK(hardware::sim_robot("owned_robot").motors->params().gain_left == 0.5);
+  b->stop();
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <mutex>
+#include <vector>
 
 #include "alphanav/hardware/motor_driver.hpp"
 
@@ -18,9 +19,36 @@ struct SimMotorParams {
   double gain_right = 1.0;
 };
 
+/// The fields of `a` and `b` that differ, by name ("gain_left", ...), with both values.
+struct SimMotorParamDifference {
+  const char* field;
+  double a, b;
+};
+inline std::vector<SimMotorParamDifference> differences(const SimMotorParams& a, const SimMotorParams& b) {
+  std::vector<SimMotorParamDifference> d;
+  auto check = [&](const char* field, double SimMotorParams::*m) {
+    if (a.*m != b.*m) d.push_back({field, a.*m, b.*m});
+  };
+  check("max_wheel_speed", &SimMotorParams::max_wheel_speed);
+  check("deadband", &SimMotorParams::deadband);
+  check("time_constant", &SimMotorParams::time_constant);
+  check("gain_left", &SimMotorParams::gain_left);
+  check("gain_right", &SimMotorParams::gain_right);
+  return d;
+}
+
 class SimMotorDriver : public MotorDriver {
  public:
   explicit SimMotorDriver(SimMotorParams p = {}) : p_(p) {}
+  /// Replaces the motor model (the motors may already be shared: see sim_hardware.hpp).
+  void configure(const SimMotorParams& p) {
+    std::lock_guard<std::mutex> lock(m_);
+    p_ = p;
+  }
+  SimMotorParams params() const {
+    std::lock_guard<std::mutex> lock(m_);
+    return p_;
+  }
   void set(double left, double right) override {
     std::lock_guard<std::mutex> lock(m_);
     duty_l_ = safe_duty(left);
