@@ -14,10 +14,13 @@ const char* kUsage = R"(alphanav - a navigation stack for low-cost robots, ROS 2
 usage: alphanav <command> [options]
 
 commands:
-  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L] [--time-scale S]
+  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L] [--time-scale S] [--output DIR]
                   compose the launch file's components in this process and run
                   them until SIGINT/SIGTERM (or a component finishes its job);
-                  --time-scale runs a simulation S times as fast as real time
+                  --time-scale runs a simulation S times as fast as real time;
+                  --output writes the run's files (run_report.json, run.png) into
+                  DIR, created if missing; a run whose files cannot be written
+                  exits non-zero
   components      list the registered component types
   plan --map MAP --start X,Y --goal X,Y [--cells] [--algo A] [--tolerance M]
        [--png F] [--json] [--no-inflation] [--robot-radius R] [--inflation-radius R]

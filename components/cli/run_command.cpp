@@ -5,11 +5,36 @@
 
 #include "alphanav/runtime/clock.hpp"
 #include "alphanav/runtime/clock_follower.hpp"
+#include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/container.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/names.hpp"
 #include "commands.hpp"
 
 namespace alphanav::cli {
+
+namespace {
+// --output DIR: every file a run writes goes into DIR. The run_recorder is
+// what writes them (run_report.json, run.png), so DIR becomes its output_dir,
+// applied after every params file (the command line wins); the recorder
+// creates DIR and fails at start, naming it, if it cannot.
+void direct_output_to(const std::string& dir, const runtime::LaunchDescription& launch,
+                      std::vector<runtime::ParamsFileEntry>& extra) {
+  std::size_t writers = 0;
+  for (const auto& spec : launch.components) {
+    const auto* info = runtime::ComponentRegistry::instance().find(spec.type);
+    if (info == nullptr || info->name != "run_recorder") continue;
+    runtime::ParamsFileEntry e;
+    e.node_pattern = runtime::node_fqn(spec.ns, spec.name);
+    e.params["output_dir"] = {dir, "--output"};
+    extra.push_back(std::move(e));
+    ++writers;
+  }
+  if (writers == 0)
+    throw runtime::ConfigError("--output '" + dir + "': " + launch.path +
+                               " has no run_recorder, so the run writes no files to put there");
+}
+}  // namespace
 
 int run_command(const Args& args) {
   // Signals first: every thread created later inherits the blocked mask.
@@ -17,6 +42,7 @@ int run_command(const Args& args) {
   std::string launch_path;
   std::vector<runtime::ParamsFileEntry> extra;
   std::optional<double> time_scale;
+  std::optional<std::string> output;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
@@ -37,6 +63,9 @@ int run_command(const Args& args) {
       if (v.empty() || *end != '\0' || !(s >= 0.1 && s <= 100.0))
         throw runtime::ConfigError("--time-scale '" + v + "': a number from 0.1 to 100");
       time_scale = s;
+    } else if (a == "--output") {
+      output = value("--output");
+      if (output->empty()) throw runtime::ConfigError("--output needs a folder");
     } else if (!a.empty() && a[0] == '-') {
       throw runtime::ConfigError("unknown option '" + a + "' (see alphanav --help)");
     } else if (launch_path.empty()) {
@@ -45,8 +74,10 @@ int run_command(const Args& args) {
       throw runtime::ConfigError("only one launch file may be given (got '" + launch_path + "' and '" + a + "')");
     }
   }
-  if (launch_path.empty()) throw runtime::ConfigError("usage: alphanav run LAUNCH.yaml [--params-file P.yaml]...");
+  if (launch_path.empty())
+    throw runtime::ConfigError("usage: alphanav run LAUNCH.yaml [--params-file P.yaml]... [--output DIR]");
   const runtime::LaunchDescription launch = runtime::load_launch_file(launch_path);
+  if (output) direct_output_to(*output, launch, extra);
   // Before any node exists: timers take their wall periods from the scale.
   runtime::node_clock::set_time_scale(time_scale.value_or(launch.time_scale));
 
@@ -75,7 +106,9 @@ int run_command(const Args& args) {
     const auto [reason, code] = runtime::wait_for_shutdown();
     runtime::log_message(runtime::LogLevel::Info, "alphanav", "shutdown: " + reason);
     exit_code = code;
-    container.shutdown();
+    // A component that failed to finish its job at shutdown (the run report
+    // not written, ...) has said why; the run must not look like a success.
+    if (!container.shutdown() && exit_code == 0) exit_code = 1;
     if (follower) follower->stop();
   }
   runtime::Context::reset_default_context();

@@ -1,12 +1,15 @@
 // run_recorder: watches a run and writes, at shutdown, `run_report.json` and
-// `run.png`. The report: reached (from navigator/result), duration, distance
-// driven (ground truth), plan requests by reason with planning time total and
-// max and every request's stats (planner/stats), the costmap builder's update
-// time (costmap/stats), this process' CPU time and peak RSS, and the map
-// accuracy: the costmap's lethal cells against the true world's obstacles
-// (walls and dropped boxes, from sim/world) inside the area the camera saw
-// along the true trajectory. The picture: the true world, the costmap as seen,
-// every planned path, the driven trajectory and the dropped obstacles.
+// `run.png` into output_dir (created if missing; `alphanav run --output DIR`
+// sets it). A report that cannot be written fails the shutdown, so the run
+// exits non-zero. The report: reached (from navigator/result), duration,
+// distance driven (ground truth), plan requests by reason with planning time
+// total and max and every request's stats (planner/stats), the costmap
+// builder's update time (costmap/stats), this process' CPU time and peak RSS,
+// and the map accuracy: the costmap's lethal cells against the true world's
+// obstacles (walls and dropped boxes, from sim/world) inside the area the
+// camera saw along the true trajectory. The picture: the true world, the
+// costmap as seen, every planned path, the driven trajectory and the dropped
+// obstacles.
 #include <alphanav_msgs/msg/CostmapStats.h>
 #include <alphanav_msgs/msg/NavigationResult.h>
 #include <alphanav_msgs/msg/PlannerStats.h>
@@ -14,10 +17,14 @@
 #include <nav_msgs/msg/Odometry.h>
 #include <nav_msgs/msg/Path.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -36,7 +43,8 @@ class RunRecorder : public runtime::Node {
  public:
   explicit RunRecorder(runtime::NodeOptions options) : Node(std::move(options)) {
     const auto world = declare_parameter<std::string>("world_yaml", "", {"the true world (map_server .yaml)"});
-    output_dir_ = declare_parameter<std::string>("output_dir", ".", {"where run_report.json and run.png go"});
+    output_dir_ = declare_parameter<std::string>(
+        "output_dir", ".", {"where run_report.json and run.png go (created if missing; alphanav run --output)"});
     camera_hfov_ =
         declare_parameter("camera_hfov", 1.52, {"[rad] horizontal field of view (D435 depth: 87 deg)", 0.1, 6.28, {}});
     camera_range_ = declare_parameter("camera_range", 3.0,
@@ -46,6 +54,10 @@ class RunRecorder : public runtime::Node {
                                        50.0,
                                        {}});
     if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
+    if (output_dir_.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'output_dir' is empty");
+    // Now, not at shutdown: a run whose report could not be written is a run lost.
+    if (const auto problem = prepare_output_dir(output_dir_))
+      throw runtime::ConfigError("node " + fqn() + ": output_dir '" + output_dir_ + "': " + *problem);
     try {
       truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
     } catch (const map_io::MapFileError& e) {
@@ -100,16 +112,30 @@ class RunRecorder : public runtime::Node {
     // The navigator publishes its result just before it asks for the shutdown:
     // give the message a moment to arrive (a run stopped by a signal has none).
     cv_.wait_for(lock, std::chrono::milliseconds(500), [&] { return result_.has_value(); });
+    // A failure propagates: the container logs it and the run exits non-zero.
     try {
       write_report();
       write_image();
-      logger().info("wrote " + output_dir_ + "/run_report.json and " + output_dir_ + "/run.png");
     } catch (const std::exception& e) {
-      logger().error(std::string("cannot write the run report: ") + e.what());
+      throw std::runtime_error(std::string("cannot write the run report: ") + e.what());
     }
+    logger().info("wrote " + report_path() + " and " + image_path());
   }
 
  private:
+  std::string report_path() const { return output_dir_ + "/run_report.json"; }
+  std::string image_path() const { return output_dir_ + "/run.png"; }
+
+  /// Creates `dir` (and its parents) if missing; why it is not a writable folder, or nothing.
+  static std::optional<std::string> prepare_output_dir(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return "cannot create it: " + ec.message();
+    if (!std::filesystem::is_directory(dir, ec)) return std::string("is not a folder");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) return std::string("cannot write into it: ") + std::strerror(errno);
+    return std::nullopt;
+  }
+
   // [s] the navigator's time to its goal, else (a run stopped by a signal) since this node started.
   double duration_s() const {
     return result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_;
@@ -153,8 +179,10 @@ class RunRecorder : public runtime::Node {
     getrusage(RUSAGE_SELF, &ru);
     const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
                          static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
-    std::ofstream out(output_dir_ + "/run_report.json");
-    if (!out) throw std::runtime_error("cannot write " + output_dir_ + "/run_report.json");
+    // Recreated if it went away during the run.
+    if (const auto problem = prepare_output_dir(output_dir_)) throw std::runtime_error(output_dir_ + ": " + *problem);
+    std::ofstream out(report_path());
+    if (!out) throw std::runtime_error("cannot open " + report_path() + ": " + std::strerror(errno));
     json::JsonWriter j(out);
     j.begin_object();
     j.field("reached", result_ && result_->reached());
@@ -221,6 +249,8 @@ class RunRecorder : public runtime::Node {
     j.end_array();
     j.end_object();
     out << "\n";
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + report_path() + ": the write failed");
     summary(count, no_search, total, max, acc);
   }
 
@@ -289,7 +319,7 @@ class RunRecorder : public runtime::Node {
                        static_cast<std::size_t>(x / f)) *
                           3 +
                       static_cast<std::size_t>(k)];
-    map_io::write_png(output_dir_ + "/run.png", big);
+    map_io::write_png(image_path(), big);
   }
 
   planner_core::Costmap truth_, static_truth_;

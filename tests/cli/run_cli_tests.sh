@@ -2,7 +2,7 @@
 # End-to-end checks of the `alphanav` CLI as a user runs it: composition,
 # two processes over DDS, clean shutdown on SIGINT/SIGTERM, clear errors.
 set -u
-alphanav="$1"
+alphanav="$(realpath "$1")"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
@@ -106,6 +106,52 @@ else fail "--params-file: exit $rc: $out"; fi
 out="$("$alphanav" run "$(dirname "$0")/../../params/alphabot2.yaml" 2>&1)"; rc=$?
 if [ $rc -ne 0 ] && grep -q "gpiochip0" <<<"$out" && grep -q -- "--device" <<<"$out"; then pass "alphabot2.yaml: clear GPIO error"
 else fail "alphabot2.yaml: exit $rc: $out"; fi
+
+# 6. --output DIR: the run's files go into DIR (created, parents too); failures to write exit non-zero.
+world="$(cd "$(dirname "$0")/../../params/worlds" && pwd)/room.yaml"
+cat >"$work/recorded.yaml" <<Y
+components:
+  - type: talker
+    namespace: /recorded
+    parameters: [{period: 0.05}]
+  - type: listener
+    namespace: /recorded
+    parameters: [{expected_count: 3}]
+  - type: run_recorder
+    parameters: [{world_yaml: $world}]
+Y
+out="$(cd "$work" && timeout 30 "$alphanav" run "$work/recorded.yaml" --output "$work/runs/first" 2>&1)"; rc=$?
+if [ $rc -eq 0 ] && [ -s "$work/runs/first/run_report.json" ] && [ -s "$work/runs/first/run.png" ] &&
+   [ ! -e "$work/run_report.json" ] && [ ! -e "$work/run.png" ]; then pass "--output: report and picture in DIR"
+else fail "--output: exit $rc, $(ls -R "$work/runs" 2>&1): $out"; fi
+touch "$work/a_file"
+out="$("$alphanav" run "$work/recorded.yaml" --output "$work/a_file/sub" 2>&1)"; rc=$?
+if [ $rc -ne 0 ] && grep -qF -- "$work/a_file/sub" <<<"$out"; then pass "--output: a folder that cannot be made, named"
+else fail "--output under a file: exit $rc: $out"; fi
+out="$("$alphanav" run "$work/talker.yaml" --output "$work/runs/none" 2>&1)"; rc=$?
+if [ $rc -ne 0 ] && grep -q "no run_recorder" <<<"$out" && [ ! -e "$work/runs/none" ]; then
+  pass "--output: a launch that writes nothing is an error"
+else fail "--output without run_recorder: exit $rc: $out"; fi
+# The folder is replaced by a file during the run: the report cannot be written, the exit is not 0.
+cat >"$work/recorded_forever.yaml" <<Y
+components:
+  - type: talker
+    namespace: /recorded_forever
+  - type: run_recorder
+    parameters: [{world_yaml: $world, output_dir: $work/runs/lost}]
+Y
+"$alphanav" run "$work/recorded_forever.yaml" >"$work/lost.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 300); do  # until it runs (deadline 30 s)
+  grep -q "running 2 component" "$work/lost.log" && break
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.1
+done
+rm -rf "$work/runs/lost" && touch "$work/runs/lost"
+kill -INT $pid; wait $pid; rc=$?
+if [ $rc -ne 0 ] && grep -q "ERROR" "$work/lost.log" && grep -qF "$work/runs/lost" "$work/lost.log"; then
+  pass "a report that cannot be written: exit $rc, error names the folder"
+else fail "unwritable report: exit $rc: $(cat "$work/lost.log")"; fi
 
 components="$("$alphanav" components)"
 grep -q "^talker" <<<"$components" && grep -q "^listener" <<<"$components" && pass "components" ||

@@ -44,16 +44,19 @@ void Container::start() {
   for (auto& n : nodes_) n->start();
 }
 
-void Container::shutdown() {
+bool Container::shutdown() {
+  bool clean = true;
   for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it) {
     try {
       (*it)->on_shutdown();
     } catch (const std::exception& e) {
       (*it)->logger().error(std::string("on_shutdown failed: ") + e.what());
+      clean = false;
     }
   }
   for (auto& n : nodes_) n->stop();
   while (!nodes_.empty()) nodes_.pop_back();  // reverse order of creation
+  return clean;
 }
 
 SignalWatcher::SignalWatcher() {

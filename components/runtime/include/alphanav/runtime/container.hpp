@@ -26,7 +26,9 @@ class Container {
   /// Throws (UnknownComponent, ParameterError, ...) with the spec's source.
   Node& add(const ComponentSpec& spec, const std::vector<ParamsFileEntry>& extra_params = {});
   void start();
-  void shutdown();
+  /// False when a component's on_shutdown threw (logged, naming the node):
+  /// the run did not end cleanly, whatever the shutdown reason said.
+  bool shutdown();
   const std::vector<std::unique_ptr<Node>>& nodes() const { return nodes_; }
 
  private:
