@@ -85,6 +85,8 @@ alphanav_add_catch_test(test_transform_buffer SOURCES costmap/test_transform_buf
 # --- planner service ----------------------------------------------------------------
 alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp
   LIBS alphanav_components alphanav_planner_client)
+alphanav_add_catch_test(test_planner_stats SOURCES ros_conversions/test_planner_stats.cpp
+  LIBS alphanav_ros_conversions alphanav_planner_core)
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh

@@ -4,6 +4,8 @@
 // with requests that reuse the path (the robot advancing along it) and
 // requests after a costmap change (replan). The DDS share of a round trip is
 // the round trip minus the server's own planning time from PlannerStats.
+// Each request's stats say (reason_code) whether it really was the case it
+// stands for; those that were not are counted as `other_reason`.
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +17,7 @@
 
 #include "alphanav/json/json_writer.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/container.hpp"
 #include "alphanav/runtime/node.hpp"
 #include "bench_support.hpp"
@@ -50,7 +53,15 @@ int run_server_child(const std::string& ns) {
 
 struct Series {
   std::string name;
+  std::uint8_t reason;  // the reason code every request of the series should get
   std::vector<double> rtt, planning;
+  std::size_t other_reason = 0;  // requests answered otherwise (or without stats)
+
+  void add(double rtt_us, const components::PlannerClient::Result& r, double planning_us) {
+    rtt.push_back(rtt_us);
+    planning.push_back(planning_us);
+    other_reason += !r.has_stats || r.stats.reason_code() != reason;
+  }
 };
 
 }  // namespace
@@ -115,8 +126,9 @@ int bench_service(const Args& args) {
     };
     for (const bool paced : {true, false}) {
       const int n = paced ? paced_requests : requests;
-      Series reuse{std::string("reuse_") + (paced ? "2hz" : "max"), {}, {}};
-      Series replan{std::string("replan_") + (paced ? "2hz" : "max"), {}, {}};
+      namespace codes = ros_conversions::stats_codes;
+      Series reuse{std::string("reuse_") + (paced ? "2hz" : "max"), codes::REASON_REUSE, {}, {}};
+      Series replan{std::string("replan_") + (paced ? "2hz" : "max"), codes::REASON_REPLAN, {}, {}};
       planner_core::Costmap changed = base;
       for (int i = 0; i < n; ++i) {
         const auto& p = route[std::min(route.size() - 1, static_cast<std::size_t>(i % 20))].pose().position();
@@ -125,8 +137,7 @@ int bench_service(const Args& args) {
         robot.pose().position().y(p.y());
         auto t0 = BenchClock::now();
         const auto r = client.plan(robot, pose(goal), 0.2f, 10s);
-        reuse.rtt.push_back(micros(t0, BenchClock::now()));
-        reuse.planning.push_back(planning_us(r));
+        reuse.add(micros(t0, BenchClock::now()), r, planning_us(r));
         if (paced) std::this_thread::sleep_for(500ms);
       }
       for (int i = 0; i < std::min(n, 40); ++i) {
@@ -142,8 +153,7 @@ int bench_service(const Args& args) {
         std::this_thread::sleep_for(paced ? 500ms : 30ms);  // let it reach the server first
         auto t0 = BenchClock::now();
         const auto r = client.plan(pose(start), pose(goal), 0.2f, 10s);
-        replan.rtt.push_back(micros(t0, BenchClock::now()));
-        replan.planning.push_back(planning_us(r));
+        replan.add(micros(t0, BenchClock::now()), r, planning_us(r));
       }
       series.push_back(reuse);
       series.push_back(replan);
@@ -171,18 +181,19 @@ int bench_service(const Args& args) {
           .field("planning_p50_us", quantile(s.planning, 0.5))
           .field("dds_p50_us", quantile(dds, 0.5))
           .field("dds_p95_us", quantile(dds, 0.95))
+          .field("other_reason", s.other_reason)
           .end_object();
     }
     j.end_array().end_object();
     std::cout << "\n";
   } else {
-    std::printf("%-12s %6s %12s %12s %14s %12s\n", "case", "n", "rtt p50 [us]", "rtt p95 [us]", "planning p50",
-                "dds p50");
+    std::printf("%-12s %6s %12s %12s %14s %12s %13s\n", "case", "n", "rtt p50 [us]", "rtt p95 [us]", "planning p50",
+                "dds p50", "other reason");
     for (const auto& s : series) {
       std::vector<double> dds;
       for (std::size_t i = 0; i < s.rtt.size(); ++i) dds.push_back(s.rtt[i] - s.planning[i]);
-      std::printf("%-12s %6zu %12.1f %12.1f %14.1f %12.1f\n", s.name.c_str(), s.rtt.size(), quantile(s.rtt, 0.5),
-                  quantile(s.rtt, 0.95), quantile(s.planning, 0.5), quantile(dds, 0.5));
+      std::printf("%-12s %6zu %12.1f %12.1f %14.1f %12.1f %13zu\n", s.name.c_str(), s.rtt.size(), quantile(s.rtt, 0.5),
+                  quantile(s.rtt, 0.95), quantile(s.planning, 0.5), quantile(dds, 0.5), s.other_reason);
     }
   }
   return rc;

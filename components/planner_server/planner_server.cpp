@@ -19,6 +19,7 @@
 
 #include "alphanav/planner_core/replanning_policy.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 
@@ -27,11 +28,69 @@ namespace alphanav::components {
 using namespace planner_core;
 
 namespace {
-// Error codes beyond planner_core's, for requests that never reach a planner.
-constexpr std::uint8_t kNoCostmap = 20;
-constexpr std::uint8_t kStaleCostmap = 21;
-constexpr std::uint8_t kBadRequest = 22;
-constexpr std::uint8_t kMapTooLarge = 23;
+namespace codes = ros_conversions::stats_codes;
+
+// The wire's error codes are planner_core's, then the server's own for
+// requests that never reach a planner; the core keeps its numbers, and this
+// is where the two are held equal.
+static_assert(static_cast<std::uint8_t>(ErrorCode::kNone) == codes::ERROR_NONE);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kStartOutsideMap) == codes::ERROR_START_OUTSIDE_MAP);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOutsideMap) == codes::ERROR_GOAL_OUTSIDE_MAP);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kStartOccupied) == codes::ERROR_START_OCCUPIED);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOccupied) == codes::ERROR_GOAL_OCCUPIED);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kNoPath) == codes::ERROR_NO_PATH);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kTimeout) == codes::ERROR_TIMEOUT);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kInvalidMap) == codes::ERROR_INVALID_MAP);
+
+// A switch, so a new core code without a wire constant is a -Wswitch warning.
+std::uint8_t wire_error(ErrorCode e) {
+  switch (e) {
+    case ErrorCode::kNone:
+    case ErrorCode::kStartOutsideMap:
+    case ErrorCode::kGoalOutsideMap:
+    case ErrorCode::kStartOccupied:
+    case ErrorCode::kGoalOccupied:
+    case ErrorCode::kNoPath:
+    case ErrorCode::kTimeout:
+    case ErrorCode::kInvalidMap:
+      return static_cast<std::uint8_t>(e);  // equal by the static_asserts above
+  }
+  return codes::ERROR_INVALID_MAP;  // not reached: every enumerator is listed
+}
+
+std::uint8_t wire_reason(Reason r) {
+  switch (r) {
+    case Reason::kInitial:
+      return codes::REASON_INITIAL;
+    case Reason::kReplan:
+      return codes::REASON_REPLAN;
+    case Reason::kReuse:
+      return codes::REASON_REUSE;
+    case Reason::kDeviation:
+      return codes::REASON_DEVIATION;
+    case Reason::kError:
+      return codes::REASON_ERROR;
+  }
+  return codes::REASON_UNKNOWN;
+}
+
+std::uint8_t wire_algorithm(Algorithm a) {
+  switch (a) {
+    case Algorithm::kDStarLite:
+      return codes::ALGORITHM_DSTAR_LITE;
+    case Algorithm::kAStar:
+      return codes::ALGORITHM_ASTAR;
+    case Algorithm::kDijkstra:
+      return codes::ALGORITHM_DIJKSTRA;
+  }
+  return codes::ALGORITHM_UNKNOWN;
+}
+
+// The server's own error codes.
+constexpr std::uint8_t kNoCostmap = codes::ERROR_NO_COSTMAP;
+constexpr std::uint8_t kStaleCostmap = codes::ERROR_STALE_COSTMAP;
+constexpr std::uint8_t kBadRequest = codes::ERROR_BAD_REQUEST;
+constexpr std::uint8_t kMapTooLarge = codes::ERROR_MAP_TOO_LARGE;
 
 struct RequestError {
   std::uint8_t code;
@@ -85,6 +144,7 @@ class PlannerServer : public runtime::Node {
     const auto path_topic = declare_parameter<std::string>("path_topic", "plan");
     const auto stats_topic = declare_parameter<std::string>("stats_topic", "planner/stats");
     algorithm_ = algorithm_name(c.algorithm);
+    algorithm_code_ = wire_algorithm(c.algorithm);
     policy_.emplace(c);
 
     path_pub_ = create_publisher<nav_msgs::msg::Path>(path_topic, runtime::QoS::default_profile());
@@ -153,11 +213,11 @@ class PlannerServer : public runtime::Node {
     const auto s = costmap_->world_to_cell(req.start().pose().position().x(), req.start().pose().position().y());
     const auto g = costmap_->world_to_cell(req.goal().pose().position().x(), req.goal().pose().position().y());
     if (!s)
-      return RequestError{static_cast<std::uint8_t>(ErrorCode::kStartOutsideMap), "start_outside_map",
+      return RequestError{codes::ERROR_START_OUTSIDE_MAP, "start_outside_map",
                           "start (" + std::to_string(req.start().pose().position().x()) + ", " +
                               std::to_string(req.start().pose().position().y()) + ") is outside the costmap"};
     if (!g)
-      return RequestError{static_cast<std::uint8_t>(ErrorCode::kGoalOutsideMap), "goal_outside_map",
+      return RequestError{codes::ERROR_GOAL_OUTSIDE_MAP, "goal_outside_map",
                           "goal (" + std::to_string(req.goal().pose().position().x()) + ", " +
                               std::to_string(req.goal().pose().position().y()) + ") is outside the costmap"};
     start = *s;
@@ -170,7 +230,7 @@ class PlannerServer : public runtime::Node {
     stats.header().stamp(ros_conversions::now());
     stats.header().frame_id(frame_);
     stats.request_id(++requests_);
-    stats.algorithm(algorithm_);
+    ros_conversions::set_algorithm(stats, algorithm_code_);
     res.plan().header().frame_id(frame_);
     res.plan().header().stamp(stats.header().stamp());
     Cell start, goal;
@@ -179,7 +239,7 @@ class PlannerServer : public runtime::Node {
     } else {
       const SnapshotChange change = snapshots_.since(policy_->exact_revision());
       const PolicyResult r = policy_->request(*costmap_, start, goal, req.tolerance(), &change);
-      stats.reason(reason_name(r.stats.reason));
+      ros_conversions::set_reason(stats, wire_reason(r.stats.reason));
       stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
       stats.compared_cells(static_cast<std::uint32_t>(r.stats.compared_cells));
       stats.expanded(r.stats.expanded);
@@ -189,12 +249,12 @@ class PlannerServer : public runtime::Node {
       stats.search_us(r.stats.search_us);
       stats.extract_us(r.stats.extract_us);
       if (r.stats.reason == Reason::kReplan)
-        stats.repair(r.stats.fallback             ? "new_plan"
-                     : r.stats.guided             ? "guided"
-                     : algorithm_ == "dstar_lite" ? "dstar_lite"
-                                                  : "search");
+        ros_conversions::set_repair(stats, r.stats.fallback                                 ? codes::REPAIR_NEW_PLAN
+                                           : r.stats.guided                                 ? codes::REPAIR_GUIDED
+                                           : algorithm_code_ == codes::ALGORITHM_DSTAR_LITE ? codes::REPAIR_DSTAR_LITE
+                                                                                            : codes::REPAIR_SEARCH);
       if (r.stats.reason == Reason::kError) {
-        fail(stats, {static_cast<std::uint8_t>(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
+        fail(stats, {wire_error(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
       } else {
         fill_path(req, r.path, res.plan());
         stats.path_cost(r.stats.path_cost);
@@ -207,7 +267,7 @@ class PlannerServer : public runtime::Node {
   }
 
   void fail(alphanav_msgs::msg::PlannerStats& stats, const RequestError& e) {
-    stats.reason("error");
+    ros_conversions::set_reason(stats, codes::REASON_ERROR);
     stats.error_code(e.code);
     stats.error_message(e.message);
     if (logged_causes_.insert(e.cause).second) logger().warn("plan request failed: " + e.message);
@@ -254,6 +314,7 @@ class PlannerServer : public runtime::Node {
 
   std::optional<ReplanningPolicy> policy_;
   std::string algorithm_;
+  std::uint8_t algorithm_code_ = codes::ALGORITHM_UNKNOWN;
   std::size_t max_cells_ = 0;
   double costmap_timeout_ = 5.0;
   ros_conversions::OccupancyEncoding encoding_ = ros_conversions::OccupancyEncoding::kNav2Costmap;

@@ -2,3 +2,5 @@
 add_library(alphanav_ros_conversions STATIC src/conversions.cpp)
 target_include_directories(alphanav_ros_conversions PUBLIC include)
 target_link_libraries(alphanav_ros_conversions PUBLIC alphanav_msgs alphanav_map_io alphanav_clock PRIVATE alphanav_warnings)
+# The codes alphanav_msgs/PlannerStats carries and their texts.
+target_sources(alphanav_ros_conversions PRIVATE src/planner_stats.cpp)

@@ -34,6 +34,7 @@
 #include "alphanav/map_io/map_io.hpp"
 #include "alphanav/planner_core/map_accuracy.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 
@@ -159,19 +160,24 @@ class RunRecorder : public runtime::Node {
 
   void write_report() const {
     const auto acc = accuracy();
-    std::map<std::string, std::size_t> count{
-        {"initial", 0}, {"replan", 0}, {"reuse", 0}, {"deviation", 0}, {"error", 0}};
+    namespace codes = ros_conversions::stats_codes;
+    // Counted by code; the report names each by its text, as the wire does.
+    std::map<std::string, std::size_t> count;
+    for (const auto code : {codes::REASON_INITIAL, codes::REASON_REPLAN, codes::REASON_REUSE, codes::REASON_DEVIATION,
+                            codes::REASON_ERROR})
+      count[ros_conversions::reason_text(code)] = 0;
     std::map<std::string, std::pair<double, double>> time_by_reason;  // total, max [us]
     double total = 0, max = 0;
     std::size_t no_search = 0;
     for (const auto& s : plans_) {
-      ++count[s.reason()];
+      const std::string reason = ros_conversions::reason_text(s.reason_code());
+      ++count[reason];
       // A repair that expanded nothing: D* Lite proved the change irrelevant to the path.
-      no_search += s.reason() == "replan" && s.expanded() == 0;
+      no_search += s.reason_code() == codes::REASON_REPLAN && s.expanded() == 0;
       const double us = total_us(s);
       total += us;
       max = std::max(max, us);
-      auto& t = time_by_reason[s.reason()];
+      auto& t = time_by_reason[reason];
       t.first += us;
       t.second = std::max(t.second, us);
     }
@@ -233,8 +239,9 @@ class RunRecorder : public runtime::Node {
       j.begin_object();
       j.field("t", ros_conversions::to_seconds(s.header().stamp()) - start_);
       j.field("request_id", static_cast<std::size_t>(s.request_id()));
-      j.field("reason", s.reason()).field("algorithm", s.algorithm());
-      if (!s.repair().empty()) j.field("repair", s.repair());
+      j.field("reason", ros_conversions::reason_text(s.reason_code()))
+          .field("algorithm", ros_conversions::algorithm_text(s.algorithm_code()));
+      if (s.repair_code() != codes::REPAIR_NONE) j.field("repair", ros_conversions::repair_text(s.repair_code()));
       j.field("changed_cells", static_cast<std::size_t>(s.changed_cells()));
       j.field("compared_cells", static_cast<std::size_t>(s.compared_cells()));
       j.field("expanded", static_cast<std::size_t>(s.expanded()));
@@ -243,7 +250,10 @@ class RunRecorder : public runtime::Node {
       j.field("search_us", s.search_us()).field("extract_us", s.extract_us());
       j.field("total_us", total_us(s));
       j.field("path_cost", s.path_cost()).field("path_length_m", s.path_length());
-      if (s.error_code() != 0) j.field("error", s.error_message());
+      if (s.error_code() != codes::ERROR_NONE) {
+        j.field("error", s.error_message());
+        j.field("error_code", static_cast<std::size_t>(s.error_code()));
+      }
       j.end_object();
     }
     j.end_array();

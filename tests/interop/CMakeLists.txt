@@ -11,7 +11,9 @@ endif()
 set(cyclone_types
   builtin_interfaces/msg/Time std_msgs/msg/Header std_msgs/msg/String
   geometry_msgs/msg/Point geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
-  nav_msgs/msg/MapMetaData nav_msgs/msg/OccupancyGrid)
+  nav_msgs/msg/MapMetaData nav_msgs/msg/OccupancyGrid
+  # Not exchanged: built so idlc proves it reads the constants module (PlannerStats_Constants) too.
+  alphanav_msgs/msg/PlannerStats)
 set(gen "${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen")
 # IDL identifiers may not collide with a keyword case-insensitively, so idlc
 # rejects rosidl's `struct String`; the IDL 4 escape `_String` names the same

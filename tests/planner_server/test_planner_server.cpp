@@ -13,6 +13,7 @@
 
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "planner_server/planner_client.hpp"
 
@@ -230,5 +231,55 @@ TEST_CASE("planner_server serves concurrent requests in order and loses none beh
   for (auto& t : callers) t.join();
   CHECK(answered == 6);
   for (std::size_t n = 1; n <= 6; ++n) CHECK(h.stats_of(n).request_id() == n);
+  server->stop();
+}
+
+TEST_CASE("planner_server: the stats carry reason, algorithm, repair and error as codes beside their texts") {
+  namespace codes = ros_conversions::stats_codes;
+  Harness h;
+  auto costmap = open_costmap();
+  h.publish(costmap);
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options());
+  server->start();
+  REQUIRE(h.client->wait_for_service(10s));
+  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  std::size_t n = 0;
+  auto agree = [](const alphanav_msgs::msg::PlannerStats& s) {
+    CHECK(s.reason() == ros_conversions::reason_text(s.reason_code()));
+    CHECK(s.algorithm() == ros_conversions::algorithm_text(s.algorithm_code()));
+    CHECK(s.repair() == ros_conversions::repair_text(s.repair_code()));
+  };
+  // Until the latched costmap has arrived the answer is ERROR_NO_COSTMAP (deadline 10 s).
+  alphanav_msgs::msg::PlannerStats s;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  do {
+    h.plan(0.0, 0.0, 4.0, 2.0);
+    s = h.stats_of(++n);
+    agree(s);
+    if (s.error_code() == codes::ERROR_NO_COSTMAP) CHECK(s.reason_code() == codes::REASON_ERROR);
+  } while (s.error_code() == codes::ERROR_NO_COSTMAP && std::chrono::steady_clock::now() < deadline);
+  CHECK(s.reason_code() == codes::REASON_INITIAL);
+  CHECK(s.algorithm_code() == codes::ALGORITHM_DSTAR_LITE);
+  CHECK(s.repair_code() == codes::REPAIR_NONE);
+  CHECK(s.error_code() == codes::ERROR_NONE);
+  // A wall across the straight line: answered, once the server has it, by the guided repair.
+  for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
+  h.publish(costmap);
+  do {
+    h.plan(0.0, 0.0, 4.0, 2.0);
+    s = h.stats_of(++n);
+    agree(s);
+  } while (s.reason_code() == codes::REASON_REUSE && std::chrono::steady_clock::now() < deadline + 10s);
+  CHECK(s.reason_code() == codes::REASON_REPLAN);
+  CHECK(s.repair_code() == codes::REPAIR_GUIDED);
+  // Errors: the core's code, and the server's own.
+  h.plan(-5, 0, 1, 1);
+  s = h.stats_of(++n);
+  agree(s);
+  CHECK(s.reason_code() == codes::REASON_ERROR);
+  CHECK(s.error_code() == codes::ERROR_START_OUTSIDE_MAP);
+  h.plan(0, 0, 1, 1, 0.0f, "odom");
+  s = h.stats_of(++n);
+  CHECK(s.error_code() == codes::ERROR_BAD_REQUEST);
   server->stop();
 }
