@@ -7,3 +7,4 @@ add_library(alphanav_hardware STATIC src/tb6612.cpp src/gpiod_lines.cpp src/ir_s
             src/sim_hardware.cpp)
 target_include_directories(alphanav_hardware PUBLIC include)
 target_link_libraries(alphanav_hardware PUBLIC Threads::Threads PRIVATE PkgConfig::GPIODCXX alphanav_warnings)
+add_subdirectory(sim_world)

@@ -18,11 +18,12 @@
 #include <map>
 #include <optional>
 
-#include "alphanav/planner_core/costmap_layers.hpp"
+#include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/tf_buffer/transform_buffer.hpp"
+#include "pose_history.hpp"
 
 namespace alphanav::components {
 
@@ -36,17 +37,6 @@ runtime::QoS qos_named(const std::string& name) {
   return runtime::QoS::default_profile();
 }
 
-Eigen::Isometry3d mount_transform(const std::vector<double>& xyz, const std::vector<double>& rpy) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]));
-  t.rotate(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
-  // camera_link (x forward, y left, z up) → its optical frame (REP-103: x right, y down, z forward).
-  Eigen::Matrix3d optical;
-  optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  t.rotate(Eigen::Quaterniond(optical));
-  return t;
-}
 }  // namespace
 
 class CostmapBuilder : public runtime::Node {
@@ -72,7 +62,7 @@ class CostmapBuilder : public runtime::Node {
                                                             {"camera_link roll, pitch, yaw [rad]"});
     if (xyz.size() != 3 || rpy.size() != 3)
       throw runtime::ParameterError("node " + fqn() + ": camera_mount.xyz and camera_mount.rpy need 3 numbers each");
-    base_T_camera_ = mount_transform(xyz, rpy);
+    base_T_camera_ = costmap_2d::optical_in_base({xyz[0], xyz[1], xyz[2]}, {rpy[0], rpy[1], rpy[2]});
     const auto pose_source = declare_parameter<std::string>(
         "pose_source", "tf", {"robot pose from /tf or an Odometry topic", {}, {}, {"tf", "odom"}});
     const auto odom_topic = declare_parameter<std::string>("odom_topic", "odom");
@@ -85,7 +75,7 @@ class CostmapBuilder : public runtime::Node {
     const double resolution = declare_parameter("resolution", 0.05, {"[m/cell]", 0.005, 10.0, {}});
     const double origin_x = declare_parameter("origin_x", -5.0, {"[m]"});
     const double origin_y = declare_parameter("origin_y", -5.0, {"[m]"});
-    planner_core::LayersParams lp;
+    costmap_2d::LayersParams lp;
     auto& ob = lp.obstacles;
     ob.min_range = declare_parameter("min_range", ob.min_range, {"[m]", 0.0, 100.0, {}});
     ob.max_range = declare_parameter("max_range", ob.max_range, {"[m]", 0.01, 100.0, {}});
@@ -148,8 +138,8 @@ class CostmapBuilder : public runtime::Node {
         info_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::CameraInfo& c) { on_camera_info(c); });
     depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
         depth_topic, qos_named(depth_qos), [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
-    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf", runtime::QoS::default_profile(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, false); });
+    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile(),
+                                                            [this](const tf2_msgs::msg::TFMessage& m) { on_tf(m); });
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf_static", runtime::QoS::latched(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, true); });
     if (pose_source == "odom")
@@ -191,8 +181,51 @@ class CostmapBuilder : public runtime::Node {
   }
 
   void on_camera_info(const sensor_msgs::msg::CameraInfo& c) {
-    intrinsics_ = planner_core::PinholeIntrinsics{
+    intrinsics_ = costmap_2d::PinholeIntrinsics{
         static_cast<int>(c.width()), static_cast<int>(c.height()), c.k()[0], c.k()[4], c.k()[2], c.k()[5]};
+  }
+
+  void on_tf(const tf2_msgs::msg::TFMessage& m) {
+    tf_.set(m, false);
+    for (const auto& t : m.transforms())
+      if (strip_slash(t.child_frame_id()) == strip_slash(base_frame_))
+        record_pose(ros_conversions::to_seconds(t.header().stamp()));
+  }
+
+  // The robot's pose at `stamp`, the stamp of a new transform of the robot base, into the history.
+  void record_pose(double stamp) {
+    try {
+      const Eigen::Isometry3d map_T_base = tf_.lookup(global_frame_, base_frame_, stamp, transform_tolerance_);
+      if (map_T_base.matrix().allFinite()) poses_.add(stamp, map_T_base);
+    } catch (const tf_buffer::TransformError&) {
+      // Not connected yet (or a stale link): on_depth reports it for the frames it costs.
+    }
+  }
+
+  static std::string strip_slash(const std::string& frame) {
+    return !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+  }
+
+  // map_T_base at the image's `stamp`: from the pose history (the pose when the
+  // frame was taken, however late it arrived); while the history is empty, the
+  // transform buffer's newest (which also names what is missing).
+  Eigen::Isometry3d pose_at(double stamp) const {
+    Eigen::Isometry3d map_T_base;
+    switch (poses_.at(stamp, transform_tolerance_, map_T_base)) {
+      case PoseHistory::Lookup::kOk:
+        return map_T_base;
+      case PoseHistory::Lookup::kEmpty:
+        return tf_.lookup(global_frame_, base_frame_, stamp, transform_tolerance_);
+      case PoseHistory::Lookup::kTooOld:
+        throw tf_buffer::TransformError("the frame's stamp " + std::to_string(stamp) +
+                                        " s is older than the pose history (oldest " + std::to_string(poses_.oldest()) +
+                                        " s)");
+      case PoseHistory::Lookup::kTooNew:
+        break;
+    }
+    throw tf_buffer::TransformError("the newest robot pose is " + std::to_string(stamp - poses_.newest()) +
+                                    " s old at the frame's stamp (transform_tolerance " +
+                                    std::to_string(transform_tolerance_) + " s)");
   }
 
   void on_odom(const nav_msgs::msg::Odometry& o) {
@@ -201,14 +234,15 @@ class CostmapBuilder : public runtime::Node {
     t.translate(Eigen::Vector3d(p.position().x(), p.position().y(), p.position().z()));
     t.rotate(Eigen::Quaterniond(p.orientation().w(), p.orientation().x(), p.orientation().y(), p.orientation().z())
                  .normalized());
-    tf_.set(o.header().frame_id(), o.child_frame_id().empty() ? base_frame_ : o.child_frame_id(), t,
-            ros_conversions::to_seconds(o.header().stamp()), false);
+    const std::string child = o.child_frame_id().empty() ? base_frame_ : o.child_frame_id();
+    tf_.set(o.header().frame_id(), child, t, ros_conversions::to_seconds(o.header().stamp()), false);
+    if (strip_slash(child) == strip_slash(base_frame_)) record_pose(ros_conversions::to_seconds(o.header().stamp()));
   }
 
   void on_depth(const sensor_msgs::msg::Image& im) {
     if (!layers_) return drop("no_map", "no static map received yet on the map topic");
     if (!intrinsics_) return drop("no_camera_info", "no camera_info received yet");
-    planner_core::DepthImage d;
+    costmap_2d::DepthImage d;
     d.width = static_cast<int>(im.width());
     d.height = static_cast<int>(im.height());
     d.step = im.step();
@@ -216,17 +250,17 @@ class CostmapBuilder : public runtime::Node {
     d.big_endian = im.is_bigendian() != 0;
     d.depth_scale = depth_scale_;
     if (im.encoding() == "16UC1" || im.encoding() == "mono16")
-      d.encoding = planner_core::DepthEncoding::k16UC1;
+      d.encoding = costmap_2d::DepthEncoding::k16UC1;
     else if (im.encoding() == "32FC1")
-      d.encoding = planner_core::DepthEncoding::k32FC1;
+      d.encoding = costmap_2d::DepthEncoding::k32FC1;
     else
       return drop("encoding", "encoding '" + im.encoding() + "' (expected 16UC1 or 32FC1)");
-    const std::string bad = planner_core::validate_depth(d, im.data().size(), *intrinsics_);
+    const std::string bad = costmap_2d::validate_depth(d, im.data().size(), *intrinsics_);
     if (!bad.empty()) return drop("malformed", bad);
     const double stamp = ros_conversions::to_seconds(im.header().stamp());
     Eigen::Isometry3d map_T_base, base_T_cam = base_T_camera_;
     try {
-      map_T_base = tf_.lookup(global_frame_, base_frame_, stamp, transform_tolerance_);
+      map_T_base = pose_at(stamp);
       if (camera_from_tf_) base_T_cam = tf_.lookup(base_frame_, im.header().frame_id(), stamp, transform_tolerance_);
     } catch (const tf_buffer::TransformError& e) {
       return drop("pose", e.what());
@@ -281,10 +315,11 @@ class CostmapBuilder : public runtime::Node {
   double depth_scale_ = 0.001, transform_tolerance_ = 0.5;
   bool camera_from_tf_ = false;
   Eigen::Isometry3d base_T_camera_;
-  planner_core::LayersParams params_;
-  std::optional<planner_core::CostmapLayers> layers_;
-  std::optional<planner_core::PinholeIntrinsics> intrinsics_;
+  costmap_2d::LayersParams params_;
+  std::optional<costmap_2d::CostmapLayers> layers_;
+  std::optional<costmap_2d::PinholeIntrinsics> intrinsics_;
   tf_buffer::TransformBuffer tf_;
+  PoseHistory poses_;  // map_T_base by stamp: each frame is projected with the pose it was taken at
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;
   double update_ms_last_ = 0, update_ms_total_ = 0, update_ms_max_ = 0;  // [ms] wall time per depth frame
