@@ -106,6 +106,8 @@ alphanav_add_catch_test(test_costmap_builder_late_frames SOURCES costmap/test_co
 # --- planner service ----------------------------------------------------------------
 alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp
   LIBS alphanav_components alphanav_planner_client)
+alphanav_add_catch_test(test_planner_stats SOURCES ros_conversions/test_planner_stats.cpp
+  LIBS alphanav_ros_conversions alphanav_planner_core)
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)
 target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warnings)
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh
@@ -116,6 +118,7 @@ alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner
 alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/test_tb6612.cpp
   LIBS alphanav_step_controller)
 alphanav_add_catch_test(test_motor_component SOURCES motor/test_motor_component.cpp LIBS alphanav_components alphanav_hardware)
+target_compile_definitions(test_motor_component PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # --- simulation -------------------------------------------------------------------
 alphanav_add_catch_test(test_simulator SOURCES sim/test_simulator.cpp sim/test_odometry_drift.cpp sim/test_obstacle_schedule.cpp

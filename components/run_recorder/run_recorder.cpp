@@ -1,12 +1,15 @@
 // run_recorder: watches a run and writes, at shutdown, `run_report.json` and
-// `run.png`. The report: reached (from navigator/result), duration, distance
-// driven (ground truth), plan requests by reason with planning time total and
-// max and every request's stats (planner/stats), the costmap builder's update
-// time (costmap/stats), this process' CPU time and peak RSS, and the map
-// accuracy: the costmap's lethal cells against the true world's obstacles
-// (walls and dropped boxes, from sim/world) inside the area the camera saw
-// along the true trajectory. The picture: the true world, the costmap as seen,
-// every planned path, the driven trajectory and the dropped obstacles.
+// `run.png` into output_dir (created if missing; `alphanav run --output DIR`
+// sets it). A report that cannot be written fails the shutdown, so the run
+// exits non-zero. The report: reached (from navigator/result), duration,
+// distance driven (ground truth), plan requests by reason with planning time
+// total and max and every request's stats (planner/stats), the costmap
+// builder's update time (costmap/stats), this process' CPU time and peak RSS,
+// and the map accuracy: the costmap's lethal cells against the true world's
+// obstacles (walls and dropped boxes, from sim/world) inside the area the
+// camera saw along the true trajectory. The picture: the true world, the
+// costmap as seen, every planned path, the driven trajectory and the dropped
+// obstacles.
 #include <alphanav_msgs/msg/CostmapStats.h>
 #include <alphanav_msgs/msg/NavigationResult.h>
 #include <alphanav_msgs/msg/PlannerStats.h>
@@ -14,10 +17,14 @@
 #include <nav_msgs/msg/Odometry.h>
 #include <nav_msgs/msg/Path.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -26,6 +33,7 @@
 #include "alphanav/json/json_writer.hpp"
 #include "alphanav/map_io/map_io.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/sim_world/map_accuracy.hpp"
@@ -36,7 +44,8 @@ class RunRecorder : public runtime::Node {
  public:
   explicit RunRecorder(runtime::NodeOptions options) : Node(std::move(options)) {
     const auto world = declare_parameter<std::string>("world_yaml", "", {"the true world (map_server .yaml)"});
-    output_dir_ = declare_parameter<std::string>("output_dir", ".", {"where run_report.json and run.png go"});
+    output_dir_ = declare_parameter<std::string>(
+        "output_dir", ".", {"where run_report.json and run.png go (created if missing; alphanav run --output)"});
     camera_hfov_ =
         declare_parameter("camera_hfov", 1.52, {"[rad] horizontal field of view (D435 depth: 87 deg)", 0.1, 6.28, {}});
     camera_range_ = declare_parameter("camera_range", 3.0,
@@ -46,6 +55,10 @@ class RunRecorder : public runtime::Node {
                                        50.0,
                                        {}});
     if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
+    if (output_dir_.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'output_dir' is empty");
+    // Now, not at shutdown: a run whose report could not be written is a run lost.
+    if (const auto problem = prepare_output_dir(output_dir_))
+      throw runtime::ConfigError("node " + fqn() + ": output_dir '" + output_dir_ + "': " + *problem);
     try {
       truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
     } catch (const map_io::MapFileError& e) {
@@ -100,16 +113,30 @@ class RunRecorder : public runtime::Node {
     // The navigator publishes its result just before it asks for the shutdown:
     // give the message a moment to arrive (a run stopped by a signal has none).
     cv_.wait_for(lock, std::chrono::milliseconds(500), [&] { return result_.has_value(); });
+    // A failure propagates: the container logs it and the run exits non-zero.
     try {
       write_report();
       write_image();
-      logger().info("wrote " + output_dir_ + "/run_report.json and " + output_dir_ + "/run.png");
     } catch (const std::exception& e) {
-      logger().error(std::string("cannot write the run report: ") + e.what());
+      throw std::runtime_error(std::string("cannot write the run report: ") + e.what());
     }
+    logger().info("wrote " + report_path() + " and " + image_path());
   }
 
  private:
+  std::string report_path() const { return output_dir_ + "/run_report.json"; }
+  std::string image_path() const { return output_dir_ + "/run.png"; }
+
+  /// Creates `dir` (and its parents) if missing; why it is not a writable folder, or nothing.
+  static std::optional<std::string> prepare_output_dir(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return "cannot create it: " + ec.message();
+    if (!std::filesystem::is_directory(dir, ec)) return std::string("is not a folder");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) return std::string("cannot write into it: ") + std::strerror(errno);
+    return std::nullopt;
+  }
+
   // [s] the navigator's time to its goal, else (a run stopped by a signal) since this node started.
   double duration_s() const {
     return result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_;
@@ -132,19 +159,24 @@ class RunRecorder : public runtime::Node {
 
   void write_report() const {
     const auto acc = accuracy();
-    std::map<std::string, std::size_t> count{
-        {"initial", 0}, {"replan", 0}, {"reuse", 0}, {"deviation", 0}, {"error", 0}};
+    namespace codes = ros_conversions::stats_codes;
+    // Counted by code; the report names each by its text, as the wire does.
+    std::map<std::string, std::size_t> count;
+    for (const auto code : {codes::REASON_INITIAL, codes::REASON_REPLAN, codes::REASON_REUSE, codes::REASON_DEVIATION,
+                            codes::REASON_ERROR})
+      count[ros_conversions::reason_text(code)] = 0;
     std::map<std::string, std::pair<double, double>> time_by_reason;  // total, max [us]
     double total = 0, max = 0;
     std::size_t no_search = 0;
     for (const auto& s : plans_) {
-      ++count[s.reason()];
+      const std::string reason = ros_conversions::reason_text(s.reason_code());
+      ++count[reason];
       // A repair that expanded nothing: D* Lite proved the change irrelevant to the path.
-      no_search += s.reason() == "replan" && s.expanded() == 0;
+      no_search += s.reason_code() == codes::REASON_REPLAN && s.expanded() == 0;
       const double us = total_us(s);
       total += us;
       max = std::max(max, us);
-      auto& t = time_by_reason[s.reason()];
+      auto& t = time_by_reason[reason];
       t.first += us;
       t.second = std::max(t.second, us);
     }
@@ -152,8 +184,10 @@ class RunRecorder : public runtime::Node {
     getrusage(RUSAGE_SELF, &ru);
     const double cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
                          static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
-    std::ofstream out(output_dir_ + "/run_report.json");
-    if (!out) throw std::runtime_error("cannot write " + output_dir_ + "/run_report.json");
+    // Recreated if it went away during the run.
+    if (const auto problem = prepare_output_dir(output_dir_)) throw std::runtime_error(output_dir_ + ": " + *problem);
+    std::ofstream out(report_path());
+    if (!out) throw std::runtime_error("cannot open " + report_path() + ": " + std::strerror(errno));
     json::JsonWriter j(out);
     j.begin_object();
     j.field("reached", result_ && result_->reached());
@@ -204,8 +238,9 @@ class RunRecorder : public runtime::Node {
       j.begin_object();
       j.field("t", ros_conversions::to_seconds(s.header().stamp()) - start_);
       j.field("request_id", static_cast<std::size_t>(s.request_id()));
-      j.field("reason", s.reason()).field("algorithm", s.algorithm());
-      if (!s.repair().empty()) j.field("repair", s.repair());
+      j.field("reason", ros_conversions::reason_text(s.reason_code()))
+          .field("algorithm", ros_conversions::algorithm_text(s.algorithm_code()));
+      if (s.repair_code() != codes::REPAIR_NONE) j.field("repair", ros_conversions::repair_text(s.repair_code()));
       j.field("changed_cells", static_cast<std::size_t>(s.changed_cells()));
       j.field("compared_cells", static_cast<std::size_t>(s.compared_cells()));
       j.field("expanded", static_cast<std::size_t>(s.expanded()));
@@ -214,12 +249,17 @@ class RunRecorder : public runtime::Node {
       j.field("search_us", s.search_us()).field("extract_us", s.extract_us());
       j.field("total_us", total_us(s));
       j.field("path_cost", s.path_cost()).field("path_length_m", s.path_length());
-      if (s.error_code() != 0) j.field("error", s.error_message());
+      if (s.error_code() != codes::ERROR_NONE) {
+        j.field("error", s.error_message());
+        j.field("error_code", static_cast<std::size_t>(s.error_code()));
+      }
       j.end_object();
     }
     j.end_array();
     j.end_object();
     out << "\n";
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + report_path() + ": the write failed");
     summary(count, no_search, total, max, acc);
   }
 
@@ -288,7 +328,7 @@ class RunRecorder : public runtime::Node {
                        static_cast<std::size_t>(x / f)) *
                           3 +
                       static_cast<std::size_t>(k)];
-    map_io::write_png(output_dir_ + "/run.png", big);
+    map_io::write_png(image_path(), big);
   }
 
   planner_core::Costmap truth_, static_truth_;
