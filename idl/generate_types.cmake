@@ -5,14 +5,16 @@
 # definition of each type.
 #   -DIDL_DIR=  folder holding pkg/msg/X.idl     -DOUT_DIR=  generated tree
 #   -DSCRATCH=  scratch folder                    -DIDL_FILES= ;-list of pkg/kind/X.idl
-file(REMOVE_RECURSE "${SCRATCH}")
-file(MAKE_DIRECTORY "${SCRATCH}")
+file(REMOVE_RECURSE "${SCRATCH}" "${SCRATCH}.tmp")
+file(MAKE_DIRECTORY "${SCRATCH}" "${SCRATCH}.tmp")
 set(abs_files "")
 foreach(rel IN LISTS IDL_FILES)
   list(APPEND abs_files "${IDL_DIR}/${rel}")
 endforeach()
 execute_process(
-  COMMAND fastddsgen -typeros2 -cs -replace -I "${IDL_DIR}" -d "${SCRATCH}" ${abs_files}
+  # A temporary folder of this build's own: fastddsgen's default (/tmp) is shared, and two
+  # builds generating at once wrote each other's include paths into the headers.
+  COMMAND fastddsgen -typeros2 -cs -replace -t "${SCRATCH}.tmp" -I "${IDL_DIR}" -d "${SCRATCH}" ${abs_files}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 # fastddsgen 2.3 reports some parse errors only as a Java exception with exit 0.
 if(NOT rc EQUAL 0 OR err MATCHES "Exception|ERROR" OR out MATCHES "Exception|ERROR")

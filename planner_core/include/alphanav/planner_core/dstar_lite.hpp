@@ -60,9 +60,8 @@ class DStarLite : public IncrementalPlanner {
   /// plan() goes on past the start until its field covers every vertex with
   /// g + h(start, ·) < (1 + margin) · g(start): the cells a path up to that
   /// much dearer (by the heuristic) could cross. A change then finds more of
-  /// the field exact, and the guided search's bound elsewhere higher; measured
-  /// on the shared events, 0.02 about halves the p90 event replan and costs
-  /// the first plan 30–100 % more. 0 (the default): stop at the start.
+  /// the field exact, and the guided search's bound elsewhere higher, at the
+  /// price of a slower first plan. 0 (the default): stop at the start.
   /// Throws std::invalid_argument outside [0, 10].
   void set_field_margin(double margin);
   double field_margin() const { return field_margin_; }

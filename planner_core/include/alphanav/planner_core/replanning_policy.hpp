@@ -40,11 +40,9 @@ struct PolicyConfig {
   /// the path is then exactly optimal on the current costmap. false feeds
   /// only the cells above the threshold (the paper's rule, planning on a
   /// slightly stale picture of the noise). On a noisy costmap the catch-up is
-  /// dear: with fresh noise on 1 % of the cells in every event snapshot
-  /// (bench replan --noisy-events), D* Lite's event replans ran 0.3–0.6× as
-  /// fast as a new A* with it, 1.6–4.1× as fast without it (per-event
-  /// medians, tb3_sandbox / warehouse / 100by100_20): the noise's lowered
-  /// costs go through D* Lite's own repair, all over the map.
+  /// dear: the noise's lowered costs go through D* Lite's own repair, all over
+  /// the map (README, "On a noisy costmap", has the figures of
+  /// `bench replan --noisy-events`).
   bool catch_up_below_threshold = true;
   /// D* Lite repairs are usually far cheaper than a new search, but a change
   /// near the goal can cascade through most of the search tree. A repair that
@@ -57,18 +55,13 @@ struct PolicyConfig {
   /// repair_budget for the guided search. Its expansions stay below a new A*
   /// search's (its heuristic dominates the octile one), so finishing it is
   /// cheaper than the new plan; but the new plan renews the field, and the
-  /// next change then finds it exact. Measured on the shared events (bench
-  /// replan --guided-budget): 2 and 0 (never) cut the total event time on
-  /// warehouse and tb3 by a fifth to a third, 1 gives the better p50 and p90.
+  /// next change then finds it exact. Larger budgets (0: never) trade the
+  /// percentiles for total event time (`bench replan --guided-budget`; README).
   double guided_budget = 1.0;
   /// D* Lite's first search covers paths up to this fraction dearer than the
-  /// optimum (DStarLite::set_field_margin): slower first plans, faster repairs.
-  /// Measured on the shared events (bench replan --field-margin, three runs
-  /// each): 0.003 costs the first plan 1–9 % more expansions (tb3_sandbox,
-  /// warehouse, 100by100_20) and cuts the total event time by 37 % on
-  /// warehouse and 15 % on 100by100_20; the per-event speedup over A* rises
-  /// at the median (warehouse 5.3–5.7× → 6.0–8.3×), while the dearest events,
-  /// where the guided search runs out of budget, get 10–30 % dearer.
+  /// optimum (DStarLite::set_field_margin): slower first plans, faster repairs
+  /// (the default's trade, measured with `bench replan --field-margin`, is in
+  /// the README's planner_server parameters).
   double field_margin = 0.003;
   CostModel model;
   SearchLimits limits;

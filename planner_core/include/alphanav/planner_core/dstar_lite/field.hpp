@@ -11,8 +11,8 @@
 // dependent subtree is invalidated at once (g = ∞) before any lowering. The
 // paper raises one vertex per heap pop, interleaved with lowering in key
 // order; with a focusing heuristic a vertex near the robot is then re-lowered
-// from a neighbour whose own raise has not been queued yet, and raised again:
-// measured on the warehouse events, up to 25 raise/lower rounds per vertex.
+// from a neighbour whose own raise has not been queued yet, and raised again,
+// many rounds per vertex on a large map (README: "eager raises").
 // Invalidating is a stack walk without heap operations; then one lowering wave
 // settles each vertex once. LPA*'s invariants (rhs is the one-step lookahead,
 // the heap holds exactly the inconsistent vertices) hold from any g-values,

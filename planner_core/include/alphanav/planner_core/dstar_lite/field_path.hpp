@@ -1,7 +1,7 @@
 // The field's path from its start to the goal, kept while the field stays as
-// it was (Field::version): walking it costs a guided search that expands
-// nothing 100–300 µs on the warehouse map, twice (the intact test and the
-// path's tail); a lookup is a hash probe per step. Used by the guided search
+// it was (Field::version): walking it would cost a guided search that expands
+// nothing a walk of the whole path, twice (the intact test and the path's
+// tail), with two cache misses per cell; a lookup is a hash probe per step. Used by the guided search
 // only (built only with the guided repair on).
 #pragma once
 
