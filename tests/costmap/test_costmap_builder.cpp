@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "../sim_world/synthetic_depth.hpp"
+#include "../support/wait_until.hpp"
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
@@ -164,11 +165,8 @@ TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clear
   auto said = [&](const std::string& text) { return log.said(text); };
   // Images are best effort: send again until the drop shows in the log.
   auto eventually_said = [&](const std::string& text, const std::function<void()>& send) {
-    for (int i = 0; i < 40 && !said(text); ++i) {
-      send();
-      std::this_thread::sleep_for(100ms);
-    }
-    return said(text);
+    return test::repeat_until(
+        send, [&] { return said(text); }, 100ms, 30s);
   };
   CHECK(eventually_said("encoding '8UC1'", [&] {
     feed.send_tf(ros_conversions::now(), 0.0);
@@ -181,8 +179,10 @@ TEST_CASE("costmap_builder marks a box seen by a realsense-like camera and clear
   bad.step(1280);
   bad.data(std::vector<std::uint8_t>(200, 0));
   CHECK(eventually_said("bytes", [&] { feed.depth->publish(bad); }));
-  std::this_thread::sleep_for(1200ms);  // no /tf for longer than transform_tolerance
-  // so the pose is too old for these images
+  // No /tf for longer than transform_tolerance (1 s of node time), so the pose is too old
+  // for these images: a condition on the node clock, not a sleep.
+  const double last_tf = ros_conversions::to_seconds(ros_conversions::now());
+  REQUIRE(test::wait_until([&] { return ros_conversions::to_seconds(ros_conversions::now()) > last_tf + 1.2; }, 30s));
   CHECK(eventually_said("s old", [&] { feed.send_frame(with_box, ros_conversions::now()); }));
   CHECK(inbox.wait_for(1.02, 0.0, 0, 1s));  // still cleared: nothing bad was used
   builder->stop();
@@ -201,23 +201,20 @@ TEST_CASE("costmap_builder takes the pose from Odometry, and drops frames it can
   const auto cam = testing::camera_pose(1.0, 1.0, M_PI / 2);
   const auto frame = testing::render(k, cam, {{{0.9, 2.0, 0.0}, {1.1, 2.2, 0.2}}});
   // No camera_info yet: dropped, said once.
-  for (int i = 0; i < 40 && !said("no camera_info"); ++i) {
-    sensor_msgs::msg::Image im;
-    im.width(640);
-    im.height(480);
-    im.encoding("16UC1");
-    im.step(1280);
-    im.data(std::vector<std::uint8_t>(640 * 480 * 2, 0));
-    feed.depth->publish(im);
-    std::this_thread::sleep_for(100ms);
-  }
-  CHECK(said("no camera_info"));
+  CHECK(test::repeat_until(
+      [&] {
+        sensor_msgs::msg::Image im;
+        im.width(640);
+        im.height(480);
+        im.encoding("16UC1");
+        im.step(1280);
+        im.data(std::vector<std::uint8_t>(640 * 480 * 2, 0));
+        feed.depth->publish(im);
+      },
+      [&] { return said("no camera_info"); }, 100ms, 30s));
   // Frames with no odometry at all: the chain map -> base_link does not exist.
-  for (int i = 0; i < 40 && !said("does not connect"); ++i) {
-    feed.send_frame(frame, ros_conversions::now());
-    std::this_thread::sleep_for(100ms);
-  }
-  CHECK(said("does not connect"));
+  CHECK(test::repeat_until([&] { feed.send_frame(frame, ros_conversions::now()); },
+                           [&] { return said("does not connect"); }, 100ms, 30s));
   bool marked = false;
   for (int i = 0; i < 50 && !marked; ++i) {
     const auto stamp = ros_conversions::now();

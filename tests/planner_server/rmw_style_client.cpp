@@ -55,16 +55,17 @@ int main(int argc, char** argv) {
   DataWriter* writer = pub->create_datawriter(rq, wq);
   DataReader* reader = sub->create_datareader(rr, rqos);
   int rc = 1;
-  // Wait until the server's request reader and reply writer both match us.
-  for (int i = 0; i < 100; ++i) {
+  // Wait (deadline 60 s, for a loaded machine) until the server's request reader and
+  // reply writer both match us; the server replies once its writer matches our reader.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
     PublicationMatchedStatus pm;
     SubscriptionMatchedStatus sm;
     writer->get_publication_matched_status(pm);
     reader->get_subscription_matched_status(sm);
     if (pm.current_count > 0 && sm.current_count > 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   nav_msgs::srv::GetPlan_Request req;
   req.start().header().frame_id("map");
   req.start().pose().position().x(std::stod(argv[2]));
@@ -78,7 +79,8 @@ int main(int argc, char** argv) {
   writer->write(&req, params);
   const auto sent = params.sample_identity();
   bool answered = false;
-  for (int i = 0; i < 100 && !answered; ++i) {
+  const auto reply_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!answered && std::chrono::steady_clock::now() < reply_deadline) {
     nav_msgs::srv::GetPlan_Response res;
     SampleInfo info;
     while (reader->take_next_sample(&res, &info) == ReturnCode_t::RETCODE_OK) {
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
         rc = res.plan().poses().empty() ? 3 : 0;
       }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!answered) reader->wait_for_unread_message(Duration_t(0, 50000000));
   }
   p->delete_contained_entities();
   factory->delete_participant(p);

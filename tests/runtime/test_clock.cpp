@@ -22,11 +22,19 @@ TEST_CASE("time_scale: node time runs faster, continuously, and spans convert bo
   const double at_switch = node_clock::now_s();
   CHECK(at_switch >= before);
   CHECK(at_switch - before < 0.05);  // no jump when the scale changes
-  const auto w0 = std::chrono::steady_clock::now();
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const double node_elapsed = node_clock::now_s() - at_switch;
-  const double wall_elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  CHECK(node_elapsed == Approx(10.0 * wall_elapsed).epsilon(0.05));
+  // Each node-clock reading is bracketed by two wall readings, so a preemption
+  // between the two clocks (a loaded CPU) widens the bounds instead of failing.
+  using wall = std::chrono::steady_clock;
+  const auto w0_before = wall::now();
+  const double n0 = node_clock::now_s();
+  const auto w0_after = wall::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // time passing is what is tested
+  const auto w1_before = wall::now();
+  const double n1 = node_clock::now_s();
+  const auto w1_after = wall::now();
+  const auto seconds = [](wall::duration d) { return std::chrono::duration<double>(d).count(); };
+  CHECK(n1 - n0 >= 10.0 * seconds(w1_before - w0_after) * 0.999);
+  CHECK(n1 - n0 <= 10.0 * seconds(w1_after - w0_before) * 1.001);
   CHECK(node_clock::to_wall(std::chrono::duration<double>(1.0)) == std::chrono::milliseconds(100));
   CHECK(node_clock::to_node_seconds(std::chrono::milliseconds(100)) == Approx(1.0));
   CHECK_THROWS_AS(node_clock::set_time_scale(0.0), std::invalid_argument);
