@@ -13,6 +13,8 @@
 // path_follower.hpp (pure, unit-tested). Plan requests are asynchronous
 // (PlannerClient::async_plan), so a slow planner never stalls control and no
 // thread of its own is needed: everything runs on the node's strand.
+//
+// Parameters: navigator_params.hpp.
 #include <alphanav_msgs/msg/NavigationResult.h>
 #include <alphanav_msgs/msg/PlannerStats.h>
 #include <geometry_msgs/msg/PoseStamped.h>
@@ -20,36 +22,31 @@
 #include <nav_msgs/msg/Path.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
 
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/tf_buffer/transform_buffer.hpp"
+#include "navigator_params.hpp"
 #include "path_follower.hpp"
 #include "planner_server/planner_client.hpp"
 
 namespace alphanav::components {
 namespace {
 
-// Why the planner answered a request as it did (PlannerStats::reason), in the
-// order the goal summary lists them.
-enum class PlanReason { kDeviation, kError, kInitial, kReplan, kReuse, kOther };
-constexpr std::array<const char*, 6> kPlanReasonNames = {"deviation", "error", "initial", "replan", "reuse", "other"};
+namespace codes = ros_conversions::stats_codes;
 
-// The one place that reads PlannerStats' strings.
-PlanReason plan_reason(const alphanav_msgs::msg::PlannerStats& s) {
-  const std::string& r = s.reason();
-  if (r == "initial") return PlanReason::kInitial;
-  if (r == "replan") return PlanReason::kReplan;
-  if (r == "reuse") return PlanReason::kReuse;
-  if (r == "deviation") return PlanReason::kDeviation;
-  if (r == "error") return PlanReason::kError;
-  return PlanReason::kOther;
-}
+// The reasons (PlannerStats::reason_code) in the order the goal summary lists
+// them; a code not among them counts as "other".
+constexpr std::array<std::uint8_t, 5> kSummaryReasons = {
+    codes::REASON_DEVIATION, codes::REASON_ERROR, codes::REASON_INITIAL, codes::REASON_REPLAN, codes::REASON_REUSE};
 
 navigation::Path to_path(const nav_msgs::msg::Path& p) {
   navigation::Path out;
@@ -69,28 +66,17 @@ std::string fixed(double v, int digits = 2) {
 class Navigator : public runtime::Node {
  public:
   explicit Navigator(runtime::NodeOptions options) : Node(std::move(options)) {
-    const auto goal =
-        declare_parameter<std::vector<double>>("goal", {}, {"x, y [m], yaw [rad] in map (empty: from goal_pose)"});
-    planner_frequency_ = declare_parameter("planner_frequency", 2.0, {"plan requests [Hz]", 0.1, 50.0, {}});
-    const double control_frequency = declare_parameter("control_frequency", 10.0, {"cmd_vel [Hz]", 1.0, 100.0, {}});
-    params_.xy_tolerance = declare_parameter("xy_goal_tolerance", 0.15, {"[m]", 0.01, 5.0, {}});
-    params_.yaw_tolerance = declare_parameter(
-        "yaw_goal_tolerance", 0.25, {"[rad] at the goal, turn in place to its yaw until within this", 0.01, 7.0, {}});
-    params_.max_linear = declare_parameter("max_linear", 0.15, {"[m/s]", 0.01, 5.0, {}});
-    params_.max_angular = declare_parameter("max_angular", 1.2, {"[rad/s]", 0.05, 10.0, {}});
-    params_.lookahead = declare_parameter("lookahead", 0.3, {"pure pursuit lookahead [m]", 0.05, 5.0, {}});
-    params_.rotate_threshold =
-        declare_parameter("rotate_threshold", 0.6, {"heading error that turns in place [rad]", 0.05, 3.2, {}});
+    const NavigatorParams p = declare_navigator_params(parameters().scope());
+    planner_frequency_ = p.planner_frequency;
+    params_ = p.follower;
     follower_ = navigation::PathFollower(params_);
-    pose_timeout_ = declare_parameter("pose_timeout", 0.5, {"[s]", 0.05, 10.0, {}});
-    plan_timeout_ = declare_parameter("plan_timeout", 1.0, {"GetPlan call timeout [s]", 0.05, 30.0, {}});
-    exit_on_goal_ = declare_parameter("exit_on_goal", false, {"shut the process down when the goal is reached"});
-    goal_timeout_ = declare_parameter("goal_timeout", 0.0, {"give up after this long [s] (0: never)", 0.0, 1e6, {}});
-    global_frame_ = declare_parameter<std::string>("global_frame", "map");
-    base_frame_ = declare_parameter<std::string>("robot_base_frame", "base_link");
-    if (!goal.empty() && goal.size() != 3)
-      throw runtime::ParameterError("node " + fqn() + ": goal needs 3 numbers (x, y, yaw) or none");
-    if (goal.size() == 3) set_goal(goal[0], goal[1], goal[2]);
+    pose_timeout_ = p.pose_timeout;
+    plan_timeout_ = p.plan_timeout;
+    exit_on_goal_ = p.exit_on_goal;
+    goal_timeout_ = p.goal_timeout;
+    global_frame_ = p.global_frame;
+    base_frame_ = p.robot_base_frame;
+    if (p.goal.size() == 3) set_goal(p.goal[0], p.goal[1], p.goal[2]);
 
     cmd_pub_ = create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
     result_pub_ = create_publisher<alphanav_msgs::msg::NavigationResult>("navigator/result", runtime::QoS::latched());
@@ -101,7 +87,7 @@ class Navigator : public runtime::Node {
     goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "goal_pose", runtime::QoS::default_profile(), [this](const geometry_msgs::msg::PoseStamped& g) { on_goal(g); });
     client_ = std::make_unique<PlannerClient>(*this);
-    control_timer_ = create_timer(std::chrono::duration<double>(1.0 / control_frequency), [this] { control(); });
+    control_timer_ = create_timer(std::chrono::duration<double>(1.0 / p.control_frequency), [this] { control(); });
     plan_timer_ = create_timer(std::chrono::duration<double>(1.0 / planner_frequency_), [this] { plan_tick(); });
   }
 
@@ -193,7 +179,7 @@ class Navigator : public runtime::Node {
   void on_plan(std::uint64_t generation, PlannerClient::Outcome&& o) {
     if (generation == goal_generation_) {
       if (o.ok()) {
-        if (o.result.has_stats) ++reasons_[static_cast<std::size_t>(plan_reason(o.result.stats))];
+        if (o.result.has_stats) ++reasons_[o.result.stats.reason_code()];
         path_ = to_path(o.result.path);
         path_time_ = seconds();
         ++plans_;
@@ -206,7 +192,10 @@ class Navigator : public runtime::Node {
     if (plan_due_) request_plan();
   }
 
-  std::size_t count(PlanReason r) const { return reasons_[static_cast<std::size_t>(r)]; }
+  std::size_t count(std::uint8_t reason_code) const {
+    const auto it = reasons_.find(reason_code);
+    return it == reasons_.end() ? 0 : it->second;
+  }
 
   void control() {
     geometry_msgs::msg::Twist cmd;  // zero unless everything is fresh
@@ -245,14 +234,19 @@ class Navigator : public runtime::Node {
     logger().info("distance to goal " + fixed(remaining) + " m along the path (" + fixed(to_goal) +
                   " m straight) at (" + fixed(robot.x) + ", " + fixed(robot.y) + ", yaw " + fixed(robot.yaw) +
                   "), ETA " + fixed(remaining / speed, 1) + " s, plans " + std::to_string(plans_) + " (replans " +
-                  std::to_string(count(PlanReason::kReplan)) + "), failures " + std::to_string(plan_failures_));
+                  std::to_string(count(codes::REASON_REPLAN)) + "), failures " + std::to_string(plan_failures_));
   }
 
   void finish(bool reached, double t, double remaining) {
     std::string reasons;
-    for (std::size_t i = 0; i < reasons_.size(); ++i)
-      if (reasons_[i] > 0)
-        reasons += (reasons.empty() ? "" : ", ") + std::string(kPlanReasonNames[i]) + " " + std::to_string(reasons_[i]);
+    auto add = [&](const std::string& name, std::size_t n) {
+      if (n > 0) reasons += (reasons.empty() ? "" : ", ") + name + " " + std::to_string(n);
+    };
+    for (const auto code : kSummaryReasons) add(ros_conversions::reason_text(code), count(code));
+    std::size_t other = 0;
+    for (const auto& [code, n] : reasons_)
+      if (std::find(kSummaryReasons.begin(), kSummaryReasons.end(), code) == kSummaryReasons.end()) other += n;
+    add("other", other);
     const double driven = travelled_ - travelled_at_goal_;
     logger().info(std::string(reached ? "goal reached" : "goal NOT reached (goal_timeout)") + " after " +
                   std::to_string(t - goal_time_) + " s, driven " + std::to_string(driven) + " m, plan requests: " +
@@ -265,12 +259,12 @@ class Navigator : public runtime::Node {
     res.duration_s(t - goal_time_);
     res.distance_m(driven);
     res.remaining_m(remaining);
-    auto n = [&](PlanReason r) { return static_cast<std::uint32_t>(count(r)); };
-    res.plans_initial(n(PlanReason::kInitial));
-    res.plans_replan(n(PlanReason::kReplan));
-    res.plans_reuse(n(PlanReason::kReuse));
-    res.plans_deviation(n(PlanReason::kDeviation));
-    res.plans_error(static_cast<std::uint32_t>(plan_failures_) + n(PlanReason::kError));
+    auto n = [&](std::uint8_t code) { return static_cast<std::uint32_t>(count(code)); };
+    res.plans_initial(n(codes::REASON_INITIAL));
+    res.plans_replan(n(codes::REASON_REPLAN));
+    res.plans_reuse(n(codes::REASON_REUSE));
+    res.plans_deviation(n(codes::REASON_DEVIATION));
+    res.plans_error(static_cast<std::uint32_t>(plan_failures_) + n(codes::REASON_ERROR));
     result_pub_->publish(res);
     if (exit_on_goal_)
       runtime::request_shutdown(reached ? "navigator reached the goal" : "navigator gave up", reached ? 0 : 3);
@@ -288,7 +282,7 @@ class Navigator : public runtime::Node {
   double path_time_ = 0, goal_time_ = 0, last_progress_ = 0, travelled_ = 0, travelled_at_goal_ = 0;  // [s], [m]
   bool reached_ = false, exit_on_goal_ = false;
   std::size_t plans_ = 0, plan_failures_ = 0;
-  std::array<std::size_t, kPlanReasonNames.size()> reasons_{};
+  std::map<std::uint8_t, std::size_t> reasons_;  // plan requests answered, by PlannerStats::reason_code
   double planner_frequency_ = 2, pose_timeout_ = 0.5, plan_timeout_ = 1.0, goal_timeout_ = 0;
   std::string global_frame_, base_frame_;
   runtime::ThrottledLog throttled_{std::chrono::seconds(3)};

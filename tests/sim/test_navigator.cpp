@@ -4,10 +4,12 @@
 #include <catch2/catch.hpp>
 
 #include <alphanav_msgs/msg/NavigationResult.h>
+#include <alphanav_msgs/msg/PlannerStats.h>
 #include <geometry_msgs/msg/PoseStamped.h>
 #include <geometry_msgs/msg/Twist.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Path.h>
+#include <nav_msgs/srv/GetPlan.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
 #include <atomic>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 
 using namespace alphanav;
@@ -69,7 +72,8 @@ struct World {
   std::thread tf_thread;
   std::unique_ptr<runtime::Node> planner, navigator;
 
-  explicit World(bool start_navigator = true, std::vector<double> initial_goal = {}) {
+  // real_planner false: no planner_server (the test serves /nav_test/plan itself).
+  explicit World(bool start_navigator = true, std::vector<double> initial_goal = {}, bool real_planner = true) {
     node.start();
     costmap->publish(ros_conversions::to_occupancy_grid(planner_core::Costmap(120, 80, 0.05, -1.0, -1.0), "map",
                                                         ros_conversions::now()));
@@ -80,18 +84,18 @@ struct World {
       }
     });
     runtime::NodeOptions p{"planner_server", "/nav_test", {}, {}, nullptr};
-    planner = runtime::ComponentRegistry::instance().create("planner_server", p);
+    if (real_planner) planner = runtime::ComponentRegistry::instance().create("planner_server", p);
     runtime::NodeOptions n{"navigator", "/nav_test", {}, {}, nullptr};
     n.parameters["xy_goal_tolerance"] = {0.1, "test"};
     n.parameters["yaw_goal_tolerance"] = {0.2, "test"};
     if (!initial_goal.empty()) n.parameters["goal"] = {initial_goal, "test"};
     navigator = runtime::ComponentRegistry::instance().create("navigator", n);
-    planner->start();
+    if (planner) planner->start();
     if (start_navigator) navigator->start();
   }
   ~World() {
     navigator->stop();
-    planner->stop();
+    if (planner) planner->stop();
     running = false;
     tf_thread.join();
     node.stop();
@@ -173,4 +177,40 @@ TEST_CASE("navigator: when the planner stops answering, the robot stops (no driv
   REQUIRE(w.wait([&] { return w.cmds >= seen + 10; }, 20000ms));
   std::lock_guard<std::mutex> lock(w.m);
   CHECK(w.moving_cmds == moving);
+}
+
+TEST_CASE("navigator: plan requests are counted by PlannerStats' reason_code, not by its text") {
+  World w(false, {}, false);
+  // A planner that answers every request with the straight line and says, by
+  // code only, that it was a replan.
+  runtime::Node fake{{"fake_planner", "/nav_test", {}, {}, w.peer}};
+  auto stats =
+      fake.create_publisher<alphanav_msgs::msg::PlannerStats>("planner/stats", runtime::QoS::default_profile());
+  std::atomic<std::uint64_t> served{0};
+  auto service = fake.create_service<nav_msgs::srv::GetPlan>(
+      "plan", [&](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) {
+        res.plan().header().frame_id("map");
+        res.plan().poses({req.start(), req.goal()});
+        alphanav_msgs::msg::PlannerStats s;
+        s.header().stamp(ros_conversions::now());
+        s.request_id(served + 1);
+        s.reason_code(ros_conversions::stats_codes::REASON_REPLAN);  // reason (the text) left empty
+        stats->publish(s);                                           // before the reply, as the planner_server does
+        ++served;
+        std::lock_guard<std::mutex> lock(w.m);
+        w.cv.notify_all();
+      });
+  fake.start();
+  w.navigator->start();
+  w.send_goal("map", 2.0, 0.5, 0.0);  // the robot at map (1, 0.5)
+  // Two requests served: the first was answered (and counted) before the second was sent.
+  REQUIRE(w.wait([&] { return served >= 2; }, 20000ms));
+  w.rx = 1.0;  // the robot at the goal
+  REQUIRE(w.wait([&] { return w.result.has_value(); }, 10000ms));
+  fake.stop();
+  std::lock_guard<std::mutex> lock(w.m);
+  CHECK(w.result->reached());
+  CHECK(w.result->plans_replan() >= 1);
+  CHECK(w.result->plans_initial() == 0);
+  CHECK(w.result->plans_error() == 0);
 }
