@@ -8,6 +8,8 @@
 // message carries the typed error, and the log says it once per cause.
 // Requests and costmaps are handled one at a time on the node's strand, so a
 // costmap arriving mid-plan waits and the plan runs on a consistent snapshot.
+//
+// Parameters: planner_server_params.hpp.
 #include <alphanav_msgs/msg/PlannerStats.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Path.h>
@@ -22,6 +24,7 @@
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "planner_server_params.hpp"
 
 namespace alphanav::components {
 
@@ -102,57 +105,22 @@ struct RequestError {
 class PlannerServer : public runtime::Node {
  public:
   explicit PlannerServer(runtime::NodeOptions options) : Node(std::move(options)) {
-    PolicyConfig c;
-    c.algorithm = parse_algorithm(declare_parameter<std::string>(
-        "algorithm", "dstar_lite", {"planner", {}, {}, {"dstar_lite", "astar", "dijkstra"}}));
-    c.always_plan =
-        declare_parameter<std::string>(
-            "policy", "diff", {"diff: the paper's method; always: plan every request", {}, {}, {"diff", "always"}}) ==
-        "always";
-    c.diff_threshold = static_cast<int>(
-        declare_parameter<std::int64_t>("diff_threshold", 0, {"cost change that counts [cost units]", 0.0, 253.0, {}}));
-    c.path_deviation_tolerance =
-        declare_parameter("path_deviation_tolerance", 0.5, {"robot farther from the path replans [m]", 0.0, 100.0, {}});
-    c.catch_up_below_threshold =
-        declare_parameter("catch_up_below_threshold", c.catch_up_below_threshold,
-                          {"a replan also feeds the cells that changed by less than diff_threshold"});
-    c.guided_repair = declare_parameter(
-        "guided_repair", true, {"D* Lite answers raised costs with a forward search on its cost-to-goal field"});
-    c.repair_budget =
-        declare_parameter("repair_budget", c.repair_budget,
-                          {"repair over this x the last new plan's expansions: a new plan (0: never)", 0.0, 1e6, {}});
-    c.guided_budget = declare_parameter("guided_budget", c.guided_budget,
-                                        {"repair_budget for D* Lite's guided search (0: never)", 0.0, 1e6, {}});
-    c.field_margin =
-        declare_parameter("field_margin", c.field_margin,
-                          {"D* Lite's first plan covers paths this fraction dearer (faster repairs)", 0.0, 10.0, {}});
-    c.model.neutral_cost = declare_parameter("neutral_cost", 50.0, {"cost per free cell length", 1e-3, 1e6, {}});
-    c.model.cost_factor = declare_parameter("cost_factor", 0.8, {"extra cost per cost unit", 0.0, 1e4, {}});
-    c.model.allow_unknown = declare_parameter("allow_unknown", true, {"plan through unknown space (as cost 253)"});
-    c.limits.max_seconds = declare_parameter("max_planning_time", 1.0, {"per request [s] (0: none)", 0.0, 600.0, {}});
-    max_cells_ = static_cast<std::size_t>(
-        declare_parameter<std::int64_t>("max_map_cells", 25000000, {"refuse bigger costmaps [cells]", 1.0, 4e9, {}}));
-    costmap_timeout_ =
-        declare_parameter("costmap_timeout", 5.0, {"older costmaps are stale [s] (0: never)", 0.0, 1e6, {}});
-    const auto encoding =
-        declare_parameter<std::string>("costmap_encoding", "nav2_costmap",
-                                       {"how occupancy values map back to costs", {}, {}, {"nav2_costmap", "map"}});
-    encoding_ =
-        encoding == "map" ? ros_conversions::OccupancyEncoding::kMap : ros_conversions::OccupancyEncoding::kNav2Costmap;
-    const auto costmap_topic = declare_parameter<std::string>("costmap_topic", "costmap");
-    const auto service_name = declare_parameter<std::string>("service_name", "plan");
-    const auto path_topic = declare_parameter<std::string>("path_topic", "plan");
-    const auto stats_topic = declare_parameter<std::string>("stats_topic", "planner/stats");
+    const PlannerServerParams p = declare_planner_server_params(parameters().scope());
+    const PolicyConfig& c = p.policy;
+    max_cells_ = p.max_map_cells;
+    costmap_timeout_ = p.costmap_timeout;
+    encoding_ = p.costmap_encoding == "map" ? ros_conversions::OccupancyEncoding::kMap
+                                            : ros_conversions::OccupancyEncoding::kNav2Costmap;
     algorithm_ = algorithm_name(c.algorithm);
     algorithm_code_ = wire_algorithm(c.algorithm);
     policy_.emplace(c);
 
-    path_pub_ = create_publisher<nav_msgs::msg::Path>(path_topic, runtime::QoS::default_profile());
-    stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(stats_topic, runtime::QoS::default_profile());
+    path_pub_ = create_publisher<nav_msgs::msg::Path>(p.path_topic, runtime::QoS::default_profile());
+    stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(p.stats_topic, runtime::QoS::default_profile());
     costmap_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>(
-        costmap_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& g) { on_costmap(g); });
+        p.costmap_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& g) { on_costmap(g); });
     service_ = create_service<nav_msgs::srv::GetPlan>(
-        service_name,
+        p.service_name,
         [this](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) { serve(req, res); });
     logger().info("serving " + service_->name() + " (" + algorithm_ + ", policy " +
                   (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_sub_->topic());
