@@ -40,27 +40,46 @@
 
 namespace alphanav::components {
 
+namespace {
+
+struct RunRecorderParams {
+  std::string world_yaml;  ///< the true world, map_server .yaml (required)
+  std::string output_dir = ".";
+  double camera_hfov = 1.52;  ///< [rad] D435 depth: 87 deg
+  double camera_range = 3.0;  ///< [m] the costmap's obstacle_layer.max_range
+};
+
+RunRecorderParams declare_run_recorder_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  RunRecorderParams out;
+  out.world_yaml = p.declare("world_yaml", out.world_yaml, describe("the true world (map_server .yaml)"));
+  out.output_dir =
+      p.declare("output_dir", out.output_dir,
+                describe("where run_report.json and run.png go (created if missing; alphanav run --output)"));
+  out.camera_hfov = p.declare("camera_hfov", out.camera_hfov,
+                              describe("[rad] horizontal field of view (D435 depth: 87 deg)").range(0.1, 6.28));
+  out.camera_range =
+      p.declare("camera_range", out.camera_range,
+                describe("[m] range that counts as observed (the costmap's max_range)").range(0.1, 50.0));
+  if (out.world_yaml.empty()) throw p.invalid("world_yaml", "is required");
+  if (out.output_dir.empty()) throw p.invalid("output_dir", "is empty");
+  return out;
+}
+
+}  // namespace
+
 class RunRecorder : public runtime::Node {
  public:
   explicit RunRecorder(runtime::NodeOptions options) : Node(std::move(options)) {
-    const auto world = declare_parameter<std::string>("world_yaml", "", {"the true world (map_server .yaml)"});
-    output_dir_ = declare_parameter<std::string>(
-        "output_dir", ".", {"where run_report.json and run.png go (created if missing; alphanav run --output)"});
-    camera_hfov_ =
-        declare_parameter("camera_hfov", 1.52, {"[rad] horizontal field of view (D435 depth: 87 deg)", 0.1, 6.28, {}});
-    camera_range_ = declare_parameter("camera_range", 3.0,
-                                      {"[m] range that counts as observed (the costmap's "
-                                       "max_range)",
-                                       0.1,
-                                       50.0,
-                                       {}});
-    if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
-    if (output_dir_.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'output_dir' is empty");
+    const RunRecorderParams params = declare_run_recorder_params(parameters().scope());
+    output_dir_ = params.output_dir;
+    camera_hfov_ = params.camera_hfov;
+    camera_range_ = params.camera_range;
     // Now, not at shutdown: a run whose report could not be written is a run lost.
     if (const auto problem = prepare_output_dir(output_dir_))
       throw runtime::ConfigError("node " + fqn() + ": output_dir '" + output_dir_ + "': " + *problem);
     try {
-      truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
+      truth_ = map_io::to_costmap(map_io::load_occupancy_map(params.world_yaml));
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
     }
