@@ -70,7 +70,7 @@ class Navigator : public runtime::Node {
     planner_frequency_ = p.planner_frequency;
     params_ = p.follower;
     follower_ = navigation::PathFollower(params_);
-    pose_timeout_ = p.pose_timeout;
+    transform_tolerance_ = p.transform_tolerance;
     plan_timeout_ = p.plan_timeout;
     exit_on_goal_ = p.exit_on_goal;
     goal_timeout_ = p.goal_timeout;
@@ -112,7 +112,7 @@ class Navigator : public runtime::Node {
       return;
     }
     try {
-      const Eigen::Isometry3d t = tf_.lookup(global_frame_, frame, seconds(), pose_timeout_);
+      const Eigen::Isometry3d t = tf_.lookup(global_frame_, frame, seconds(), transform_tolerance_);
       const Eigen::Vector3d q = t * Eigen::Vector3d(p.x(), p.y(), p.z());
       const double gyaw = yaw + std::atan2(t.linear()(1, 0), t.linear()(0, 0));
       set_goal(q.x(), q.y(), std::remainder(gyaw, 2 * M_PI));
@@ -137,7 +137,7 @@ class Navigator : public runtime::Node {
 
   std::optional<navigation::Pose2D> pose() {
     try {
-      const auto t = tf_.lookup(global_frame_, base_frame_, seconds(), pose_timeout_);
+      const auto t = tf_.lookup(global_frame_, base_frame_, seconds(), transform_tolerance_);
       return navigation::Pose2D{t.translation().x(), t.translation().y(),
                                 std::atan2(t.linear()(1, 0), t.linear()(0, 0))};
     } catch (const tf_buffer::TransformError& e) {
@@ -283,7 +283,7 @@ class Navigator : public runtime::Node {
   bool reached_ = false, exit_on_goal_ = false;
   std::size_t plans_ = 0, plan_failures_ = 0;
   std::map<std::uint8_t, std::size_t> reasons_;  // plan requests answered, by PlannerStats::reason_code
-  double planner_frequency_ = 2, pose_timeout_ = 0.5, plan_timeout_ = 1.0, goal_timeout_ = 0;
+  double planner_frequency_ = 2, transform_tolerance_ = 0.5, plan_timeout_ = 1.0, goal_timeout_ = 0;
   std::string global_frame_, base_frame_;
   runtime::ThrottledLog throttled_{std::chrono::seconds(3)};
   std::shared_ptr<runtime::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;

@@ -4,8 +4,9 @@
 // path follower's (it knows nothing of the runtime); declaring it is the
 // adapter's job.
 //
-// Keys are flat, as the navigator has always read them; the frames are
-// Nav2's global_frame and robot_base_frame, as on the costmap_builder.
+// Keys are flat, as the navigator has always read them; the frames and the
+// pose's age are Nav2's global_frame, robot_base_frame and
+// transform_tolerance, as on the costmap_builder.
 #pragma once
 
 #include <string>
@@ -41,10 +42,10 @@ struct NavigatorParams {
   double planner_frequency = 2.0;   ///< [Hz] plan requests (the paper's 2 Hz)
   double control_frequency = 10.0;  ///< [Hz] cmd_vel
   navigation::FollowerParams follower;
-  double pose_timeout = 0.5;  ///< [s] max age of the robot pose (map -> base_link on /tf)
-  double plan_timeout = 1.0;  ///< [s] GetPlan call timeout
-  bool exit_on_goal = false;  ///< shut the process down when the goal is reached (or given up)
-  double goal_timeout = 0.0;  ///< [s] give up after this long (0: never)
+  double transform_tolerance = 0.5;  ///< [s] max age of the robot pose (global_frame -> robot_base_frame on /tf)
+  double plan_timeout = 1.0;         ///< [s] GetPlan call timeout
+  bool exit_on_goal = false;         ///< shut the process down when the goal is reached (or given up)
+  double goal_timeout = 0.0;         ///< [s] give up after this long (0: never)
   std::string global_frame = "map";
   std::string robot_base_frame = "base_link";
 };
@@ -59,8 +60,10 @@ inline NavigatorParams declare_navigator_params(const runtime::ParameterScope& p
   out.control_frequency =
       p.declare("control_frequency", out.control_frequency, describe("[Hz] cmd_vel").range(1.0, 100.0));
   out.follower = declare_follower_params(p);
-  out.pose_timeout =
-      p.declare("pose_timeout", out.pose_timeout, describe("[s] max age of the robot pose on /tf").range(0.05, 10.0));
+  // The costmap_builder's (and Nav2's) name for the same thing.
+  p.renamed("pose_timeout", "transform_tolerance");
+  out.transform_tolerance = p.declare("transform_tolerance", out.transform_tolerance,
+                                      describe("[s] max age of the robot pose on /tf").range(0.05, 10.0));
   out.plan_timeout =
       p.declare("plan_timeout", out.plan_timeout, describe("[s] GetPlan call timeout").range(0.05, 30.0));
   out.exit_on_goal =

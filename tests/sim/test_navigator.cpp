@@ -214,3 +214,14 @@ TEST_CASE("navigator: plan requests are counted by PlannerStats' reason_code, no
   CHECK(w.result->plans_initial() == 0);
   CHECK(w.result->plans_error() == 0);
 }
+
+TEST_CASE("navigator: pose_timeout is now transform_tolerance (the costmap_builder's and Nav2's name)") {
+  runtime::NodeOptions n{"navigator", "/nav_renamed", {}, {}, nullptr};
+  n.parameters["pose_timeout"] = {0.4, "test.yaml"};
+  CHECK_THROWS_WITH(
+      runtime::ComponentRegistry::instance().create("navigator", n),
+      Catch::Contains("test.yaml") && Catch::Contains("'pose_timeout' was renamed to 'transform_tolerance'"));
+  n.parameters.erase("pose_timeout");
+  n.parameters["transform_tolerance"] = {0.4, "test.yaml"};
+  CHECK_NOTHROW(runtime::ComponentRegistry::instance().create("navigator", n));
+}
