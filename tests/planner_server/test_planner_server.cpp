@@ -51,6 +51,17 @@ struct Harness {
     auto stamp = ros_conversions::now();
     stamp.sec(stamp.sec() - static_cast<std::int32_t>(age));
     costmap->publish(ros_conversions::to_occupancy_grid(c, "map", stamp));
+    delivered();
+  }
+  // Once the server's costmap reader has acknowledged what was published, its
+  // callback is queued on the server's strand before any request sent after: a
+  // condition with a deadline, where a sleep only hoped the costmap had arrived.
+  void delivered() {
+    if (costmap->matched_count() > 0) REQUIRE(costmap->wait_for_all_acked(30000ms));
+  }
+  void server_has_costmap() {
+    REQUIRE(costmap->wait_for_matched(1, 30000ms));
+    delivered();
   }
   GetPlan::Response plan(double sx, double sy, double gx, double gy, float tolerance = 0.0f,
                          const std::string& frame = "map") {
@@ -64,7 +75,7 @@ struct Harness {
     r.goal().pose().position().y(gy);
     r.goal().pose().orientation().w(1.0);
     r.tolerance(tolerance);
-    return client->call(r, 5000ms);
+    return client->call(r, 60000ms);  // a deadline for a loaded machine (six queued Dijkstra searches)
   }
   // The stats of request n (1-based), waiting for it.
   alphanav_msgs::msg::PlannerStats stats_of(std::size_t n) {
@@ -95,7 +106,7 @@ TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPla
   auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options());
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
-  std::this_thread::sleep_for(300ms);
+  h.server_has_costmap();
   REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
 
   auto res = h.plan(0.0, 0.0, 4.0, 2.0);
@@ -123,7 +134,6 @@ TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPla
   // guided search answers.
   for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
   h.publish(costmap);
-  std::this_thread::sleep_for(300ms);
   h.plan(mid.x(), mid.y(), 4.0, 2.0);
   s = h.stats_of(3);
   CHECK(s.reason() == "replan");
@@ -145,7 +155,6 @@ TEST_CASE("planner_server: every error returns an empty path and a typed stats e
   auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options(2.0));
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
-  std::this_thread::sleep_for(300ms);
   REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
   std::size_t n = 0;
   auto expect_error = [&](const GetPlan::Response& r, int code, const std::string& text) {
@@ -160,10 +169,8 @@ TEST_CASE("planner_server: every error returns an empty path and a typed stats e
   for (int y = 0; y < 80; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;  // a wall with no gap
   costmap.at({100, 60}) = planner_core::cost::kLethal;
   h.publish(costmap, 10.0);  // 10 s old: stale with costmap_timeout 2 s
-  std::this_thread::sleep_for(300ms);
   expect_error(h.plan(0, 0, 1, 1), 21, "s old");
   h.publish(costmap);
-  std::this_thread::sleep_for(300ms);
   expect_error(h.plan(0, 0, 1, 1, 0.0f, "odom"), 22, "frame 'odom'");
   expect_error(h.plan(std::nan(""), 0, 1, 1), 22, "not finite");
   expect_error(h.plan(-5, 0, 1, 1), 1, "start");
@@ -188,7 +195,7 @@ TEST_CASE("PlannerClient returns the path with its stats, or a typed failure") {
   server->start();
   components::PlannerClient client(h.node, "/ps_test/plan", "/ps_test/planner/stats");
   REQUIRE(client.wait_for_service(10s));
-  std::this_thread::sleep_for(500ms);
+  h.server_has_costmap();
   auto pose = [](double x, double y) {
     geometry_msgs::msg::PoseStamped p;
     p.header().frame_id("map");
@@ -216,10 +223,13 @@ TEST_CASE("planner_server serves concurrent requests in order and loses none beh
   h.publish(planner_core::Costmap(800, 800, 0.05, -1.0, -1.0));  // big and open: Dijkstra takes a while
   auto options = server_options();
   options.parameters["algorithm"] = {std::string("dijkstra"), "test"};
+  // What is tested is order and no loss, not speed: six Dijkstra searches on a loaded
+  // CPU may each take longer than the default 1 s budget.
+  options.parameters["max_planning_time"] = {30.0, "test"};
   auto server = runtime::ComponentRegistry::instance().create("planner_server", options);
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
-  std::this_thread::sleep_for(500ms);
+  h.server_has_costmap();
   REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
   std::vector<std::thread> callers;
   std::atomic<int> answered{0};

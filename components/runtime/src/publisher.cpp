@@ -49,6 +49,13 @@ bool PublisherBase::wait_for_matched(std::size_t n, std::chrono::milliseconds ti
   return true;
 }
 
+bool PublisherBase::wait_for_all_acked(std::chrono::milliseconds timeout) const {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+  const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(ns / 1000000000),
+                                            static_cast<std::uint32_t>(ns % 1000000000));
+  return writer_->wait_for_acknowledgments(wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
 bool PublisherBase::write_sample(void* sample) {
   if (writer_->write(sample)) return true;
   // A reliable writer can time out waiting for a stuck reader; the data is

@@ -32,6 +32,9 @@ class PublisherBase {
   std::size_t matched_count() const;
   /// Waits until at least `n` readers matched; false on timeout.
   bool wait_for_matched(std::size_t n, std::chrono::milliseconds timeout) const;
+  /// Waits until every matched reliable reader acknowledged every sample written
+  /// (rclcpp's wait_for_all_acked); false on timeout. Best-effort readers never ack.
+  bool wait_for_all_acked(std::chrono::milliseconds timeout) const;
 
  protected:
   /// Throws DdsError naming the topic when DDS refuses the sample.
