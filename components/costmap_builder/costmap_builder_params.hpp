@@ -13,23 +13,9 @@
 
 #include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/runtime/parameters.hpp"
+#include "shared/camera_mount_params.hpp"
 
 namespace alphanav::components {
-
-/// Where the camera sits on the robot: camera_link in robot_base_frame (REP-103:
-/// x forward, y left, z up), as a URDF joint's origin.
-struct CameraMountParams {
-  std::vector<double> xyz = {0.1, 0.0, 0.1};  ///< [m]
-  std::vector<double> rpy = {0.0, 0.0, 0.0};  ///< [rad] roll, pitch, yaw (fixed axes x, y, z)
-};
-
-inline CameraMountParams declare_camera_mount_params(const runtime::ParameterScope& p) {
-  using runtime::describe;
-  CameraMountParams out;
-  out.xyz = p.declare("xyz", out.xyz, describe("camera_link in robot_base_frame [m]").array_length(3));
-  out.rpy = p.declare("rpy", out.rpy, describe("camera_link roll, pitch, yaw [rad]").array_length(3));
-  return out;
-}
 
 inline costmap_2d::ObstacleParams declare_obstacle_layer_params(const runtime::ParameterScope& p) {
   using runtime::describe;

@@ -23,6 +23,8 @@
 // accuracy. Physics is a timer on the node's strand; the camera renders on a
 // runtime worker (its frames take long), which the runtime starts with the
 // node and stops and joins at stop().
+//
+// Parameters: simulator_params.hpp.
 #include <geometry_msgs/msg/TransformStamped.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
@@ -33,118 +35,69 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <mutex>
 #include <optional>
 #include <random>
 
 #include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/map_io/map_io.hpp"
+#include "alphanav/ros_conversions/camera_messages.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/sim_world/height_map.hpp"
 #include "obstacle_schedule.hpp"
 #include "odometry_drift.hpp"
+#include "simulator_params.hpp"
 
 namespace alphanav::components {
 
 class Simulator : public runtime::Node {
  public:
-  explicit Simulator(runtime::NodeOptions options) : Node(std::move(options)) {
-    const auto world = declare_parameter<std::string>("world_yaml", "", {"map_server .yaml of the world"});
-    const double wall_height = declare_parameter("wall_height", 0.5, {"[m]", 0.01, 10.0, {}});
-    const auto pose = declare_parameter<std::vector<double>>("initial_pose", {0.0, 0.0, 0.0}, {"x, y [m], yaw [rad]"});
-    wheel_separation_ = declare_parameter("wheel_separation", 0.088, {"true track width [m]", 0.01, 2.0, {}});
-    robot_radius_ = declare_parameter("robot_radius", 0.1, {"collision radius [m]", 0.01, 2.0, {}});
-    const auto robot = declare_parameter<std::string>(
-        "sim_robot", "alphabot2",
-        {"the simulated robot whose motors it moves (their model: the motor controller's sim.*)"});
-    const double physics_rate = declare_parameter("physics_rate", 200.0, {"[Hz]", 10.0, 2000.0, {}});
-    camera_rate_ = declare_parameter("camera.rate", 15.0, {"[Hz]", 0.1, 90.0, {}});
-    k_.width = static_cast<int>(declare_parameter<std::int64_t>("camera.width", 640, {"[px]", 16.0, 4096.0, {}}));
-    k_.height = static_cast<int>(declare_parameter<std::int64_t>("camera.height", 480, {"[px]", 16.0, 4096.0, {}}));
-    k_.fx = declare_parameter("camera.fx", 382.6, {"[px]", 1.0, 1e5, {}});
-    k_.fy = declare_parameter("camera.fy", 382.6, {"[px]", 1.0, 1e5, {}});
-    k_.cx = declare_parameter("camera.cx", 319.0, {"[px]"});
-    k_.cy = declare_parameter("camera.cy", 246.3, {"[px]"});
-    const auto mount =
-        declare_parameter<std::vector<double>>("camera.mount_xyz", {0.1, 0.0, 0.1}, {"[m] in base_link"});
-    min_range_ = declare_parameter("camera.min_range", 0.2, {"[m]", 0.0, 10.0, {}});
-    max_range_ = declare_parameter("camera.max_range", 6.0, {"[m]", 0.1, 50.0, {}});
-    noise_ = declare_parameter("camera.noise", true, {"depth noise ~ z^2 (D435 stereo model)"});
-    dropout_ = declare_parameter("camera.dropout", 0.01, {"share of pixels without data", 0.0, 0.9, {}});
-    camera_stop_after_ =
-        declare_parameter("camera.stop_after", 0.0,
-                          {"failure injection: the camera goes silent after this long [s] (0: never)", 0.0, 1e6, {}});
-    const auto boxes =
-        declare_parameter<std::vector<double>>("obstacles.boxes", {}, {"x0 y0 x1 y1 height, per box [m]"});
-    const auto after =
-        declare_parameter<std::vector<double>>("obstacles.appear_after", {}, {"[s] per box (< 0: never)"});
-    const auto near = declare_parameter<std::vector<double>>(
-        "obstacles.trigger_distance", {}, {"[m] per box: appear when the robot is this close (0: off)"});
-    const auto gone =
-        declare_parameter<std::vector<double>>("obstacles.disappear_after", {}, {"[s] per box (< 0: never)"});
-    const auto velocity = declare_parameter<std::vector<double>>(
-        "obstacles.velocity", {}, {"vx vy [m/s] per box: moves while present (empty: all still)"});
-    OdometryErrors odom_errors;
-    odom_errors.linear_scale = declare_parameter("odometry.linear_scale_error", 0.0,
-                                                 {"odom distance = (1 + e) x true distance", -0.5, 0.5, {}});
-    odom_errors.angular_scale = declare_parameter("odometry.angular_scale_error", 0.0,
-                                                  {"odom rotation = (1 + e) x true rotation", -0.5, 0.5, {}});
-    odom_errors.yaw_per_metre =
-        declare_parameter("odometry.yaw_drift", 0.0, {"[rad/m] heading creep per metre driven", -1.0, 1.0, {}});
-    localization_ = declare_parameter(
-        "odometry.localization", true,
-        {"publish map -> odom that cancels the drift (a perfect localizer); false: dead reckoning only"});
-    odometry_ = DriftingOdometry(odom_errors);
-    if (world.empty()) throw runtime::ParameterError("node " + fqn() + ": parameter 'world_yaml' is required");
-    if (pose.size() != 3 || mount.size() != 3)
-      throw runtime::ParameterError("node " + fqn() + ": initial_pose and camera.mount_xyz need 3 numbers");
-    const std::size_t n_boxes = boxes.size() / 5;
-    auto check_per_box = [&](const char* key, const std::vector<double>& v, std::size_t per) {
-      if (!v.empty() && v.size() != per * n_boxes)
-        throw runtime::ParameterError("node " + fqn() + ": obstacles." + key + " has " + std::to_string(v.size()) +
-                                      " numbers; " + std::to_string(per) + " per box of obstacles.boxes (" +
-                                      std::to_string(n_boxes) + " boxes) or none");
-    };
-    if (boxes.size() % 5 != 0)
-      throw runtime::ParameterError("node " + fqn() + ": obstacles.boxes has " + std::to_string(boxes.size()) +
-                                    " numbers; it needs 5 per box (x0 y0 x1 y1 height)");
-    check_per_box("appear_after", after, 1);
-    check_per_box("trigger_distance", near, 1);
-    check_per_box("disappear_after", gone, 1);
-    check_per_box("velocity", velocity, 2);
+  explicit Simulator(runtime::NodeOptions options)
+      : Node(std::move(options)), params_(declare_simulator_params(parameters().scope())) {
+    const SimCameraParams& cam = params_.camera;
+    k_.width = cam.width;
+    k_.height = cam.height;
+    k_.fx = cam.fx;
+    k_.fy = cam.fy;
+    k_.cx = cam.cx;
+    k_.cy = cam.cy;
+    calibration_ = ros_conversions::pinhole_calibration(cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy);
+    base_T_optical_ = optical_in_base(params_.camera_mount);
+    odometry_ = DriftingOdometry(params_.odometry.errors);
+    const std::string& world = params_.world_yaml;
     try {
       truth_ = map_io::to_costmap(map_io::load_occupancy_map(world));
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'world_yaml': " + e.what());
     }
-    base_world_ = world_ = sim_world::HeightMap(truth_, wall_height);
+    base_world_ = world_ = sim_world::HeightMap(truth_, params_.wall_height);
     camera_world_ = std::make_shared<const sim_world::HeightMap>(world_);
+    const SimObstaclesParams& o = params_.obstacles;
     std::vector<ScheduledBox> scheduled;
-    for (std::size_t i = 0; i < n_boxes; ++i) {
+    for (std::size_t i = 0; i < o.count(); ++i) {
+      const double* box = &o.boxes[5 * i];
       ScheduledBox b;
-      b.x0 = std::min(boxes[5 * i], boxes[5 * i + 2]);
-      b.y0 = std::min(boxes[5 * i + 1], boxes[5 * i + 3]);
-      b.x1 = std::max(boxes[5 * i], boxes[5 * i + 2]);
-      b.y1 = std::max(boxes[5 * i + 1], boxes[5 * i + 3]);
-      b.height = boxes[5 * i + 4];
-      b.appear_after = after.empty() ? -1.0 : after[i];
-      b.trigger_distance = near.empty() ? 0.0 : near[i];
-      b.disappear_after = gone.empty() ? -1.0 : gone[i];
-      if (!velocity.empty()) {
-        b.vx = velocity[2 * i];
-        b.vy = velocity[2 * i + 1];
+      b.x0 = std::min(box[0], box[2]);
+      b.y0 = std::min(box[1], box[3]);
+      b.x1 = std::max(box[0], box[2]);
+      b.y1 = std::max(box[1], box[3]);
+      b.height = box[4];
+      b.appear_after = o.appear_after.empty() ? -1.0 : o.appear_after[i];
+      b.trigger_distance = o.trigger_distance.empty() ? 0.0 : o.trigger_distance[i];
+      b.disappear_after = o.disappear_after.empty() ? -1.0 : o.disappear_after[i];
+      if (!o.velocity.empty()) {
+        b.vx = o.velocity[2 * i];
+        b.vy = o.velocity[2 * i + 1];
       }
       scheduled.push_back(b);
     }
     obstacles_.emplace(std::move(scheduled), truth_.resolution / 2);
-    x_ = pose[0];
-    y_ = pose[1];
-    yaw_ = pose[2];
-    mount_ = Eigen::Vector3d(mount[0], mount[1], mount[2]);
-    robot_ = hardware::sim_robot(robot);
+    x_ = params_.initial_pose[0];
+    y_ = params_.initial_pose[1];
+    yaw_ = params_.initial_pose[2];
+    robot_ = hardware::sim_robot(params_.robot);
 
     tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
     tf_static_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf_static", runtime::QoS::latched());
@@ -159,7 +112,8 @@ class Simulator : public runtime::Node {
     publish_world();
     start_ = last_ = now().seconds();
     start_pose_ = {x_, y_, yaw_};
-    physics_timer_ = create_timer(std::chrono::duration<double>(1.0 / physics_rate), [this] { step_physics(); });
+    physics_timer_ =
+        create_timer(std::chrono::duration<double>(1.0 / params_.physics_rate), [this] { step_physics(); });
     create_worker("camera", [this](runtime::StopToken& stop) { camera_loop(stop); });
     logger().info("world " + world + ": " + std::to_string(truth_.width) + " x " + std::to_string(truth_.height) +
                   " cells, " + std::to_string(obstacles_->size()) + " scheduled obstacle(s)");
@@ -179,8 +133,8 @@ class Simulator : public runtime::Node {
     // The robot's footprint: its centre and 8 points on its radius must be in free cells of the true world.
     for (int i = -1; i < 8; ++i) {
       const double a = i * M_PI / 4;
-      const double px = x + (i < 0 ? 0 : robot_radius_ * std::cos(a)),
-                   py = y + (i < 0 ? 0 : robot_radius_ * std::sin(a));
+      const double px = x + (i < 0 ? 0 : params_.robot_radius * std::cos(a)),
+                   py = y + (i < 0 ? 0 : params_.robot_radius * std::sin(a));
       const auto cell = world_.world_to_cell(px, py);
       if (!cell || world_.at(cell->x, cell->y) > 0.02f) return true;
     }
@@ -217,7 +171,7 @@ class Simulator : public runtime::Node {
     robot_.motors->advance(dt);
     double l, r;
     robot_.motors->wheel_speeds(l, r);
-    const double v = (l + r) / 2, w = (r - l) / wheel_separation_;
+    const double v = (l + r) / 2, w = (r - l) / params_.wheel_separation;
     const double nx = x_ + v * dt * std::cos(yaw_ + w * dt / 2), ny = y_ + v * dt * std::sin(yaw_ + w * dt / 2);
     if (!blocked(nx, ny)) {
       x_ = nx;
@@ -235,7 +189,7 @@ class Simulator : public runtime::Node {
     clock.clock(stamp);
     clock_pub_->publish(clock);
     const PlanarPose& odom = odometry_.pose();
-    const PlanarPose map_odom = localization_ ? map_to_odom({x_, y_, yaw_}, odom) : start_pose_;
+    const PlanarPose map_odom = params_.odometry.localization ? map_to_odom({x_, y_, yaw_}, odom) : start_pose_;
     tf_pub_->publish(
         ros_conversions::planar_pose_tf(stamp, {map_odom.x, map_odom.y, map_odom.yaw}, {odom.x, odom.y, odom.yaw}));
     nav_msgs::msg::Odometry o;
@@ -262,11 +216,12 @@ class Simulator : public runtime::Node {
     geometry_msgs::msg::TransformStamped t;
     t.header().frame_id("base_link");
     t.header().stamp(now().to_msg());
-    t.child_frame_id("camera_depth_optical_frame");
-    t.transform().translation().x(mount_.x());
-    t.transform().translation().y(mount_.y());
-    t.transform().translation().z(mount_.z());
-    const Eigen::Quaterniond q(costmap_2d::optical_in_camera_link());
+    t.child_frame_id(ros_conversions::kDepthOpticalFrame);
+    const Eigen::Vector3d xyz = base_T_optical_.translation();
+    t.transform().translation().x(xyz.x());
+    t.transform().translation().y(xyz.y());
+    t.transform().translation().z(xyz.z());
+    const Eigen::Quaterniond q(base_T_optical_.rotation());
     t.transform().rotation().x(q.x());
     t.transform().rotation().y(q.y());
     t.transform().rotation().z(q.z());
@@ -280,76 +235,60 @@ class Simulator : public runtime::Node {
     std::mt19937 rng(7);
     std::normal_distribution<double> gauss(0.0, 1.0);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
-    std::vector<float> depth;
-    const std::chrono::duration<double> period(1.0 / camera_rate_);  // [s] node time
+    std::vector<float> depth;             // [m] per pixel, 0: nothing within max_range
+    std::vector<std::uint16_t> depth_mm;  // [mm] as on the wire, 0: no data
+    const std::chrono::duration<double> period(1.0 / params_.camera.rate);  // [s] node time
     for (runtime::Time next = now(); stop.sleep_until(next);) {
       next = next + period;
       if (now() > next) next = now() + period;  // frames a slow CPU missed are skipped, not caught up
-      if (camera_stop_after_ > 0 && now().seconds() - start_ > camera_stop_after_) {
+      if (params_.camera.stop_after > 0 && now().seconds() - start_ > params_.camera.stop_after) {
         std::lock_guard<std::mutex> lock(mutex_);
         logger().warn("camera stopped (failure injection) with the robot at (" + std::to_string(x_) + ", " +
                       std::to_string(y_) + ")");
         return;
       }
-      Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
+      Eigen::Isometry3d cam;
       std::shared_ptr<const sim_world::HeightMap> snapshot;
       builtin_interfaces::msg::Time stamp;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        cam.translate(Eigen::Vector3d(x_, y_, 0)).rotate(Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()));
-        cam.translate(mount_).rotate(Eigen::Quaterniond(costmap_2d::optical_in_camera_link()));
+        cam = costmap_2d::optical_in_map(x_, y_, yaw_, base_T_optical_);
         snapshot = camera_world_;  // the world changes only when a box drops: no copy per frame
         stamp = now().to_msg();
       }
-      sim_world::render(*snapshot, k_, cam, max_range_, depth);
-      sensor_msgs::msg::CameraInfo ci;
-      ci.header().stamp(stamp);
-      ci.header().frame_id("camera_depth_optical_frame");
-      ci.width(static_cast<std::uint32_t>(k_.width));
-      ci.height(static_cast<std::uint32_t>(k_.height));
-      ci.distortion_model("plumb_bob");
-      ci.d({0, 0, 0, 0, 0});
-      ci.k({k_.fx, 0, k_.cx, 0, k_.fy, k_.cy, 0, 0, 1});
-      ci.r({1, 0, 0, 0, 1, 0, 0, 0, 1});
-      ci.p({k_.fx, 0, k_.cx, 0, 0, k_.fy, k_.cy, 0, 0, 0, 1, 0});
-      sensor_msgs::msg::Image im;
-      im.header() = ci.header();
-      im.width(ci.width());
-      im.height(ci.height());
-      im.encoding("16UC1");
-      im.step(ci.width() * 2);
-      std::vector<std::uint8_t> bytes(depth.size() * 2);
+      sim_world::render(*snapshot, k_, cam, params_.camera.max_range, depth);
+      const auto header = ros_conversions::make_header(stamp, ros_conversions::kDepthOpticalFrame);
+      const auto ci = ros_conversions::to_camera_info(header, calibration_);
+      depth_mm.resize(depth.size());
       for (std::size_t i = 0; i < depth.size(); ++i) {
         double z = depth[i];
-        if (z < min_range_ || uni(rng) < dropout_) z = 0;
+        if (z < params_.camera.min_range || uni(rng) < params_.camera.dropout) z = 0;
         // D435 stereo noise: sigma = z^2 * subpixel / (f * baseline), subpixel 0.08, baseline 50 mm.
-        if (z > 0 && noise_) z += gauss(rng) * z * z * 0.08 / (k_.fx * 0.05);
-        const auto mm = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000), 0L, 65535L));
-        std::memcpy(&bytes[2 * i], &mm, 2);
+        if (z > 0 && params_.camera.noise) z += gauss(rng) * z * z * 0.08 / (k_.fx * 0.05);
+        depth_mm[i] = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000), 0L, 65535L));
       }
-      im.data(std::move(bytes));
+      const auto im = ros_conversions::to_depth_image_16uc1(header, ci.width(), ci.height(), depth_mm);
       info_pub_->publish(ci);
       depth_pub_->publish(im);
     }
   }
 
+  const SimulatorParams params_;
   planner_core::Costmap truth_;
   sim_world::HeightMap base_world_, world_;                   // the walls; walls + present boxes
   std::shared_ptr<const sim_world::HeightMap> camera_world_;  // what the camera renders, replaced on drops
   std::optional<ObstacleSchedule> obstacles_;
   std::vector<ObstacleSchedule::Event> events_;
-  double x_ = 0, y_ = 0, yaw_ = 0, wheel_separation_ = 0.088, robot_radius_ = 0.1;
+  double x_ = 0, y_ = 0, yaw_ = 0;
   std::size_t collisions_ = 0, ticks_ = 0;
-  Eigen::Vector3d mount_;
+  Eigen::Isometry3d base_T_optical_;  // camera_depth_optical_frame in base_link
   hardware::SimRobot robot_;
   costmap_2d::PinholeIntrinsics k_;
-  double camera_rate_ = 15, min_range_ = 0.2, max_range_ = 6, dropout_ = 0.01, camera_stop_after_ = 0;
-  bool noise_ = true;
+  map_io::CameraCalibration calibration_;       // of k_, for the CameraInfo
   static constexpr double kMaxSubstep = 0.005;  // [s] node time
   double start_ = 0, last_ = 0;                 // [s] node time
   DriftingOdometry odometry_;
   PlanarPose start_pose_;
-  bool localization_ = true;
   std::mutex mutex_;  // the robot's state and world, shared by physics and the camera worker
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_, tf_static_pub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> truth_pub_;

@@ -117,7 +117,7 @@ TEST_CASE("motor_step_controller: its sim.* motor model holds with the simulator
   runtime::NodeOptions so{"simulator", "/gain_test", {}, {}, nullptr};
   so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
   so.parameters["initial_pose"] = {std::vector<double>{-1.5, 0.0, 0.0}, "test"};
-  so.parameters["sim_robot"] = {std::string("gain_robot"), "test"};
+  so.parameters["sim.robot"] = {std::string("gain_robot"), "test"};
   so.parameters["camera.rate"] = {1.0, "test"};
   so.parameters["camera.width"] = {std::int64_t{64}, "test"};
   so.parameters["camera.height"] = {std::int64_t{48}, "test"};

@@ -9,6 +9,8 @@
 
 #include <condition_variable>
 #include <cstring>
+#include <limits>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -25,7 +27,7 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
   runtime::NodeOptions so{"simulator", "/", {}, {}, nullptr};
   so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
   so.parameters["initial_pose"] = {std::vector<double>{-1.5, 0.0, 0.0}, "test"};
-  so.parameters["sim_robot"] = {std::string("sim_test"), "test"};
+  so.parameters["sim.robot"] = {std::string("sim_test"), "test"};
   so.parameters["camera.noise"] = {false, "test"};
   so.parameters["camera.dropout"] = {0.0, "test"};
   so.parameters["camera.rate"] = {5.0, "test"};
@@ -109,7 +111,7 @@ TEST_CASE("simulator: the motor controller drives the simulated robot, and the c
 TEST_CASE("simulator: the camera renders from start() until stop(), not from construction") {
   runtime::NodeOptions so{"simulator", "/sim_camera_test", {}, {}, nullptr};
   so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
-  so.parameters["sim_robot"] = {std::string("sim_camera_test"), "test"};
+  so.parameters["sim.robot"] = {std::string("sim_camera_test"), "test"};
   so.parameters["camera.rate"] = {10.0, "test"};
   auto sim = runtime::ComponentRegistry::instance().create("simulator", so);
 
@@ -135,4 +137,50 @@ TEST_CASE("simulator: the camera renders from start() until stop(), not from con
   sim->on_shutdown();
   sim->stop();  // joins the camera worker
   peer.stop();
+}
+
+namespace {
+// The ParameterError constructing a simulator with `extra` parameters threw (empty: it constructed).
+std::string simulator_error(const std::map<std::string, runtime::ParameterValue>& extra) {
+  runtime::NodeOptions so{"simulator", "/sim_param_test", {}, {}, nullptr};
+  so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
+  so.parameters["sim.robot"] = {std::string("sim_param_test"), "test"};
+  for (const auto& [key, value] : extra) so.parameters[key] = {value, "test"};
+  try {
+    auto sim = runtime::ComponentRegistry::instance().create("simulator", so);
+  } catch (const runtime::ParameterError& e) {
+    return e.what();
+  }
+  return {};
+}
+}  // namespace
+
+TEST_CASE("simulator: a non-finite number fails at construction, naming its key") {
+  // Before: accepted, and the camera's ray caster never returned.
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> box = {0.0, 0.0, 0.3, 0.3, 0.2};  // the per-box lists need a box
+  for (const auto& [key, value] : std::vector<std::pair<std::string, runtime::ParameterValue>>{
+           {"initial_pose", std::vector<double>{inf, 0.0, 0.0}},
+           {"camera.cx", inf},
+           {"camera.cy", -inf},
+           {"camera_mount.xyz", std::vector<double>{0.1, 0.0, inf}},
+           {"camera_mount.rpy", std::vector<double>{0.0, inf, 0.0}},
+           {"obstacles.boxes", std::vector<double>{0.0, 0.0, inf, 0.3, 0.2}},
+           {"obstacles.appear_after", std::vector<double>{inf}},
+           {"obstacles.trigger_distance", std::vector<double>{inf}},
+           {"obstacles.disappear_after", std::vector<double>{-inf}},
+           {"obstacles.velocity", std::vector<double>{inf, 0.0}},
+       }) {
+    CAPTURE(key);
+    std::map<std::string, runtime::ParameterValue> extra{{key, value}};
+    extra.emplace("obstacles.boxes", box);  // no-op for obstacles.boxes itself
+    CHECK_THAT(simulator_error(extra), Catch::Contains("parameter '" + key + "'"));
+  }
+  CHECK(simulator_error({{"obstacles.boxes", box}, {"initial_pose", std::vector<double>{-1.5, 0.0, 0.0}}}).empty());
+}
+
+TEST_CASE("simulator: the old keys sim_robot and camera.mount_xyz fail naming the new ones") {
+  CHECK_THAT(simulator_error({{"sim_robot", std::string("x")}}), Catch::Contains("renamed to 'sim.robot'"));
+  CHECK_THAT(simulator_error({{"camera.mount_xyz", std::vector<double>{0.1, 0.0, 0.1}}}),
+             Catch::Contains("renamed to 'camera_mount.xyz'"));
 }
