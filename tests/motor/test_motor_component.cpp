@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "../support/wait_until.hpp"
 #include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/runtime/component.hpp"
 
@@ -177,4 +178,44 @@ TEST_CASE("motor_step_controller: two motor controllers that disagree about one 
   auto b = registry.create("motor_step_controller", bo);
   CHECK(hardware::sim_robot("owned_robot").motors->params().gain_left == 0.5);
   b->stop();
+}
+
+TEST_CASE("motor_step_controller: odometry's child frame is robot_base_frame, whose old name base_frame is an error") {
+  runtime::NodeOptions o{"motor_step_controller", "/motor_frame_test", {}, {}, nullptr};
+  o.parameters["driver"] = {std::string("sim"), "test"};
+  o.parameters["sim.robot"] = {std::string("frame_robot"), "test"};
+  o.parameters["base_frame"] = {std::string("base_footprint"), "test"};
+  CHECK_THROWS_WITH(runtime::ComponentRegistry::instance().create("motor_step_controller", o),
+                    Catch::Contains("'base_frame' was renamed to 'robot_base_frame'"));
+  o.parameters.erase("base_frame");
+  o.parameters["robot_base_frame"] = {std::string("base_footprint"), "test"};
+  auto motor = runtime::ComponentRegistry::instance().create("motor_step_controller", o);
+  motor->start();
+  runtime::Node peer({"teleop", "/motor_frame_test", {}, {}, std::make_shared<runtime::Context>()});
+  auto cmd = peer.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+  std::mutex m;
+  std::string child;
+  auto sub = peer.create_subscription<nav_msgs::msg::Odometry>("odom", runtime::QoS::default_profile(),
+                                                               [&](const nav_msgs::msg::Odometry& od) {
+                                                                 std::lock_guard<std::mutex> lock(m);
+                                                                 child = od.child_frame_id();
+                                                               });
+  peer.start();
+  REQUIRE(cmd->wait_for_matched(1, 5s));
+  REQUIRE(sub->wait_for_matched(1, 5s));
+  geometry_msgs::msg::Twist t;
+  t.linear().x(0.2);
+  CHECK(test::repeat_until([&] { cmd->publish(t); },
+                           [&] {
+                             std::lock_guard<std::mutex> lock(m);
+                             return !child.empty();
+                           },
+                           50ms, 10s));
+  {
+    std::lock_guard<std::mutex> lock(m);
+    CHECK(child == "base_footprint");
+  }
+  peer.stop();
+  motor->on_shutdown();
+  motor->stop();
 }
