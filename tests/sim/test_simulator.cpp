@@ -6,12 +6,15 @@
 #include <geometry_msgs/msg/Twist.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/Image.h>
+#include <tf2_msgs/msg/TFMessage.h>
 
+#include <cmath>
 #include <condition_variable>
 #include <cstring>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "../support/wait_until.hpp"
@@ -183,4 +186,44 @@ TEST_CASE("simulator: the old keys sim_robot and camera.mount_xyz fail naming th
   CHECK_THAT(simulator_error({{"sim_robot", std::string("x")}}), Catch::Contains("renamed to 'sim.robot'"));
   CHECK_THAT(simulator_error({{"camera.mount_xyz", std::vector<double>{0.1, 0.0, 0.1}}}),
              Catch::Contains("renamed to 'camera_mount.xyz'"));
+}
+
+TEST_CASE("simulator: camera_mount.xyz and rpy place the camera on /tf_static") {
+  runtime::NodeOptions so{"simulator", "/sim_mount_test", {}, {}, nullptr};
+  so.parameters["world_yaml"] = {std::string(ALPHANAV_SOURCE_DIR) + "/params/worlds/room.yaml", "test"};
+  so.parameters["sim.robot"] = {std::string("sim_mount_test"), "test"};
+  so.parameters["camera_mount.xyz"] = {std::vector<double>{0.05, 0.02, 0.15}, "test"};
+  so.parameters["camera_mount.rpy"] = {std::vector<double>{0.0, 0.3, 0.0}, "test"};  // pitched 0.3 rad down
+  auto sim = runtime::ComponentRegistry::instance().create("simulator", so);
+  runtime::Node peer({"observer", "/", {}, {}, std::make_shared<runtime::Context>()});
+  std::mutex m;
+  std::optional<geometry_msgs::msg::TransformStamped> mount;
+  auto sub = peer.create_subscription<tf2_msgs::msg::TFMessage>(
+      "/tf_static", runtime::QoS::latched(), [&](const tf2_msgs::msg::TFMessage& msg) {
+        std::lock_guard<std::mutex> lock(m);
+        for (const auto& t : msg.transforms())
+          if (t.child_frame_id() == "camera_depth_optical_frame") mount = t;
+      });
+  peer.start();
+  REQUIRE(wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(m);
+        return mount.has_value();
+      },
+      10s));
+  std::lock_guard<std::mutex> lock(m);
+  CHECK(mount->header().frame_id() == "base_link");
+  const auto& tr = mount->transform().translation();
+  CHECK(tr.x() == Approx(0.05));
+  CHECK(tr.y() == Approx(0.02));
+  CHECK(tr.z() == Approx(0.15));
+  // The optical z axis (the view direction) in base_link: forward and 0.3 rad down.
+  const auto& q = mount->transform().rotation();
+  const double zx = 2 * (q.x() * q.z() + q.w() * q.y()), zy = 2 * (q.y() * q.z() - q.w() * q.x()),
+               zz = 1 - 2 * (q.x() * q.x() + q.y() * q.y());
+  CHECK(zx == Approx(std::cos(0.3)));
+  CHECK(zy == Approx(0.0).margin(1e-9));
+  CHECK(zz == Approx(-std::sin(0.3)));
+  peer.stop();
+  sim->stop();
 }
