@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <type_traits>
 
 #include <cmath>
 
@@ -30,7 +31,7 @@ planner:
     names: []
 )",
                                                 "/planner"));
-  CHECK(store.declare<std::string>("algorithm", "dstar_lite", {"", {}, {}, {"dstar_lite", "astar", "dijkstra"}}) ==
+  CHECK(store.declare<std::string>("algorithm", "dstar_lite", describe("").choices({"dstar_lite", "astar", "dijkstra"})) ==
         "astar");
   CHECK(store.declare<double>("frequency", 1.0) == 2.0);
   CHECK(store.declare<std::int64_t>("max_cells", 10) == 1000000);
@@ -52,11 +53,11 @@ planner:
     typo_key: 1
 )",
                                                 "/planner"));
-  CHECK_THROWS_WITH(store.declare<std::string>("algorithm", "dstar_lite", {"", {}, {}, {"dstar_lite", "astar"}}),
+  CHECK_THROWS_WITH(store.declare<std::string>("algorithm", "dstar_lite", describe("").choices({"dstar_lite", "astar"})),
                     Catch::Contains("algorithm") && Catch::Contains("bfs") && Catch::Contains("dstar_lite"));
   CHECK_THROWS_WITH(store.declare<double>("frequency", 1.0),
                     Catch::Contains("frequency") && Catch::Contains("double") && Catch::Contains("test.yaml"));
-  CHECK_THROWS_WITH(store.declare<std::int64_t>("max_cells", 1, {"", 1.0, {}, {}}),
+  CHECK_THROWS_WITH(store.declare<std::int64_t>("max_cells", 1, describe("").at_least(1.0)),
                     Catch::Contains("max_cells") && Catch::Contains("-5"));
   ParameterStore typo("/planner",
                       overrides_of("planner:\n  ros__parameters:\n    rate: 1.0\n    typo_key: 1\n", "/planner"));
@@ -165,11 +166,12 @@ n:
   const auto bounded = base.range(0.0, 2.0);
   CHECK_FALSE(base.min.has_value());
   CHECK(bounded.description == "[m]");
-  // The positional form, still accepted until every component has moved to the setters.
-  const ParameterDescriptor old{"text", 0.0, 1.0, {"a"}};
-  CHECK(old.description == "text");
-  CHECK(*old.max == 1.0);
-  CHECK(old.allowed == std::vector<std::string>{"a"});
+  // A description alone is still a brace initializer; ranges and choices only by name.
+  const ParameterDescriptor text_only{"text"};
+  CHECK(text_only.description == "text");
+  CHECK_FALSE(text_only.max.has_value());
+  static_assert(!std::is_constructible_v<ParameterDescriptor, std::string, double, double>,
+                "no positional {text, min, max} form");
 }
 
 TEST_CASE("a parameter struct declares its members under a prefix, nested structs under theirs") {

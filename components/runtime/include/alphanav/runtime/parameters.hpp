@@ -45,12 +45,8 @@ using ParameterOverrides = std::map<std::string, ParameterOverride>;
 class ParameterDescriptor {
  public:
   ParameterDescriptor() = default;
-  /// The positional form {"text", min, max, {choices}}: TO BE REMOVED once every
-  /// component uses the named setters below (kept only while other branches
-  /// still call it).
-  ParameterDescriptor(std::string text, std::optional<double> lo = {}, std::optional<double> hi = {},
-                      std::vector<std::string> choices = {})
-      : description(std::move(text)), min(lo), max(hi), allowed(std::move(choices)) {}
+  /// A description alone ({"[m] text"}); ranges and choices only by name, below.
+  ParameterDescriptor(std::string text) : description(std::move(text)) {}  // NOLINT: implicit on purpose
 
   /// What the parameter is, with its unit ("[m] ...", REP-103 frames).
   [[nodiscard]] ParameterDescriptor describe(std::string text) const {
