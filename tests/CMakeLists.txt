@@ -145,3 +145,7 @@ alphanav_add_catch_test(test_config_yaml SOURCES runtime/test_config_yaml.cpp LI
 alphanav_script_test(cli_hostile_config 120 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_hostile_config_tests.sh $<TARGET_FILE:alphanav>
                      ${CMAKE_CURRENT_SOURCE_DIR}/hostile/params)
 target_compile_definitions(test_config_yaml PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+alphanav_add_catch_test(test_emergency_stop SOURCES runtime/test_emergency_stop.cpp LIBS alphanav_runtime)
+add_executable(emergency_exit_peer runtime/emergency_exit_peer.cpp)
+target_link_libraries(emergency_exit_peer PRIVATE alphanav_components alphanav_warnings)
+alphanav_script_test(emergency_exit 90 ${CMAKE_CURRENT_SOURCE_DIR}/runtime/run_emergency_exit.sh $<TARGET_FILE:emergency_exit_peer>)

@@ -1,5 +1,6 @@
 // alphanav run LAUNCH.yaml: the component container.
 #include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <optional>
 
@@ -7,6 +8,8 @@
 #include "alphanav/runtime/clock_follower.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/container.hpp"
+#include "alphanav/runtime/emergency_stop.hpp"
+#include "alphanav/runtime/environment.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
 #include "commands.hpp"
@@ -39,6 +42,12 @@ void direct_output_to(const std::string& dir, const runtime::LaunchDescription& 
 int run_command(const Args& args) {
   // Signals first: every thread created later inherits the blocked mask.
   runtime::SignalWatcher signals;
+  // An exception nothing catches (or a noexcept breach) ends in std::terminate: motors off first.
+  runtime::check_environment();
+  std::set_terminate([] {
+    runtime::run_emergency_stops("terminate");
+    std::abort();
+  });
   std::string launch_path;
   std::vector<runtime::ParamsFileEntry> extra;
   std::optional<double> time_scale;

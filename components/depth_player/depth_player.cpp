@@ -79,6 +79,11 @@ class DepthPlayer : public runtime::Node {
       if (files.empty()) throw map_io::MapFileError(folder + ": no .png frames");
       for (const auto& f : files) {
         auto img = map_io::read_png16(f.string());
+        // An 8-bit PNG is a picture, not depth: played as millimetres it would put every
+        // obstacle within 0.255 m of the camera.
+        if (img.file_bit_depth != 16)
+          throw map_io::MapFileError(f.string() + ": a " + std::to_string(img.file_bit_depth) +
+                                     "-bit PNG; depth frames are 16-bit greyscale in sensor units (mm)");
         if (img.width != calibration_.width || img.height != calibration_.height)
           throw map_io::MapFileError(f.string() + ": " + std::to_string(img.width) + " x " +
                                      std::to_string(img.height) + " does not match " + info_yaml + " (" +

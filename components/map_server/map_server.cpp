@@ -15,7 +15,8 @@ namespace {
 struct MapServerParams {
   std::string yaml_filename;  ///< the map's map_server YAML (required)
   std::string topic_name = "map";
-  std::string frame_id = "map";  ///< frame of the grid
+  std::string frame_id = "map";                             ///< frame of the grid
+  std::size_t max_map_cells = map_io::kDefaultMaxMapCells;  ///< [cells] bigger maps are refused before loading
 };
 
 MapServerParams declare_map_server_params(const runtime::ParameterScope& p) {
@@ -23,6 +24,9 @@ MapServerParams declare_map_server_params(const runtime::ParameterScope& p) {
   out.yaml_filename = p.declare("yaml_filename", out.yaml_filename, runtime::describe("the map's map_server YAML"));
   out.topic_name = p.declare("topic_name", out.topic_name, runtime::describe("where to publish"));
   out.frame_id = p.declare("frame_id", out.frame_id, runtime::describe("frame of the grid"));
+  out.max_map_cells = static_cast<std::size_t>(p.declare<std::int64_t>(
+      "max_map_cells", static_cast<std::int64_t>(out.max_map_cells),
+      runtime::describe("[cells] refuse bigger maps, checked before the image is read").range(1.0, 4e9)));
   if (out.yaml_filename.empty()) throw p.invalid("yaml_filename", "is required (a map_server .yaml)");
   return out;
 }
@@ -35,7 +39,7 @@ class MapServer : public runtime::Node {
     const MapServerParams params = declare_map_server_params(parameters().scope());
     map_io::OccupancyMap map;
     try {
-      map = map_io::load_occupancy_map(params.yaml_filename);
+      map = map_io::load_occupancy_map(params.yaml_filename, params.max_map_cells);
     } catch (const map_io::MapFileError& e) {
       throw runtime::ConfigError("node " + fqn() + ": parameter 'yaml_filename': " + e.what());
     }

@@ -17,6 +17,7 @@
 #include "alphanav/hardware/tb6612.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/emergency_stop.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "motor_step_controller_params.hpp"
 #include "step_controller.hpp"
@@ -70,6 +71,8 @@ class MotorStepController : public runtime::Node {
       sim_ir_ = hardware::sim_robot(sim_name_.empty() ? "alphabot2" : sim_name_).ir;
     }
     controller_ = std::make_unique<StepController>(params_.step, *driver_);
+    // The driver's stop, for the ways out that skip on_shutdown (a second signal).
+    emergency_stop_ = std::make_unique<runtime::EmergencyStop>(fqn() + " motors", [this] { driver_->stop(); });
     odom_pub_ = create_publisher<nav_msgs::msg::Odometry>("odom", runtime::QoS::default_profile());
     if (params_.publish_tf)
       tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
@@ -82,7 +85,10 @@ class MotorStepController : public runtime::Node {
   }
 
   ~MotorStepController() override { controller_->stop(); }
-  void on_shutdown() override { controller_->stop(); }
+  void on_shutdown() override {
+    controller_->stop();
+    logger().info("motors stopped (shutdown)");
+  }
 
  private:
   // Drives a motor set shared with the simulator (hardware::sim_robot).
@@ -150,6 +156,7 @@ class MotorStepController : public runtime::Node {
   const MotorStepControllerParams params_;
   std::unique_ptr<hardware::MotorDriver> driver_;
   std::unique_ptr<StepController> controller_;
+  std::unique_ptr<runtime::EmergencyStop> emergency_stop_;  // after the driver: unregistered before it goes
   std::unique_ptr<hardware::ObstacleSensors> estop_;
   std::string sim_name_;
   std::unique_ptr<hardware::SimMotorsOwnership> sim_owner_;

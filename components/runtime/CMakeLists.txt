@@ -13,6 +13,8 @@ add_library(alphanav_runtime STATIC
   src/container.cpp
   src/context.cpp
   src/discovery.cpp
+  src/emergency_stop.cpp
+  src/environment.cpp
   src/graph.cpp
   src/launch.cpp
   src/logging.cpp

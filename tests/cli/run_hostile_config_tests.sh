@@ -29,6 +29,20 @@ expect_start_error "does not fit in 64 bits" "$talkers" --params-file "$hostile/
 expect_start_error "nested more than 64 levels" "$talkers" --params-file "$hostile/deep_nesting.params.yaml"
 expect_start_error "a key must be a plain name" "$talkers" --params-file "$hostile/complex_key.params.yaml"
 expect_start_error "is a directory, not a launch file" "$hostile"
+expect_start_error "more than max_map_cells (67108864)" "$hostile/../maps/huge_map_server.launch.yaml"
+expect_start_error "frame_000.png: a 8-bit PNG; depth frames are 16-bit" "$hostile/../depth/8bit_player.launch.yaml"
+
+expect_env_error() {  # expected substring, VAR=value
+  local expected="$1" out rc
+  out="$(env "$2" timeout 30 "$alphanav" run "$talkers" 2>&1)"
+  rc=$?
+  if [ $rc -eq 1 ] && grep -qF -- "$expected" <<<"$out"; then pass "$2: exit 1, '$expected'"
+  else fail "$2: exit $rc, output: ${out:0:400}"; fi
+}
+expect_env_error "ALPHANAV_LOG_LEVEL='shout': use debug, info" ALPHANAV_LOG_LEVEL=shout
+expect_env_error "FASTRTPS_DEFAULT_PROFILES_FILE='/nonexistent/profiles.xml': no such file" \
+  FASTRTPS_DEFAULT_PROFILES_FILE=/nonexistent/profiles.xml
+expect_env_error "not a Fast DDS XML profile" "FASTRTPS_DEFAULT_PROFILES_FILE=$hostile/alias_bomb.params.yaml"
 
 echo "hostile config: $failures failure(s)"
 [ $failures -eq 0 ]

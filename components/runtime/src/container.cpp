@@ -7,6 +7,7 @@
 #include <ctime>
 
 #include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/emergency_stop.hpp"
 #include "alphanav/runtime/errors.hpp"
 
 namespace alphanav::runtime {
@@ -78,6 +79,7 @@ SignalWatcher::SignalWatcher() {
       if (!first && std::chrono::steady_clock::now() - first_at < std::chrono::milliseconds(500)) continue;
       if (!first) {
         log_message(LogLevel::Fatal, "alphanav", "second signal: exiting immediately");
+        run_emergency_stops("second signal");  // motors off even when the shutdown hangs
         std::_Exit(130);
       }
       first = false;
