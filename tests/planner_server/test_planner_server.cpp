@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../support/wait_until.hpp"
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/ros_conversions/planner_stats.hpp"
@@ -77,12 +78,38 @@ struct Harness {
     r.tolerance(tolerance);
     return client->call(r, 60000ms);  // a deadline for a loaded machine (six queued Dijkstra searches)
   }
-  // The stats of request n (1-based), waiting for it.
+  // The stats topic is volatile: until the server's writer has matched our reader
+  // (which our reader's own match does not tell), its stats are lost. Probe with
+  // requests in a frame no costmap has (answered with an error, leaving the policy
+  // as it was) until one's stats arrive; the test's requests are numbered after them.
+  std::uint64_t probes = 0;
+  void stats_flowing() {
+    REQUIRE(stats_sub->wait_for_matched(1, 30s));
+    const bool flowing = test::repeat_until(
+        [&] {
+          plan(0, 0, 1, 1, 0.0f, "probe_frame");
+          ++probes;
+        },
+        [&] {
+          std::lock_guard<std::mutex> lock(m);
+          return !stats.empty();
+        },
+        200ms, 60s);
+    REQUIRE(flowing);
+  }
+  // The stats of the test's request n (1-based, after the probes), waiting for it.
   alphanav_msgs::msg::PlannerStats stats_of(std::size_t n) {
+    const std::uint64_t id = probes + n;
     std::unique_lock<std::mutex> lock(m);
-    cv.wait_for(lock, 5s, [&] { return stats.size() >= n; });
-    REQUIRE(stats.size() >= n);
-    return stats[n - 1];
+    auto find = [&] {
+      for (const auto& s : stats)
+        if (s.request_id() == id) return &s;
+      return static_cast<const alphanav_msgs::msg::PlannerStats*>(nullptr);
+    };
+    cv.wait_for(lock, 60s, [&] { return find() != nullptr; });  // a deadline for a loaded machine
+    const auto* found = find();
+    REQUIRE(found != nullptr);
+    return *found;
   }
 };
 
@@ -107,7 +134,7 @@ TEST_CASE("planner_server: initial plan, reuse, replan, goal change, over GetPla
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
   h.server_has_costmap();
-  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  h.stats_flowing();
 
   auto res = h.plan(0.0, 0.0, 4.0, 2.0);
   REQUIRE(res.plan().poses().size() > 2);
@@ -155,7 +182,7 @@ TEST_CASE("planner_server: every error returns an empty path and a typed stats e
   auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options(2.0));
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
-  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  h.stats_flowing();
   std::size_t n = 0;
   auto expect_error = [&](const GetPlan::Response& r, int code, const std::string& text) {
     CHECK(r.plan().poses().empty());
@@ -230,7 +257,7 @@ TEST_CASE("planner_server serves concurrent requests in order and loses none beh
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
   h.server_has_costmap();
-  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  h.stats_flowing();
   std::vector<std::thread> callers;
   std::atomic<int> answered{0};
   for (int i = 0; i < 6; ++i)
@@ -240,7 +267,7 @@ TEST_CASE("planner_server serves concurrent requests in order and loses none beh
     });
   for (auto& t : callers) t.join();
   CHECK(answered == 6);
-  for (std::size_t n = 1; n <= 6; ++n) CHECK(h.stats_of(n).request_id() == n);
+  for (std::size_t n = 1; n <= 6; ++n) CHECK(h.stats_of(n).request_id() == h.probes + n);
   server->stop();
 }
 
@@ -252,7 +279,7 @@ TEST_CASE("planner_server: the stats carry reason, algorithm, repair and error a
   auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options());
   server->start();
   REQUIRE(h.client->wait_for_service(10s));
-  REQUIRE(h.stats_sub->wait_for_matched(1, 5s));
+  h.stats_flowing();
   std::size_t n = 0;
   auto agree = [](const alphanav_msgs::msg::PlannerStats& s) {
     CHECK(s.reason() == ros_conversions::reason_text(s.reason_code()));
