@@ -196,7 +196,7 @@ TEST_CASE("planner_server: every error returns an empty path and a typed stats e
   for (int y = 0; y < 80; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;  // a wall with no gap
   costmap.at({100, 60}) = planner_core::cost::kLethal;
   h.publish(costmap, 10.0);  // 10 s old: stale with costmap_timeout 2 s
-  h.server_has_costmap();     // the server's reader matched (it may not have yet) and acknowledged it
+  h.server_has_costmap();    // the server's reader matched (it may not have yet) and acknowledged it
   expect_error(h.plan(0, 0, 1, 1), 21, "s old");
   h.publish(costmap);
   expect_error(h.plan(0, 0, 1, 1, 0.0f, "odom"), 22, "frame 'odom'");
