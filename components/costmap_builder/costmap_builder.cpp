@@ -39,9 +39,7 @@ class CostmapBuilder : public runtime::Node {
     base_frame_ = p.robot_base_frame;
     depth_scale_ = p.depth_scale;
     camera_from_tf_ = p.camera_from_tf;
-    const auto& xyz = p.camera_mount.xyz;
-    const auto& rpy = p.camera_mount.rpy;  // both 3 long (declared with array_length(3))
-    base_T_camera_ = costmap_2d::optical_in_base({xyz[0], xyz[1], xyz[2]}, {rpy[0], rpy[1], rpy[2]});
+    base_T_camera_ = optical_in_base(p.camera_mount);  // the simulator's mount helper too
     transform_tolerance_ = p.transform_tolerance;
     depth_timeout_ = p.depth_timeout;
     params_ = p.layers;
