@@ -1,5 +1,6 @@
 #include "alphanav/planner_core/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -107,20 +108,44 @@ double path_cost(const Costmap& map, const CostModel& model, const std::vector<C
   return total;
 }
 
-Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double tolerance_cells) {
+Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double tolerance_cells,
+                  const SearchLimits& limits) {
   const auto w = model.weights();
   if (map.contains(goal) && w[map.at(goal)] != INFINITY) return goal;
-  const int r = static_cast<int>(std::floor(tolerance_cells));
+  if (!(tolerance_cells >= 0))
+    throw std::invalid_argument("goal tolerance must be a number >= 0 cells, not " + std::to_string(tolerance_cells));
+  const SearchBudget budget(limits);
+  // No cell of the map is farther from the goal than this ring [cells]: a larger tolerance scans nothing more.
+  const long long reach = std::max({static_cast<long long>(goal.x), static_cast<long long>(map.width) - 1 - goal.x,
+                                    static_cast<long long>(goal.y), static_cast<long long>(map.height) - 1 - goal.y});
+  const int r_max = static_cast<int>(std::min<double>(std::floor(tolerance_cells), static_cast<double>(reach)));
   double best = INFINITY;
   Cell found = goal;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const Cell c{goal.x + dx, goal.y + dy};
-      const double d = std::hypot(dx, dy);
-      if (d > tolerance_cells || d >= best || !map.contains(c) || w[map.at(c)] == INFINITY) continue;
+  const auto consider = [&](int x, int y) {
+    const Cell c{x, y};
+    if (!map.contains(c)) return;
+    const double d = std::hypot(x - goal.x, y - goal.y);
+    if (d > tolerance_cells || w[map.at(c)] == INFINITY) return;
+    if (d < best || (d == best && (y < found.y || (y == found.y && x < found.x)))) {
       best = d;
       found = c;
     }
+  };
+  // Ring r holds the cells at Chebyshev distance r, Euclidean distance in [r, r·√2]: once r passes the best
+  // distance found, no later ring can hold a nearer cell.
+  for (int r = 1; r <= r_max && r <= best; ++r) {
+    budget.check_time();
+    const int y0 = std::max(goal.y - r, 0), y1 = std::min(goal.y + r, map.height - 1);
+    const int x0 = std::max(goal.x - r, 0), x1 = std::min(goal.x + r, map.width - 1);
+    for (int y = y0; y <= y1; ++y) {
+      if (y == goal.y - r || y == goal.y + r) {
+        for (int x = x0; x <= x1; ++x) consider(x, y);
+      } else {
+        consider(goal.x - r, y);
+        consider(goal.x + r, y);
+      }
+    }
+  }
   if (best == INFINITY)
     throw GoalOccupied("goal cell " + cell_text(goal) + " is not traversable and no free cell lies within " +
                        std::to_string(tolerance_cells) + " cells of it");
@@ -133,6 +158,10 @@ void SearchBudget::over_expansions() const {
 
 void SearchBudget::over_time() const {
   throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
+}
+
+void SearchBudget::cancelled() const {
+  throw Timeout("search cancelled: the planner is stopping");
 }
 
 }  // namespace alphanav::planner_core

@@ -271,7 +271,7 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     if (!map.contains(goal_in))
       throw GoalOutsideMap("goal cell (" + std::to_string(goal_in.x) + ", " + std::to_string(goal_in.y) +
                            ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) + " map");
-    const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution);
+    const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution, config_.limits);
 
     const std::optional<std::uint64_t> revision =
         change != nullptr ? std::optional<std::uint64_t>(change->revision) : std::nullopt;

@@ -1,4 +1,8 @@
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <optional>
+#include <random>
 
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/planner_core/dstar_lite.hpp"
@@ -72,4 +76,68 @@ TEST_CASE("a blocked goal resolves to the nearest free cell within the tolerance
   CHECK(resolve_goal(m, {}, {4, 4}, 2.0) == Cell{4, 2});  // first at distance 2 (scan order)
   CHECK_THROWS_AS(resolve_goal(m, {}, {4, 4}, 1.5), GoalOccupied);
   CHECK(resolve_goal(m, {}, {1, 1}, 0.0) == Cell{1, 1});
+}
+
+// Hardening: a GetPlan with its goal in a wall and a tolerance of 5000 m used to
+// scan a (2r+1)² square around it (10^11 cells at 5 cm) and stall the server.
+TEST_CASE("the goal tolerance scan is bounded by the map, whatever the tolerance") {
+  Costmap m(200, 150, 0.05);
+  for (auto& c : m.cells) c = cost::kLethal;
+  m.at({199, 149}) = cost::kFree;  // the only free cell, in the far corner
+  for (const double tolerance : {1e3, 1e9, 1e15, 1e300}) {
+    CAPTURE(tolerance);
+    CHECK(resolve_goal(m, {}, {0, 0}, tolerance) == Cell{199, 149});
+  }
+  m.at({199, 149}) = cost::kLethal;
+  CHECK_THROWS_AS(resolve_goal(m, {}, {0, 0}, 1e12), GoalOccupied);
+  CHECK_THROWS_AS(resolve_goal(m, {}, {100, 75}, 1e12), GoalOccupied);
+  CHECK_THROWS_AS(resolve_goal(m, {}, {0, 0}, std::nan("")), std::invalid_argument);
+}
+
+TEST_CASE("the goal tolerance scan finds what a scan of the whole square finds") {
+  std::mt19937 rng(11);
+  for (int round = 0; round < 200; ++round) {
+    Costmap m(23, 17, 0.1);
+    for (auto& c : m.cells) c = rng() % 3 == 0 ? cost::kFree : cost::kLethal;
+    const Cell goal{static_cast<int>(rng() % 23), static_cast<int>(rng() % 17)};
+    const double tolerance = 0.5 * static_cast<double>(rng() % 40);
+    // The reference: every cell, nearest first, ties to the first in row-major order.
+    std::optional<Cell> want;
+    double best = INFINITY;
+    if (m.at(goal) != cost::kLethal) want = goal;
+    for (int y = 0; y < m.height && !want.has_value(); ++y)
+      for (int x = 0; x < m.width; ++x) {
+        const double d = std::hypot(x - goal.x, y - goal.y);
+        if (m.at({x, y}) != cost::kLethal && d <= tolerance && d < best) best = d;
+      }
+    for (int y = 0; y < m.height && !want.has_value() && best < INFINITY; ++y)
+      for (int x = 0; x < m.width && !want.has_value(); ++x)
+        if (m.at({x, y}) != cost::kLethal && std::hypot(x - goal.x, y - goal.y) == best) want = Cell{x, y};
+    CAPTURE(round, goal.x, goal.y, tolerance);
+    if (want) {
+      CHECK(resolve_goal(m, {}, goal, tolerance) == *want);
+    } else {
+      CHECK_THROWS_AS(resolve_goal(m, {}, goal, tolerance), GoalOccupied);
+    }
+  }
+}
+
+TEST_CASE("a set cancel flag stops the goal scan and every search") {
+  std::atomic<bool> cancel{true};
+  SearchLimits limits;
+  limits.cancel = &cancel;
+  Costmap walls(300, 300, 0.05);
+  for (auto& c : walls.cells) c = cost::kLethal;
+  CHECK_THROWS_AS(resolve_goal(walls, {}, {150, 150}, 1e9, limits), Timeout);
+  // A wall closes the goal off: each search expands a whole side (thousands of
+  // cells, past the first clock check at 1024) before it could say NoPath.
+  Costmap split(300, 300, 0.05);
+  for (int y = 0; y < 300; ++y) split.at({150, y}) = cost::kLethal;
+  AStarPlanner astar;
+  DStarLite dstar;
+  CHECK_THROWS_WITH(astar.plan(split, {0, 0}, {299, 299}, limits), Catch::Contains("cancelled"));
+  CHECK_THROWS_WITH(dstar.plan(split, {0, 0}, {299, 299}, limits), Catch::Contains("cancelled"));
+  cancel = false;
+  CHECK_THROWS_AS(astar.plan(split, {0, 0}, {299, 299}, limits), NoPath);
+  CHECK_THROWS_AS(dstar.plan(split, {0, 0}, {299, 299}, limits), NoPath);
 }

@@ -2,6 +2,7 @@
 // path's cost is the optimum of the CostModel on the map it was given.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -28,6 +29,9 @@ struct SearchStats {
 struct SearchLimits {
   std::size_t max_expansions = 0;  ///< 0: no cap
   double max_seconds = 0.0;        ///< [s] 0: no deadline
+  /// When set and true, the search stops (Timeout) at its next clock check:
+  /// how a node that is stopping ends a long search instead of waiting for it.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// One search's limits while it runs, the deadline fixed at construction.
@@ -41,13 +45,18 @@ class SearchBudget {
   /// far. The clock is read once per 1024 of them: a call per expansion.
   void check(std::size_t expanded) const {
     if (limits_.max_expansions != 0 && expanded > limits_.max_expansions) over_expansions();
-    if (limits_.max_seconds > 0.0 && (expanded & 1023) == 0 && std::chrono::steady_clock::now() > deadline_)
-      over_time();
+    if ((expanded & 1023) == 0) check_time();
+  }
+  /// Throws Timeout past the deadline or once cancelled (reads the clock).
+  void check_time() const {
+    if (limits_.cancel != nullptr && limits_.cancel->load(std::memory_order_relaxed)) cancelled();
+    if (limits_.max_seconds > 0.0 && std::chrono::steady_clock::now() > deadline_) over_time();
   }
 
  private:
   [[noreturn]] void over_expansions() const;
   [[noreturn]] void over_time() const;
+  [[noreturn]] void cancelled() const;
   SearchLimits limits_;
   std::chrono::steady_clock::time_point deadline_;
 };
@@ -90,6 +99,11 @@ double path_cost(const Costmap& map, const CostModel& model, const std::vector<C
 
 /// Nearest traversable cell to `goal` within `tolerance_cells` (Euclidean,
 /// centre to centre), preferring `goal` itself; throws GoalOccupied if none.
-Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double tolerance_cells);
+/// The scan goes outward ring by ring, stops at the first ring that cannot
+/// hold a nearer cell and never leaves the map, so any tolerance costs at most
+/// one pass over the map; `limits`' deadline and cancel flag are checked per
+/// ring (Timeout). A tie goes to the first cell in row-major order.
+Cell resolve_goal(const Costmap& map, const CostModel& model, Cell goal, double tolerance_cells,
+                  const SearchLimits& limits = {});
 
 }  // namespace alphanav::planner_core
