@@ -51,7 +51,7 @@ string(REPLACE ";" "," component_names "${ALPHANAV_COMPONENTS}")
 target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${component_names}")
 
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp
-          runtime/test_service_client.cpp runtime/test_worker.cpp
+          runtime/test_service_client.cpp runtime/test_service_server.cpp runtime/test_worker.cpp
   LIBS alphanav_runtime)
 
 # What script tests wait for on the DDS graph (a latched costmap, the robot standing still), with a deadline.
@@ -149,3 +149,4 @@ alphanav_add_catch_test(test_emergency_stop SOURCES runtime/test_emergency_stop.
 add_executable(emergency_exit_peer runtime/emergency_exit_peer.cpp)
 target_link_libraries(emergency_exit_peer PRIVATE alphanav_components alphanav_warnings)
 alphanav_script_test(emergency_exit 90 ${CMAKE_CURRENT_SOURCE_DIR}/runtime/run_emergency_exit.sh $<TARGET_FILE:emergency_exit_peer>)
+alphanav_add_catch_test(test_bad_messages SOURCES hostile/test_bad_messages.cpp LIBS alphanav_components)

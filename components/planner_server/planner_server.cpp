@@ -7,7 +7,9 @@
 // GetPlan has no error field: an error returns an empty path, the stats
 // message carries the typed error, and the log says it once per cause.
 // Requests and costmaps are handled one at a time on the node's strand, so a
-// costmap arriving mid-plan waits and the plan runs on a consistent snapshot.
+// costmap arriving mid-plan waits and the plan runs on a consistent snapshot;
+// the runtime serves one request per strand task, so a costmap waits for one
+// request at most, however many are queued.
 //
 // Parameters: planner_server_params.hpp.
 #include <alphanav_msgs/msg/PlannerStats.h>
@@ -21,6 +23,7 @@
 
 #include "alphanav/planner_core/replanning_policy.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/message_checks.hpp"
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -106,7 +109,8 @@ class PlannerServer : public runtime::Node {
  public:
   explicit PlannerServer(runtime::NodeOptions options) : Node(std::move(options)) {
     const PlannerServerParams p = declare_planner_server_params(parameters().scope());
-    const PolicyConfig& c = p.policy;
+    PolicyConfig c = p.policy;
+    c.limits.cancel = &stop_requested();  // stopping ends a search in progress instead of waiting for it
     max_cells_ = p.max_map_cells;
     costmap_timeout_ = p.costmap_timeout;
     encoding_ = p.costmap_encoding == "map" ? ros_conversions::OccupancyEncoding::kMap
@@ -118,7 +122,8 @@ class PlannerServer : public runtime::Node {
     path_pub_ = create_publisher<nav_msgs::msg::Path>(p.path_topic, runtime::QoS::default_profile());
     stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(p.stats_topic, runtime::QoS::default_profile());
     costmap_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>(
-        p.costmap_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& g) { on_costmap(g); });
+        p.costmap_topic, runtime::QoS::latched(),
+        [this](const nav_msgs::msg::OccupancyGrid& g, const runtime::MessageInfo& i) { on_costmap(g, i); });
     service_ = create_service<nav_msgs::srv::GetPlan>(
         p.service_name,
         [this](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) { serve(req, res); });
@@ -127,15 +132,17 @@ class PlannerServer : public runtime::Node {
   }
 
  private:
-  void on_costmap(const nav_msgs::msg::OccupancyGrid& g) {
-    if (static_cast<std::uint64_t>(g.info().width()) * g.info().height() > max_cells_) {
-      costmap_.reset();
-      costmap_error_ =
-          RequestError{kMapTooLarge, "map_too_large",
-                       "costmap " + std::to_string(g.info().width()) + " x " + std::to_string(g.info().height()) +
-                           " exceeds max_map_cells " + std::to_string(max_cells_)};
-      return;
-    }
+  // A costmap that cannot be used is dropped and the last good one kept (it
+  // goes stale after costmap_timeout, and the stale error then says why).
+  void on_costmap(const nav_msgs::msg::OccupancyGrid& g, const runtime::MessageInfo& info) {
+    const auto reject = [&](std::uint8_t code, const std::string& cause, const std::string& message) {
+      warn_dropped(costmap_sub_->topic(), info, message);
+      costmap_error_ = RequestError{code, cause, message};
+    };
+    if (static_cast<std::uint64_t>(g.info().width()) * g.info().height() > max_cells_)
+      return reject(kMapTooLarge, "map_too_large",
+                    "costmap " + std::to_string(g.info().width()) + " x " + std::to_string(g.info().height()) +
+                        " exceeds max_map_cells " + std::to_string(max_cells_));
     try {
       Costmap next = ros_conversions::to_costmap(g, encoding_);
       // Where this snapshot differs from the last, found here as it arrives,
@@ -151,8 +158,7 @@ class PlannerServer : public runtime::Node {
       stamp_ = ros_conversions::to_seconds(g.header().stamp());
       costmap_error_.reset();
     } catch (const ros_conversions::ConversionError& e) {
-      costmap_.reset();
-      costmap_error_ = RequestError{kNoCostmap, "bad_costmap", std::string("unusable costmap: ") + e.what()};
+      reject(kNoCostmap, "bad_costmap", std::string("unusable costmap: ") + e.what());
     }
   }
 
@@ -163,14 +169,14 @@ class PlannerServer : public runtime::Node {
     }
     const double age = ros_conversions::to_seconds(ros_conversions::now()) - stamp_;
     if (costmap_timeout_ > 0 && age > costmap_timeout_)
-      return RequestError{
-          kStaleCostmap, "stale_costmap",
-          "costmap is " + std::to_string(age) + " s old (costmap_timeout " + std::to_string(costmap_timeout_) + " s)"};
+      return RequestError{kStaleCostmap, "stale_costmap",
+                          "costmap is " + std::to_string(age) + " s old (costmap_timeout " +
+                              std::to_string(costmap_timeout_) + " s)" +
+                              (costmap_error_ ? "; the newer ones were dropped: " + costmap_error_->message : "")};
     for (const auto* p : {&req.start(), &req.goal()}) {
       const char* which = p == &req.start() ? "start" : "goal";
-      const auto& pos = p->pose().position();
-      if (!std::isfinite(pos.x()) || !std::isfinite(pos.y()))
-        return RequestError{kBadRequest, "bad_request", std::string(which) + " position is not finite"};
+      if (const std::string bad = ros_conversions::non_finite_field(p->pose()); !bad.empty())
+        return RequestError{kBadRequest, "bad_request", std::string(which) + " " + bad + " is not finite"};
       const auto& f = p->header().frame_id();
       if (!f.empty() && f != frame_ && !(f[0] == '/' && f.substr(1) == frame_))
         return RequestError{kBadRequest, "bad_frame",

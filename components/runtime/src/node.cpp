@@ -121,6 +121,7 @@ void Node::stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopped_ = true;
+    stop_requested_.store(true);
     // First: no callback starts any more, so none can make a call on a client shut down below.
     strand_->request_stop();
     for (auto& w : workers_) {
@@ -133,6 +134,18 @@ void Node::stop() {
   for (auto& c : clients) c->shutdown();  // wakes blocking calls, which a callback or worker may be in
   strand_->stop();
   for (auto* w : workers) w->stop();  // joins
+}
+
+std::string Node::describe_publisher(const Gid& writer) const {
+  std::string node = context_->graph().node_of_writer(writer);
+  if (node.empty()) node = context_->graph_cache().node_of_writer(writer);
+  const std::string w = "writer " + gid_text(writer);
+  return node.empty() ? w + " (node not known)" : node + " (" + w + ")";
+}
+
+void Node::warn_dropped(const std::string& topic, const MessageInfo& info, const std::string& problem) {
+  dropped_log_.log(logger_, LogLevel::Warn, topic + '|' + gid_text(info.publisher),
+                   "dropped a message on " + topic + " from " + describe_publisher(info.publisher) + ": " + problem);
 }
 
 std::string Node::fqn() const {

@@ -1,5 +1,7 @@
 #include "alphanav/runtime/service.hpp"
 
+#include <algorithm>
+
 #include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/rtps/common/WriteParams.h>
 #include <cmath>
@@ -101,11 +103,16 @@ void ServiceBase::init() {
 }
 
 ServiceBase::~ServiceBase() {
+  if (held_timer_ != 0) owner_.strand->cancel_timer(held_timer_);
   endpoints_.reset();
 }
 
 std::size_t ServiceBase::clients_matched() const {
   return endpoints_ ? endpoints_->reader_matched() : 0;
+}
+
+std::size_t ServiceBase::held_replies() const {
+  return held_count_.load();
 }
 
 void ServiceBase::on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) {
@@ -119,42 +126,107 @@ void ServiceBase::on_publication_matched(dds::DataWriter*, const dds::Publicatio
       matched_readers_.erase(guid);
     }
   }
-  matched_cv_.notify_all();
+  if (info.current_count_change > 0 && held_count_.load() > 0) {
+    std::weak_ptr<ServiceBase> weak = weak_from_this();
+    owner_.strand->post([weak] {
+      if (auto self = weak.lock()) self->flush_held();
+    });
+  }
 }
 
-bool ServiceBase::wait_for_reader(const rtps::GUID_t& reader, std::chrono::milliseconds timeout) {
-  std::unique_lock<std::mutex> lock(matched_mutex_);
-  return matched_cv_.wait_for(lock, timeout, [&] { return matched_readers_.count(reader) != 0; });
+bool ServiceBase::reader_matched(const rtps::GUID_t& reader) const {
+  std::lock_guard<std::mutex> lock(matched_mutex_);
+  return matched_readers_.count(reader) != 0;
 }
 
 void ServiceBase::on_data_available(dds::DataReader*) {
-  if (pending_.exchange(true)) return;
+  schedule();
+}
+
+void ServiceBase::schedule() {
+  if (pending_.exchange(true)) return;  // a task is already queued
   std::weak_ptr<ServiceBase> weak = weak_from_this();
   owner_.strand->post([weak] {
-    if (auto self = weak.lock()) self->process_requests();
+    auto self = weak.lock();
+    if (!self) return;
+    self->pending_.store(false);
+    // One request per task: whatever was queued meanwhile (a costmap, a timer)
+    // runs before the next request, so a stream of requests starves nothing.
+    if (self->serve_one()) self->schedule();
   });
 }
 
-void ServiceBase::process_requests() {
-  pending_.store(false);
-  // Requests are served one by one, in arrival order, on the node's strand.
+bool ServiceBase::serve_one() {
   dds::SampleInfo info;
-  while (take_request(info)) {
-    if (!info.valid_data) continue;
-    rtps::SampleIdentity reply_to = info.sample_identity;
-    if (info.related_sample_identity.writer_guid() != rtps::GUID_t::unknown())
-      reply_to.writer_guid(info.related_sample_identity.writer_guid());
-    void* response = handle_request();
-    constexpr std::uint8_t kEntityIsReader = 0x04;
-    if ((reply_to.writer_guid().entityId.value[3] & kEntityIsReader) != 0 &&
-        !wait_for_reader(reply_to.writer_guid(), std::chrono::milliseconds(1000))) {
-      log_message(LogLevel::Warn, owner_.node_name,
-                  "service " + name_ + ": the client's reply reader did not match within 1 s; replying anyway");
+  do {
+    if (!take_request(info)) return false;
+  } while (!info.valid_data);
+  rtps::SampleIdentity reply_to = info.sample_identity;
+  if (info.related_sample_identity.writer_guid() != rtps::GUID_t::unknown())
+    reply_to.writer_guid(info.related_sample_identity.writer_guid());
+  void* response = handle_request();
+  // rmw_fastrtps names the client's reply reader (an entity of kind reader):
+  // a reply written before that reader matched would be lost, so it waits,
+  // as do the later replies to the same reader (they stay in order).
+  constexpr std::uint8_t kEntityIsReader = 0x04;
+  const rtps::GUID_t& reader = reply_to.writer_guid();
+  const bool names_reader = (reader.entityId.value[3] & kEntityIsReader) != 0;
+  const bool waiting_before =
+      std::any_of(held_.begin(), held_.end(), [&](const HeldReply& h) { return h.reply_to.writer_guid() == reader; });
+  if (!names_reader || (!waiting_before && reader_matched(reader))) {
+    write_reply(response, reply_to);
+    return true;
+  }
+  if (held_.size() >= kMaxHeldReplies) {
+    log_message(LogLevel::Warn, owner_.node_name,
+                "service " + name_ + ": " + std::to_string(kMaxHeldReplies) +
+                    " replies already wait for their clients' reply readers; dropped the oldest");
+    held_.pop_front();
+  }
+  held_.push_back({reply_to, copy_response(), std::chrono::steady_clock::now() + reply_match_timeout()});
+  held_count_.store(held_.size());
+  if (held_timer_ == 0) {
+    std::weak_ptr<ServiceBase> weak = weak_from_this();
+    held_timer_ = owner_.strand->add_timer(std::chrono::milliseconds(50), [weak] {
+      if (auto self = weak.lock()) self->flush_held();
+    });
+  }
+  return true;
+}
+
+void ServiceBase::write_reply(void* response, const rtps::SampleIdentity& reply_to) {
+  rtps::WriteParams params;
+  params.related_sample_identity(reply_to);
+  if (!endpoints_->writer()->write(response, params))
+    log_message(LogLevel::Error, owner_.node_name, "service " + name_ + ": DDS refused the reply");
+}
+
+void ServiceBase::flush_held() {
+  const auto now = std::chrono::steady_clock::now();
+  std::size_t dropped = 0;
+  std::set<rtps::GUID_t> blocked;  // readers with an earlier reply still waiting: keep their order
+  for (auto it = held_.begin(); it != held_.end();) {
+    const rtps::GUID_t& reader = it->reply_to.writer_guid();
+    if (blocked.count(reader) == 0 && reader_matched(reader)) {
+      write_reply(it->response.get(), it->reply_to);
+      it = held_.erase(it);
+    } else if (now >= it->deadline) {
+      ++dropped;
+      it = held_.erase(it);
+    } else {
+      blocked.insert(reader);
+      ++it;
     }
-    rtps::WriteParams params;
-    params.related_sample_identity(reply_to);
-    if (!endpoints_->writer()->write(response, params))
-      log_message(LogLevel::Error, owner_.node_name, "service " + name_ + ": DDS refused the reply");
+  }
+  held_count_.store(held_.size());
+  if (dropped > 0)
+    log_message(LogLevel::Warn, owner_.node_name,
+                "service " + name_ + ": dropped " + std::to_string(dropped) + " repl" + (dropped == 1 ? "y" : "ies") +
+                    ": the client's reply reader did not match within " +
+                    std::to_string(reply_match_timeout().count()) + " ms (the client left?)");
+  if (held_.empty() && held_timer_ != 0) {
+    owner_.strand->cancel_timer(held_timer_);
+    held_timer_ = 0;
   }
 }
 

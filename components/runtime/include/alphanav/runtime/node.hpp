@@ -13,6 +13,7 @@
 // periods in node time, StopToken::sleep_until in workers.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -99,6 +100,21 @@ class Node {
     sub->init();
     return sub;
   }
+  /// The same with the sample's MessageInfo (who sent it).
+  template <class M>
+  std::shared_ptr<Subscription<M>> create_subscription(const std::string& topic, const QoS& qos,
+                                                       std::function<void(const M&, const MessageInfo&)> callback) {
+    auto sub = std::make_shared<Subscription<M>>(owner(), resolve_name(topic), qos, std::move(callback));
+    sub->init();
+    return sub;
+  }
+
+  /// For a callback that drops a message it cannot use: one warning per topic
+  /// and publisher every 10 s (with the count dropped meanwhile), naming the
+  /// topic, the publisher (its node when the graph knows it) and `problem`.
+  void warn_dropped(const std::string& topic, const MessageInfo& info, const std::string& problem);
+  /// "/node_name (writer 01.0f…)", or the writer alone while its node is not known.
+  std::string describe_publisher(const Gid& writer) const;
 
   template <class S>
   std::shared_ptr<Service<S>> create_service(const std::string& name, typename Service<S>::Handler handler) {
@@ -152,6 +168,10 @@ class Node {
   /// Stops callbacks and workers and joins them; ends the clients' calls; no
   /// callback runs after it returns. Safe to call twice.
   void stop();
+  /// True from the moment stop() begins: a callback in a long computation
+  /// passes it on (planner_core::SearchLimits::cancel) so that stopping the
+  /// node never waits for the computation to finish.
+  const std::atomic<bool>& stop_requested() const { return stop_requested_; }
 
  private:
   EndpointOwner owner() const { return {context_, strand_, ns_, name_}; }
@@ -166,6 +186,8 @@ class Node {
   std::shared_ptr<Strand> strand_;
   std::mutex mutex_;  // guards what follows
   bool started_ = false, stopped_ = false;
+  std::atomic<bool> stop_requested_{false};
+  ThrottledLog dropped_log_{std::chrono::seconds(10)};
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<std::weak_ptr<ClientBase>> clients_;
 };

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <future>
 #include <map>
@@ -72,39 +73,74 @@ class ServiceEndpoints {
 
 // ---------------------------------------------------------------- server
 
+/// The server side. Requests are served one per strand task, so the node's
+/// other callbacks (a costmap arriving) take turns with a stream of requests
+/// instead of waiting for it to end. A reply goes out as soon as the client's
+/// reply reader has matched the reply writer (rmw_fastrtps' rule: before that
+/// the reply would be lost); until then it is held, without holding up the
+/// node, for at most reply_match_timeout(), and then dropped with one warning
+/// (the client left, or never had a reply reader).
 class ServiceBase : public std::enable_shared_from_this<ServiceBase>,
                     private eprosima::fastdds::dds::DataReaderListener,
                     private eprosima::fastdds::dds::DataWriterListener {
  public:
+  /// How long [wall] a reply waits for its client's reply reader to match, by default.
+  static constexpr std::chrono::milliseconds kReplyMatchTimeout{1000};
+  /// Replies held at most (the oldest are dropped beyond): bounds the memory a
+  /// flood of requests from clients without a reply reader can take.
+  static constexpr std::size_t kMaxHeldReplies = 256;
+
   ServiceBase(EndpointOwner owner, std::string service_fqn, eprosima::fastdds::dds::TypeSupport request_type,
               eprosima::fastdds::dds::TypeSupport response_type);
   ~ServiceBase() override;
   void init();
   const std::string& name() const { return name_; }
   std::size_t clients_matched() const;
+  /// Replies waiting for their client's reply reader to match (tests, diagnostics).
+  std::size_t held_replies() const;
+  /// How long [wall] the replies handled from now on wait for their reader.
+  void set_reply_match_timeout(std::chrono::milliseconds timeout) { reply_match_timeout_ms_.store(timeout.count()); }
+  std::chrono::milliseconds reply_match_timeout() const {
+    return std::chrono::milliseconds(reply_match_timeout_ms_.load());
+  }
 
  protected:
   /// Takes one request into the derived class' buffer; false when none is left.
   virtual bool take_request(eprosima::fastdds::dds::SampleInfo& info) = 0;
   /// Runs the handler on the taken request and returns the response to send.
   virtual void* handle_request() = 0;
+  /// A copy of the last response, for a reply that has to wait.
+  virtual std::shared_ptr<void> copy_response() const = 0;
   eprosima::fastdds::dds::DataReader* request_reader() const { return endpoints_->reader(); }
 
  private:
+  struct HeldReply {
+    eprosima::fastrtps::rtps::SampleIdentity reply_to;
+    std::shared_ptr<void> response;
+    std::chrono::steady_clock::time_point deadline;
+  };
   void on_data_available(eprosima::fastdds::dds::DataReader*) override;
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& info) override;
-  void process_requests();
-  bool wait_for_reader(const eprosima::fastrtps::rtps::GUID_t& reader, std::chrono::milliseconds timeout);
+  void schedule();
+  // One request, on the strand; true when one was taken.
+  bool serve_one();
+  bool reader_matched(const eprosima::fastrtps::rtps::GUID_t& reader) const;
+  void write_reply(void* response, const eprosima::fastrtps::rtps::SampleIdentity& reply_to);
+  // On the strand: sends the held replies whose reader matched, drops the expired.
+  void flush_held();
 
   EndpointOwner owner_;
   std::string name_;
   eprosima::fastdds::dds::TypeSupport request_type_, response_type_;
   std::unique_ptr<ServiceEndpoints> endpoints_;
   std::atomic<bool> pending_{false};
-  std::mutex matched_mutex_;
-  std::condition_variable matched_cv_;
+  mutable std::mutex matched_mutex_;
   std::set<eprosima::fastrtps::rtps::GUID_t> matched_readers_;
+  std::deque<HeldReply> held_;  // on the strand only, oldest first
+  std::atomic<std::size_t> held_count_{0};
+  std::atomic<std::int64_t> reply_match_timeout_ms_{kReplyMatchTimeout.count()};
+  int held_timer_ = 0;  // the strand timer that expires held replies while there are any
 };
 
 template <class S>
@@ -129,6 +165,7 @@ class Service : public ServiceBase {
     handler_(request_, response_);
     return &response_;
   }
+  std::shared_ptr<void> copy_response() const override { return std::make_shared<Response>(response_); }
 
  private:
   Handler handler_;
