@@ -21,11 +21,13 @@
 
 #include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/message_checks.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/tf_buffer/transform_buffer.hpp"
 #include "costmap_builder_params.hpp"
 #include "pose_history.hpp"
+#include "shared/tf_intake.hpp"
 
 namespace alphanav::components {
 
@@ -58,16 +60,22 @@ class CostmapBuilder : public runtime::Node {
     stats_pub_ =
         create_publisher<alphanav_msgs::msg::CostmapStats>(p.costmap_topic + "/stats", runtime::QoS::default_profile());
     info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
-        p.camera_info_topic, depth_qos, [this](const sensor_msgs::msg::CameraInfo& c) { on_camera_info(c); });
+        p.camera_info_topic, depth_qos,
+        [this](const sensor_msgs::msg::CameraInfo& c, const runtime::MessageInfo& i) { on_camera_info(c, i); });
     depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
         p.depth_topic, depth_qos, [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
-    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile(),
-                                                            [this](const tf2_msgs::msg::TFMessage& m) { on_tf(m); });
+    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
+        "/tf", runtime::QoS::default_profile(),
+        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) { on_tf(m, i); });
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf_static", runtime::QoS::latched(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, true); });
+        "/tf_static", runtime::QoS::latched(),
+        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) {
+          tf_intake_.add(tf_static_sub_->topic(), m, i, true);
+        });
     if (p.pose_source == "odom")
       odom_sub_ = create_subscription<nav_msgs::msg::Odometry>(
-          p.odom_topic, runtime::QoS::default_profile(), [this](const nav_msgs::msg::Odometry& o) { on_odom(o); });
+          p.odom_topic, runtime::QoS::default_profile(),
+          [this](const nav_msgs::msg::Odometry& o, const runtime::MessageInfo& i) { on_odom(o, i); });
     publish_timer_ = create_timer(std::chrono::duration<double>(1.0 / p.publish_frequency), [this] { publish(); });
   }
 
@@ -103,13 +111,22 @@ class CostmapBuilder : public runtime::Node {
     }
   }
 
-  void on_camera_info(const sensor_msgs::msg::CameraInfo& c) {
+  // A camera_info that cannot be used is dropped; the last good one stays.
+  void on_camera_info(const sensor_msgs::msg::CameraInfo& c, const runtime::MessageInfo& info) {
+    if (const std::string bad = ros_conversions::non_finite_field(c); !bad.empty())
+      return warn_dropped(info_sub_->topic(), info, "camera_info " + bad + " is not finite");
+    if (!(c.k()[0] > 0) || !(c.k()[4] > 0) || c.width() == 0 || c.height() == 0 || c.width() > 1u << 15 ||
+        c.height() > 1u << 15)
+      return warn_dropped(info_sub_->topic(), info,
+                          "camera_info needs fx, fy > 0 and a size of 1 to 32768 px (fx " + std::to_string(c.k()[0]) +
+                              ", fy " + std::to_string(c.k()[4]) + ", " + std::to_string(c.width()) + " x " +
+                              std::to_string(c.height()) + ")");
     intrinsics_ = costmap_2d::PinholeIntrinsics{
         static_cast<int>(c.width()), static_cast<int>(c.height()), c.k()[0], c.k()[4], c.k()[2], c.k()[5]};
   }
 
-  void on_tf(const tf2_msgs::msg::TFMessage& m) {
-    tf_.set(m, false);
+  void on_tf(const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& info) {
+    tf_intake_.add(tf_sub_->topic(), m, info, false);
     for (const auto& t : m.transforms())
       if (strip_slash(t.child_frame_id()) == strip_slash(base_frame_))
         record_pose(ros_conversions::to_seconds(t.header().stamp()));
@@ -151,7 +168,9 @@ class CostmapBuilder : public runtime::Node {
                                     std::to_string(transform_tolerance_) + " s)");
   }
 
-  void on_odom(const nav_msgs::msg::Odometry& o) {
+  void on_odom(const nav_msgs::msg::Odometry& o, const runtime::MessageInfo& info) {
+    if (const std::string bad = ros_conversions::non_finite_field(o); !bad.empty())
+      return warn_dropped(odom_sub_->topic(), info, bad + " is not finite");
     const auto& p = o.pose().pose();
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translate(Eigen::Vector3d(p.position().x(), p.position().y(), p.position().z()));
@@ -242,6 +261,7 @@ class CostmapBuilder : public runtime::Node {
   std::optional<costmap_2d::CostmapLayers> layers_;
   std::optional<costmap_2d::PinholeIntrinsics> intrinsics_;
   tf_buffer::TransformBuffer tf_;
+  TfIntake tf_intake_{*this, tf_};
   PoseHistory poses_;  // map_T_base by stamp: each frame is projected with the pose it was taken at
   bool changed_ = false, published_once_ = false;
   std::size_t frames_used_ = 0;

@@ -16,6 +16,7 @@
 #include "alphanav/hardware/sim_hardware.hpp"
 #include "alphanav/hardware/tb6612.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/message_checks.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/emergency_stop.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -77,9 +78,15 @@ class MotorStepController : public runtime::Node {
     if (params_.publish_tf)
       tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
     cmd_sub_ = create_subscription<geometry_msgs::msg::Twist>(
-        "cmd_vel", runtime::QoS::default_profile(), [this](const geometry_msgs::msg::Twist& t) {
-          if (!controller_->command(t.linear().x(), t.angular().z(), now()))
-            throttled_.log(logger(), runtime::LogLevel::Warn, "nan", "ignoring a non-finite cmd_vel; motors off");
+        "cmd_vel", runtime::QoS::default_profile(),
+        [this](const geometry_msgs::msg::Twist& t, const runtime::MessageInfo& info) {
+          // A command that is not finite stops the motors: the last good one is stale by now.
+          if (const std::string bad = ros_conversions::non_finite_field(t); !bad.empty()) {
+            controller_->stop();
+            warn_dropped(cmd_sub_->topic(), info, bad + " is not finite; motors off");
+          } else if (!controller_->command(t.linear().x(), t.angular().z(), now())) {
+            warn_dropped(cmd_sub_->topic(), info, "the command is not finite; motors off");
+          }
         });
     timer_ = create_timer(std::chrono::duration<double>(params_.tick_period), [this] { on_tick(); });
   }
@@ -164,7 +171,6 @@ class MotorStepController : public runtime::Node {
   std::shared_ptr<hardware::SimObstacleSensors> sim_ir_;
   bool estopped_ = false;
   double x_ = 0, y_ = 0, yaw_ = 0, distance_ = 0, rotation_ = 0;
-  runtime::ThrottledLog throttled_{std::chrono::seconds(5)};
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::Twist>> cmd_sub_;

@@ -30,6 +30,7 @@
 #include <optional>
 
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/message_checks.hpp"
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -37,6 +38,7 @@
 #include "navigator_params.hpp"
 #include "path_follower.hpp"
 #include "planner_server/planner_client.hpp"
+#include "shared/tf_intake.hpp"
 
 namespace alphanav::components {
 namespace {
@@ -81,11 +83,18 @@ class Navigator : public runtime::Node {
     cmd_pub_ = create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
     result_pub_ = create_publisher<alphanav_msgs::msg::NavigationResult>("navigator/result", runtime::QoS::latched());
     tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf", runtime::QoS::default_profile(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, false); });
+        "/tf", runtime::QoS::default_profile(),
+        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) {
+          tf_intake_.add(tf_sub_->topic(), m, i, false);
+        });
     tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf_static", runtime::QoS::latched(), [this](const tf2_msgs::msg::TFMessage& m) { tf_.set(m, true); });
+        "/tf_static", runtime::QoS::latched(),
+        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) {
+          tf_intake_.add(tf_static_sub_->topic(), m, i, true);
+        });
     goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
-        "goal_pose", runtime::QoS::default_profile(), [this](const geometry_msgs::msg::PoseStamped& g) { on_goal(g); });
+        "goal_pose", runtime::QoS::default_profile(),
+        [this](const geometry_msgs::msg::PoseStamped& g, const runtime::MessageInfo& i) { on_goal(g, i); });
     client_ = std::make_unique<PlannerClient>(*this);
     control_timer_ = create_timer(std::chrono::duration<double>(1.0 / p.control_frequency), [this] { control(); });
     plan_timer_ = create_timer(std::chrono::duration<double>(1.0 / planner_frequency_), [this] { plan_tick(); });
@@ -98,12 +107,12 @@ class Navigator : public runtime::Node {
 
   // A goal in another frame (odom, base_link: "1 m ahead") is brought into the
   // global frame with the latest transform; without one it is refused, loudly.
-  void on_goal(const geometry_msgs::msg::PoseStamped& g) {
+  void on_goal(const geometry_msgs::msg::PoseStamped& g, const runtime::MessageInfo& info) {
     const std::string frame = g.header().frame_id().empty() ? global_frame_ : g.header().frame_id();
     const auto& p = g.pose().position();
     const double yaw = ros_conversions::yaw_from_quaternion(g.pose().orientation());
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(yaw)) {
-      logger().warn("ignoring a goal_pose that is not finite");
+    if (const std::string bad = ros_conversions::non_finite_field(g.pose()); !bad.empty()) {
+      warn_dropped(goal_sub_->topic(), info, "the goal's " + bad + " is not finite");
       return;
     }
     if (frame == global_frame_) {
@@ -275,6 +284,7 @@ class Navigator : public runtime::Node {
   navigation::PathFollower follower_{params_};
   std::unique_ptr<PlannerClient> client_;
   tf_buffer::TransformBuffer tf_;
+  TfIntake tf_intake_{*this, tf_};
   std::optional<navigation::Pose2D> goal_, last_;
   std::optional<navigation::Path> path_;
   std::uint64_t goal_generation_ = 0;

@@ -49,9 +49,11 @@ Context::Context(ContextOptions options) : options_(std::move(options)) {
     throw DdsError("cannot create the DDS publisher/subscriber");
   }
   graph_ = std::make_unique<GraphPublisher>(*this);
+  graph_cache_ = std::make_unique<GraphCache>(*this);
 }
 
 Context::~Context() {
+  graph_cache_.reset();
   graph_.reset();
   if (participant_ != nullptr) {
     participant_->delete_contained_entities();

@@ -5,6 +5,10 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <cstdio>
 
@@ -36,6 +40,16 @@ std::string gid_text(const Gid& gid) {
 }
 
 namespace {
+std::string node_fqn_text(const std::string& ns, const std::string& name) {
+  return ns.empty() || ns == "/" ? "/" + name : ns + "/" + name;
+}
+
+Gid from_msg(const rmw_dds_common::msg::Gid& msg) {
+  Gid out{};
+  std::copy(msg.data().begin(), msg.data().begin() + static_cast<std::ptrdiff_t>(out.size()), out.begin());
+  return out;
+}
+
 rmw_dds_common::msg::Gid to_msg(const Gid& gid) {
   rmw_dds_common::msg::Gid msg;
   auto& data = msg.data();  // 16 bytes (Jazzy) or 24 (Humble, zero-padded)
@@ -116,6 +130,56 @@ void GraphPublisher::remove_writer(const std::string& ns, const std::string& nam
   if (it == nodes_.end()) return;
   it->second.writers.erase(gid);
   publish_locked();
+}
+
+std::string GraphPublisher::node_of_writer(const Gid& writer) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [key, entities] : nodes_)
+    if (entities.writers.count(writer) != 0) return node_fqn_text(key.first, key.second);
+  return {};
+}
+
+GraphCache::GraphCache(Context& context) : context_(context) {
+  dds::TypeSupport type(new msgs::TypeSupport<ParticipantEntitiesInfo>::type());
+  topic_ = context_.acquire_topic("ros_discovery_info", type);
+  dds::DataReaderQos qos = context_.subscriber()->get_default_datareader_qos();
+  // Unkeyed: one history for all participants; deep enough for every late joiner's latched sample.
+  apply_qos(QoS::graph_info().keep_last(256), qos);
+  reader_ = context_.subscriber()->create_datareader(topic_, qos, this, dds::StatusMask::data_available());
+  if (reader_ == nullptr) {
+    context_.release_topic(topic_);
+    throw DdsError("cannot create the ros_discovery_info reader");
+  }
+}
+
+GraphCache::~GraphCache() {
+  if (reader_ == nullptr) return;
+  reader_->set_listener(nullptr);
+  context_.subscriber()->delete_datareader(reader_);
+  context_.release_topic(topic_);
+}
+
+void GraphCache::on_data_available(dds::DataReader* reader) {
+  ParticipantEntitiesInfo info;
+  dds::SampleInfo si;
+  while (reader->take_next_sample(&info, &si) == ReturnCode_t::RETCODE_OK) {
+    if (!si.valid_data) continue;
+    std::map<Gid, std::string> writers;
+    for (const auto& node : info.node_entities_info_seq())
+      for (const auto& w : node.writer_gid_seq())
+        writers[from_msg(w)] = node_fqn_text(std::string(node.node_namespace()), std::string(node.node_name()));
+    std::lock_guard<std::mutex> lock(mutex_);
+    writers_[from_msg(info.gid())] = std::move(writers);
+  }
+}
+
+std::string GraphCache::node_of_writer(const Gid& writer) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [participant, writers] : writers_) {
+    const auto it = writers.find(writer);
+    if (it != writers.end()) return it->second;
+  }
+  return {};
 }
 
 }  // namespace alphanav::runtime

@@ -10,36 +10,56 @@ std::string strip(const std::string& frame) {
 }
 }  // namespace
 
-void TransformBuffer::set(const std::string& parent, const std::string& child, const Eigen::Isometry3d& t, double stamp,
-                          bool is_static) {
+std::optional<TransformBuffer::Source> TransformBuffer::set(const std::string& parent, const std::string& child,
+                                                            const Eigen::Isometry3d& t, double stamp, bool is_static,
+                                                            const Source& source) {
+  static constexpr Source kUnknown{};
   std::lock_guard<std::mutex> lock(mutex_);
   auto& link = links_[strip(child)];
+  std::optional<Source> conflict;
   if (!link.parent.empty()) {
-    if (!is_static && link.is_static) return;                                      // /tf does not override /tf_static
-    if (!is_static && stamp < link.stamp && link.parent == strip(parent)) return;  // late, out of order
+    if (source != kUnknown && link.source != kUnknown && link.source != source && link.is_static == is_static &&
+        (is_static || std::abs(stamp - link.stamp) <= kConflictWindow))
+      conflict = link.source;
+    if (!is_static && link.is_static) return conflict;  // /tf does not override /tf_static
+    if (!is_static && stamp < link.stamp && link.parent == strip(parent)) return conflict;  // late, out of order
   }
-  link = {strip(parent), t, stamp, is_static};
+  link = {strip(parent), t, stamp, is_static, source};
+  return conflict;
 }
 
-std::size_t TransformBuffer::set(const tf2_msgs::msg::TFMessage& message, bool is_static) {
-  std::size_t rejected = 0;
+TransformBuffer::SetReport TransformBuffer::set(const tf2_msgs::msg::TFMessage& message, bool is_static,
+                                                const Source& source) {
+  SetReport report;
   for (const auto& ts : message.transforms()) {
     const auto& tr = ts.transform().translation();
     const auto& r = ts.transform().rotation();
     const std::string parent = strip(ts.header().frame_id()), child = strip(ts.child_frame_id());
-    const bool finite = std::isfinite(tr.x()) && std::isfinite(tr.y()) && std::isfinite(tr.z()) &&
-                        std::isfinite(r.x()) && std::isfinite(r.y()) && std::isfinite(r.z()) && std::isfinite(r.w());
     const double norm = std::sqrt(r.x() * r.x() + r.y() * r.y() + r.z() * r.z() + r.w() * r.w());
-    if (parent.empty() || child.empty() || parent == child || !finite || norm < 1e-9) {
-      ++rejected;
+    std::string why;
+    if (parent.empty() || child.empty())
+      why = "an empty frame name";
+    else if (parent == child)
+      why = "the frame is its own parent";
+    else if (!std::isfinite(tr.x()) || !std::isfinite(tr.y()) || !std::isfinite(tr.z()))
+      why = "a translation that is not finite";
+    else if (!std::isfinite(r.x()) || !std::isfinite(r.y()) || !std::isfinite(r.z()) || !std::isfinite(r.w()))
+      why = "a rotation that is not finite";
+    else if (std::abs(norm - 1.0) > 0.01)
+      why = "a quaternion that is not normalised (norm " + std::to_string(norm) + ")";
+    if (!why.empty()) {
+      if (report.rejected++ == 0)
+        report.rejected_why = "transform '" + ts.header().frame_id() + "' -> '" + ts.child_frame_id() + "' has " + why;
       continue;
     }
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translate(Eigen::Vector3d(tr.x(), tr.y(), tr.z()));
     t.rotate(Eigen::Quaterniond(r.w(), r.x(), r.y(), r.z()).normalized());
-    set(parent, child, t, ts.header().stamp().sec() + ts.header().stamp().nanosec() * 1e-9, is_static);
+    if (const auto other =
+            set(parent, child, t, ts.header().stamp().sec() + ts.header().stamp().nanosec() * 1e-9, is_static, source))
+      report.conflicts.push_back({parent, child, *other});
   }
-  return rejected;
+  return report;
 }
 
 bool TransformBuffer::has_frame(const std::string& frame) const {

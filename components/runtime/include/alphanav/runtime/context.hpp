@@ -23,6 +23,7 @@ class Topic;
 
 namespace alphanav::runtime {
 
+class GraphCache;
 class GraphPublisher;
 
 struct ContextOptions {
@@ -46,6 +47,8 @@ class Context {
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
   GraphPublisher& graph() { return *graph_; }
+  /// Every participant's nodes and their writers, as announced on ros_discovery_info.
+  const GraphCache& graph_cache() const { return *graph_cache_; }
   const DiscoveryOptions& discovery() const { return options_.discovery; }
 
   /// Registers `type` (once per name) and returns the shared Topic for `dds_name`,
@@ -60,6 +63,7 @@ class Context {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::unique_ptr<GraphPublisher> graph_;
+  std::unique_ptr<GraphCache> graph_cache_;
   std::mutex topics_mutex_;
   struct TopicRef {
     eprosima::fastdds::dds::Topic* topic;

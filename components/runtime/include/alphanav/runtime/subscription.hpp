@@ -21,6 +21,11 @@
 
 namespace alphanav::runtime {
 
+/// What came with a sample besides the message (rclcpp's MessageInfo).
+struct MessageInfo {
+  Gid publisher{};  ///< the writer that sent it
+};
+
 class SubscriptionBase : public std::enable_shared_from_this<SubscriptionBase>,
                          private eprosima::fastdds::dds::DataReaderListener {
  public:
@@ -57,10 +62,14 @@ template <class M>
 class Subscription : public SubscriptionBase {
  public:
   using Callback = std::function<void(const M&)>;
-  Subscription(EndpointOwner owner, std::string topic_fqn, const QoS& qos, Callback callback)
+  using CallbackWithInfo = std::function<void(const M&, const MessageInfo&)>;
+  Subscription(EndpointOwner owner, std::string topic_fqn, const QoS& qos, CallbackWithInfo callback)
       : SubscriptionBase(std::move(owner), std::move(topic_fqn),
                          eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<M>::type()), qos),
         callback_(std::move(callback)) {}
+  Subscription(EndpointOwner owner, std::string topic_fqn, const QoS& qos, Callback callback)
+      : Subscription(std::move(owner), std::move(topic_fqn), qos,
+                     CallbackWithInfo([cb = std::move(callback)](const M& m, const MessageInfo&) { cb(m); })) {}
 
  protected:
   std::size_t take_and_dispatch(std::size_t max) override {
@@ -68,13 +77,16 @@ class Subscription : public SubscriptionBase {
     eprosima::fastdds::dds::SampleInfo info;
     while (taken < max && reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       ++taken;
-      if (info.valid_data) callback_(sample_);
+      if (!info.valid_data) continue;
+      MessageInfo mi;
+      mi.publisher = to_gid(info.sample_identity.writer_guid());
+      callback_(sample_, mi);
     }
     return taken;
   }
 
  private:
-  Callback callback_;
+  CallbackWithInfo callback_;
   M sample_;  // reused: no per-sample allocation beyond what the message needs
 };
 
