@@ -1,4 +1,5 @@
 // alphanav: one CLI for the whole stack.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -9,45 +10,92 @@
 
 namespace {
 
-const char* kUsage = R"(alphanav - a navigation stack for low-cost robots, ROS 2-compatible over Fast DDS
+// One entry per command: `alphanav --help` prints them all, `alphanav COMMAND
+// --help` (or `alphanav bench NAME --help`) the ones it names.
+struct CommandHelp {
+  const char* name;
+  const char* text;
+};
 
-usage: alphanav <command> [options]
-
-commands:
-  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L] [--time-scale S] [--output DIR]
+const CommandHelp kCommands[] = {
+    {"run", R"(  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L] [--time-scale S] [--output DIR]
                   compose the launch file's components in this process and run
                   them until SIGINT/SIGTERM (or a component finishes its job);
                   --time-scale runs a simulation S times as fast as real time;
                   --output writes the run's files (run_report.json, run.png) into
                   DIR, created if missing; a run whose files cannot be written
                   exits non-zero
-  components      list the registered component types
-  plan --map MAP --start X,Y --goal X,Y [--cells] [--algo A] [--tolerance M]
+)"},
+    {"components", R"(  components      list the registered component types
+)"},
+    {"plan", R"(  plan --map MAP --start X,Y --goal X,Y [--cells] [--algo A] [--tolerance M]
        [--png F] [--json] [--no-inflation] [--robot-radius R] [--inflation-radius R]
                   one plan; MAP is a map_server .yaml (X,Y in metres, inflated as
                   Nav2) or a Moving AI .map (X,Y in cells); A = dstar_lite|astar|dijkstra
-  motor calibrate --pattern forward|spin [--steps N] [--driver sim|tb6612|trace] [--speed S] [--trace-out F]
+)"},
+    {"motor calibrate",
+     R"(  motor calibrate --pattern forward|spin [--steps N] [--driver sim|tb6612|trace] [--speed S] [--trace-out F]
                   [--max-wheel-speed V] [--wheel-separation L] [--min-duty D] [--trim-left T] [--trim-right T]
                   drive a step pattern and print what to measure to fit the motor calibration
-  bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
+)"},
+    {"bench movingai", R"(  bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
                   a planner against Moving AI optimal lengths (exit 3 on a mismatch)
-  bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--field-margin F]
+)"},
+    {"bench replan",
+     R"(  bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--field-margin F]
                [--guided-budget B] [--full-diff] [--noisy-events] [--json] [--split]
                   the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra;
                   --full-diff: no snapshot windows, every diff reads the whole map;
                   --noisy-events: each event's snapshot carries fresh sub-threshold noise too
-  bench paper [--shared DIR] [--pairs N] [--json]
+)"},
+    {"bench paper", R"(  bench paper [--shared DIR] [--pairs N] [--json]
                   the seed paper's Tables II and III on tb3_sandbox
-  bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]
+)"},
+    {"bench costmap", R"(  bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]
                   per-frame costmap update time (640x480, 848x480, recorded frames)
-  bench service --map M.yaml [--requests N] [--paced N] [--json]
+)"},
+    {"bench service", R"(  bench service --map M.yaml [--requests N] [--paced N] [--json]
                   GetPlan round trips to a planner_server in a second process
-  --help          this text
+)"},
+};
+
+const char* kHeader = R"(alphanav - a navigation stack for low-cost robots, ROS 2-compatible over Fast DDS
+
+usage: alphanav <command> [options]
+
+commands:
+)";
+
+const char* kFooter = R"(  --help          this text (COMMAND --help: that command's)
   --version       the version
 
 environment: ROS_DOMAIN_ID, ROS_AUTOMATIC_DISCOVERY_RANGE (LOCALHOST|SUBNET|OFF|
 SYSTEM_DEFAULT), ROS_STATIC_PEERS, FASTRTPS_DEFAULT_PROFILES_FILE, as in ROS 2.
 )";
+
+void print_usage(std::ostream& out) {
+  out << kHeader;
+  for (const auto& c : kCommands) out << c.text;
+  out << kFooter;
+}
+
+bool is_help(const std::string& a) {
+  return a == "--help" || a == "-h";
+}
+
+// `prefix` is "run", "bench" or "bench replan": the commands it starts. False when it names none.
+bool print_command_help(const std::string& prefix) {
+  bool any = false;
+  for (const auto& c : kCommands) {
+    const std::string name = c.name;
+    if (name == prefix || name.rfind(prefix + " ", 0) == 0) {
+      if (!any) std::cout << "usage:\n";
+      std::cout << c.text;
+      any = true;
+    }
+  }
+  return any;
+}
 
 }  // namespace
 
@@ -67,8 +115,8 @@ int components_command(const Args& args) {
 
 int main(int argc, char** argv) {
   alphanav::cli::Args args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::cout << kUsage;
+  if (args.empty() || is_help(args[0]) || args[0] == "help") {
+    print_usage(args.empty() ? std::cerr : std::cout);
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "--version") {
@@ -77,6 +125,14 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   args.erase(args.begin());
+  // `alphanav COMMAND [SUB] ... --help`: that command's usage, exit 0.
+  if (std::any_of(args.begin(), args.end(), is_help)) {
+    const bool sub = (command == "bench" || command == "motor") && !args.empty() && !is_help(args[0]);
+    if (print_command_help(sub ? command + " " + args[0] : command)) return 0;
+    if (sub && print_command_help(command)) return 0;
+    std::cerr << "alphanav: unknown command '" << command << "' (see alphanav --help)\n";
+    return 2;
+  }
   try {
     if (command == "run") return alphanav::cli::run_command(args);
     if (command == "components") return alphanav::cli::components_command(args);

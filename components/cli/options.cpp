@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include <cmath>
+
 namespace alphanav::cli {
 
 Options::Options(const std::vector<std::string>& args, const std::set<std::string>& valued,
@@ -40,10 +42,10 @@ double Options::number(const std::string& name, double fallback) const {
   try {
     std::size_t used = 0;
     const double v = std::stod(it->second, &used);
-    if (used != it->second.size()) throw std::invalid_argument(it->second);
+    if (used != it->second.size() || !std::isfinite(v)) throw std::invalid_argument(it->second);
     return v;
   } catch (const std::exception&) {
-    throw UsageError("option " + name + ": '" + it->second + "' is not a number");
+    throw UsageError("option " + name + ": '" + it->second + "' is not a finite number");
   }
 }
 
@@ -68,10 +70,10 @@ std::pair<double, double> Options::pair(const std::string& name) const {
     std::size_t u1 = 0, u2 = 0;
     const std::string a = v.substr(0, comma), b = v.substr(comma + 1);
     const double x = std::stod(a, &u1), y = std::stod(b, &u2);
-    if (u1 != a.size() || u2 != b.size()) throw std::invalid_argument(v);
+    if (u1 != a.size() || u2 != b.size() || !std::isfinite(x) || !std::isfinite(y)) throw std::invalid_argument(v);
     return {x, y};
   } catch (const std::exception&) {
-    throw UsageError("option " + name + ": '" + v + "' is not X,Y");
+    throw UsageError("option " + name + ": '" + v + "' is not X,Y (two finite numbers)");
   }
 }
 

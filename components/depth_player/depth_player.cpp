@@ -39,9 +39,9 @@ struct DepthPlayerParams {
 DepthPlayerParams declare_depth_player_params(const runtime::ParameterScope& p) {
   using runtime::describe;
   DepthPlayerParams out;
-  out.folder = p.declare("folder", out.folder, describe("folder of 16-bit PNG depth frames"));
+  out.folder = p.declare("folder", out.folder, describe("folder of 16-bit PNG depth frames").input_file());
   out.camera_info_yaml = p.declare("camera_info_yaml", out.camera_info_yaml,
-                                   describe("ROS camera_info YAML (default: folder/camera_info.yaml)"));
+                                   describe("ROS camera_info YAML (default: folder/camera_info.yaml)").input_file());
   out.rate = p.declare("rate", out.rate, describe("frames per second [Hz]").range(0.01, 200.0));
   out.loop = p.declare("loop", out.loop, describe("start over after the last frame (else: shut down)"));
   out.frame_id = p.declare("frame_id", out.frame_id, describe("frame of the images and camera_info"));

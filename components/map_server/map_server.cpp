@@ -21,7 +21,8 @@ struct MapServerParams {
 
 MapServerParams declare_map_server_params(const runtime::ParameterScope& p) {
   MapServerParams out;
-  out.yaml_filename = p.declare("yaml_filename", out.yaml_filename, runtime::describe("the map's map_server YAML"));
+  out.yaml_filename =
+      p.declare("yaml_filename", out.yaml_filename, runtime::describe("the map's map_server YAML").input_file());
   out.topic_name = p.declare("topic_name", out.topic_name, runtime::describe("where to publish"));
   out.frame_id = p.declare("frame_id", out.frame_id, runtime::describe("frame of the grid"));
   out.max_map_cells = static_cast<std::size_t>(p.declare<std::int64_t>(

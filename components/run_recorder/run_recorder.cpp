@@ -52,7 +52,7 @@ struct RunRecorderParams {
 RunRecorderParams declare_run_recorder_params(const runtime::ParameterScope& p) {
   using runtime::describe;
   RunRecorderParams out;
-  out.world_yaml = p.declare("world_yaml", out.world_yaml, describe("the true world (map_server .yaml)"));
+  out.world_yaml = p.declare("world_yaml", out.world_yaml, describe("the true world (map_server .yaml)").input_file());
   out.output_dir =
       p.declare("output_dir", out.output_dir,
                 describe("where run_report.json and run.png go (created if missing; alphanav run --output)"));

@@ -131,7 +131,8 @@ inline SimulatorParams declare_simulator_params(const runtime::ParameterScope& p
   p.renamed("sim_robot", "sim.robot");
   p.renamed("camera.mount_xyz", "camera_mount.xyz");
   SimulatorParams out;
-  out.world_yaml = p.declare("world_yaml", out.world_yaml, describe("map_server .yaml of the world (required)"));
+  out.world_yaml =
+      p.declare("world_yaml", out.world_yaml, describe("map_server .yaml of the world (required)").input_file());
   out.wall_height = p.declare("wall_height", out.wall_height, describe("height of the walls [m]").range(0.01, 10.0));
   out.initial_pose = p.declare("initial_pose", out.initial_pose,
                                describe("x [m], y [m], yaw [rad] in map").array_length(3).range(-1e6, 1e6));

@@ -62,10 +62,12 @@ ComponentSpec parse_component(const YAML::Node& node, const std::string& path, s
         inline_entry.params = parameters_from_yaml(item, spec.source + " inline parameters");
         // ROS 2 launch's $(dirname): the launch file's folder, so files next to it are found from anywhere.
         const std::string dir = fs::absolute(base.empty() ? fs::path(".") : base).lexically_normal().string();
-        for (auto& [key, value] : inline_entry.params)
+        for (auto& [key, value] : inline_entry.params) {
+          value.base_dir = dir;  // input_file() parameters given relative are relative to the launch file
           if (auto* text = std::get_if<std::string>(&value.value))
             for (std::size_t at = text->find("$(dirname)"); at != std::string::npos; at = text->find("$(dirname)", at))
               text->replace(at, 10, dir);
+        }
         spec.parameters.push_back(std::move(inline_entry));
       } else {
         throw ConfigError(spec.source + line_of(item) + ": a 'parameters' item must be a file name or a map");

@@ -87,6 +87,9 @@ ParameterValue ParameterStore::declare_value(const std::string& name, ParameterV
     };
     if (given.index() == default_value.index()) {
       value = given;
+      auto* path = std::get_if<std::string>(&value);
+      if (desc.is_input_file && path != nullptr && !path->empty() && (*path)[0] != '/' && !it->second.base_dir.empty())
+        *path = it->second.base_dir + "/" + *path;
     } else if (std::holds_alternative<double>(default_value) && std::holds_alternative<std::int64_t>(given)) {
       value = static_cast<double>(std::get<std::int64_t>(given));  // YAML "1" for a double is fine
     } else if (std::holds_alternative<std::vector<double>>(default_value) &&
@@ -115,6 +118,7 @@ ParameterValue ParameterStore::declare_value(const std::string& name, ParameterV
   };
   auto check_number = [&](double v) {
     if (std::isnan(v)) throw range_error("is NaN");
+    if (!std::isfinite(v)) throw range_error("is not finite");
     if (desc.min && v < *desc.min) throw range_error("is below the minimum " + number_text(*desc.min));
     if (desc.max && v > *desc.max) throw range_error("is above the maximum " + number_text(*desc.max));
   };

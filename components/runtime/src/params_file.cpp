@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -252,7 +253,14 @@ std::vector<ParamsFileEntry> parse_params_yaml(const std::string& text, const st
 }
 
 std::vector<ParamsFileEntry> load_params_file(const std::string& path) {
-  return parse_params_yaml(read_config_file(path, "params file"), path);
+  auto entries = parse_params_yaml(read_config_file(path, "params file"), path);
+  // input_file() parameters given relative are relative to the params file.
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string dir =
+      std::filesystem::absolute(parent.empty() ? std::filesystem::path(".") : parent).lexically_normal().string();
+  for (auto& e : entries)
+    for (auto& [key, value] : e.params) value.base_dir = dir;
+  return entries;
 }
 
 bool node_pattern_matches(const std::string& pattern, const std::string& fqn) {

@@ -33,6 +33,10 @@ std::string parameter_value_text(const ParameterValue& value);
 struct ParameterOverride {
   ParameterValue value;
   std::string source;  ///< e.g. "params/sim.yaml" or "launch params/x.yaml (inline)"
+  /// The directory of the file the value was written in: a relative path in an
+  /// input_file() parameter is taken from there ("" on the command line: the
+  /// working directory).
+  std::string base_dir = {};
 };
 using ParameterOverrides = std::map<std::string, ParameterOverride>;
 
@@ -83,12 +87,20 @@ class ParameterDescriptor {
     d.length = n;
     return d;
   }
+  /// A string naming a file or folder to read: given relative in a launch or
+  /// params file, it is relative to that file's directory (as $(dirname)/...).
+  [[nodiscard]] ParameterDescriptor input_file() const {
+    ParameterDescriptor d = *this;
+    d.is_input_file = true;
+    return d;
+  }
 
   std::string description;
   std::optional<double> min;          ///< numeric lower bound (inclusive)
   std::optional<double> max;          ///< numeric upper bound (inclusive)
   std::vector<std::string> allowed;   ///< for strings: the accepted values (empty = any)
   std::optional<std::size_t> length;  ///< for arrays: the required number of elements
+  bool is_input_file = false;         ///< see input_file()
 };
 
 /// A descriptor with a description, to chain the other setters on.
