@@ -8,10 +8,13 @@
 // (obstacle_layer.max_range, inflation_layer.inflation_radius).
 #pragma once
 
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "alphanav/costmap_2d/costmap_layers.hpp"
+#include "alphanav/map_io/map_io.hpp"
 #include "alphanav/runtime/parameters.hpp"
 #include "shared/camera_mount_params.hpp"
 
@@ -95,9 +98,10 @@ struct CostmapBuilderParams {
   bool use_static_map = true;
   std::string map_topic = "map";
   // The grid without a static map.
-  double width = 10.0, height = 10.0;       ///< [m]
-  double resolution = 0.05;                 ///< [m/cell]
-  double origin_x = -5.0, origin_y = -5.0;  ///< [m] the grid's lower-left corner in global_frame
+  double width = 10.0, height = 10.0;                       ///< [m]
+  double resolution = 0.05;                                 ///< [m/cell]
+  double origin_x = -5.0, origin_y = -5.0;                  ///< [m] the grid's lower-left corner in global_frame
+  std::size_t max_map_cells = map_io::kDefaultMaxMapCells;  ///< [cells] bigger grids are refused before allocating
   costmap_2d::LayersParams layers;
   double publish_frequency = 1.0;  ///< [Hz]
   double depth_timeout = 0.0;      ///< [s] 0: off
@@ -150,6 +154,17 @@ inline CostmapBuilderParams declare_costmap_builder_params(const runtime::Parame
       describe("no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)")
           .range(0.0, 1e4));
   out.costmap_topic = p.declare("costmap_topic", out.costmap_topic, describe("nav_msgs/OccupancyGrid, latched"));
+  out.max_map_cells = static_cast<std::size_t>(p.declare<std::int64_t>(
+      "max_map_cells", static_cast<std::int64_t>(out.max_map_cells),
+      describe("[cells] refuse a bigger grid (width x height / resolution^2)").range(1.0, 4e9)));
+  // Checked before anything is allocated: width 1e4 at 0.005 m/cell asked for 4e12 cells (std::bad_alloc).
+  const double cells = std::ceil(out.width / out.resolution) * std::ceil(out.height / out.resolution);
+  if (!out.use_static_map && cells > static_cast<double>(out.max_map_cells)) {
+    std::ostringstream why;
+    why << "and height " << out.height << " m at resolution " << out.resolution << " m/cell make " << cells
+        << " cells, more than max_map_cells " << out.max_map_cells;
+    throw p.invalid("width", why.str());
+  }
   return out;
 }
 

@@ -31,6 +31,7 @@ expect_start_error "a key must be a plain name" "$talkers" --params-file "$hosti
 expect_start_error "is a directory, not a launch file" "$hostile"
 expect_start_error "more than max_map_cells (67108864)" "$hostile/../maps/huge_map_server.launch.yaml"
 expect_start_error "frame_000.png: a 8-bit PNG; depth frames are 16-bit" "$hostile/../depth/8bit_player.launch.yaml"
+expect_start_error "more than max_map_cells 67108864" "$hostile/huge_costmap.launch.yaml"
 
 expect_env_error() {  # expected substring, VAR=value
   local expected="$1" out rc
