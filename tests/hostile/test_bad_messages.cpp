@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/captured_warnings.hpp"
 #include "../support/wait_until.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/logging.hpp"
@@ -27,31 +28,6 @@ using alphanav::test::repeat_until;
 using alphanav::test::wait_until;
 
 namespace {
-
-class Warnings {
- public:
-  Warnings()
-      : id_(runtime::add_log_sink([this](runtime::LogLevel level, const std::string&, const std::string& message) {
-          if (level != runtime::LogLevel::Warn) return;
-          std::lock_guard<std::mutex> lock(mutex_);
-          items_.push_back(message);
-        })) {}
-  ~Warnings() { runtime::remove_log_sink(id_); }
-  std::string find(const std::vector<std::string>& parts) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& m : items_) {
-      bool all = true;
-      for (const auto& p : parts) all = all && m.find(p) != std::string::npos;
-      if (all) return m;
-    }
-    return {};
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> items_;
-  int id_;
-};
 
 geometry_msgs::msg::TransformStamped odom_to_base(double x, double stamp) {
   geometry_msgs::msg::TransformStamped t;
@@ -74,7 +50,7 @@ std::unique_ptr<runtime::Node> component(const std::string& type, const std::str
 }  // namespace
 
 TEST_CASE("a /tf transform with an infinite value is dropped with a warning naming the topic and the node") {
-  Warnings warnings;
+  alphanav::test::CapturedWarnings warnings;
   auto navigator = component("navigator", "bad_tf_navigator");
   runtime::Node hostile({"hostile_sim", "/", {}, {}, std::make_shared<runtime::Context>()});
   auto tf = hostile.create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
@@ -96,7 +72,7 @@ TEST_CASE("a /tf transform with an infinite value is dropped with a warning nami
 }
 
 TEST_CASE("two nodes publishing one transform are named once") {
-  Warnings warnings;
+  alphanav::test::CapturedWarnings warnings;
   auto builder = component("costmap_builder", "two_tf_builder",
                            {{"use_static_map", {false, "test"}},
                             {"depth_topic", {std::string("/two_tf/depth"), "test"}},
@@ -132,7 +108,7 @@ TEST_CASE("two nodes publishing one transform are named once") {
 }
 
 TEST_CASE("camera_info, odometry, goal_pose, cmd_vel and costmaps with NaN fields are dropped, naming the field") {
-  Warnings warnings;
+  alphanav::test::CapturedWarnings warnings;
   auto builder = component("costmap_builder", "nan_builder",
                            {{"use_static_map", {false, "test"}},
                             {"pose_source", {std::string("odom"), "test"}},

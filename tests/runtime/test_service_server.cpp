@@ -18,6 +18,7 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 
+#include "../support/captured_warnings.hpp"
 #include "../support/wait_until.hpp"
 #include "alphanav/msgs/type_support.hpp"
 #include "alphanav/runtime/logging.hpp"
@@ -33,29 +34,6 @@ namespace fdds = eprosima::fastdds::dds;
 namespace frtps = eprosima::fastrtps::rtps;
 
 namespace {
-
-// Collects the warnings logged while it lives.
-class Warnings {
- public:
-  Warnings()
-      : id_(add_log_sink([this](LogLevel level, const std::string&, const std::string& message) {
-          if (level != LogLevel::Warn) return;
-          std::lock_guard<std::mutex> lock(mutex_);
-          items_.push_back(message);
-        })) {}
-  ~Warnings() { remove_log_sink(id_); }
-  bool contains(const std::string& text) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& m : items_)
-      if (m.find(text) != std::string::npos) return true;
-    return false;
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> items_;
-  int id_;
-};
 
 // Writes GetPlan requests as rmw_fastrtps does, naming a reply reader that does
 // not exist: what a client that sent and exited at once leaves behind.
@@ -101,7 +79,7 @@ class VanishedClient {
 }  // namespace
 
 TEST_CASE("replies to a client whose reply reader never matches wait aside and do not hold up the others") {
-  Warnings warnings;
+  alphanav::test::CapturedWarnings warnings;
   Node server_node({"server", "/", {}, {}, Context::default_context()});
   std::atomic<int> served{0};
   auto service =
