@@ -7,7 +7,6 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "alphanav/hardware/sim_motor_driver.hpp"
@@ -66,21 +65,6 @@ class MotorsOffGuard {
   hardware::MotorDriver& driver_;
 };
 
-std::string text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-// A finite --name value within [lo, hi] (the motor controller's own ranges).
-double number_in(const Options& o, const std::string& name, double fallback, double lo, double hi, const char* unit) {
-  const double v = o.number(name, fallback);
-  if (!std::isfinite(v) || v < lo || v > hi)
-    throw UsageError(name + " must be a finite number in [" + text(lo) + ", " + text(hi) + "] " + unit + " (got " +
-                     o.get(name, text(fallback)) + ")");
-  return v;
-}
-
 }  // namespace
 
 int motor_command(const Args& args) {
@@ -99,17 +83,17 @@ int motor_command(const Args& args) {
   const int steps = static_cast<int>(steps_given);
   components::StepParams p;
   // The ranges motor_step_controller declares for the same parameters.
-  p.max_wheel_speed = number_in(o, "--max-wheel-speed", p.max_wheel_speed, 0.01, 10.0, "[m/s]");
-  p.wheel_separation = number_in(o, "--wheel-separation", p.wheel_separation, 0.01, 2.0, "[m]");
-  p.min_duty = number_in(o, "--min-duty", p.min_duty, 0.0, 0.95, "(duty)");
-  p.trim_left = number_in(o, "--trim-left", p.trim_left, 0.5, 1.5, "(duty factor)");
-  p.trim_right = number_in(o, "--trim-right", p.trim_right, 0.5, 1.5, "(duty factor)");
+  p.max_wheel_speed = o.number_in("--max-wheel-speed", p.max_wheel_speed, 0.01, 10.0, "[m/s]");
+  p.wheel_separation = o.number_in("--wheel-separation", p.wheel_separation, 0.01, 2.0, "[m]");
+  p.min_duty = o.number_in("--min-duty", p.min_duty, 0.0, 0.95, "(duty)");
+  p.trim_left = o.number_in("--trim-left", p.trim_left, 0.5, 1.5, "(duty factor)");
+  p.trim_right = o.number_in("--trim-right", p.trim_right, 0.5, 1.5, "(duty factor)");
   p.max_linear_accel = 100;  // calibration wants constant pulses
   p.max_angular_accel = 1000;
   // The step controller clamps to max_linear / max_angular: a faster pattern would not be what it says.
   const bool forward = pattern == "forward";
   const double limit = forward ? p.max_linear : p.max_angular;
-  const double speed = number_in(o, "--speed", forward ? 0.15 : 1.5, -limit, limit, forward ? "[m/s]" : "[rad/s]");
+  const double speed = o.number_in("--speed", forward ? 0.15 : 1.5, -limit, limit, forward ? "[m/s]" : "[rad/s]");
   if (speed == 0.0) throw UsageError("--speed must not be 0 (nothing would move)");
   const std::string trace_out = o.get("--trace-out", "");
   hardware::TraceMotorDriver* trace = nullptr;

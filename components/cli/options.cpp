@@ -1,6 +1,7 @@
 #include "options.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace alphanav::cli {
 
@@ -36,17 +37,35 @@ std::string Options::require(const std::string& name) const {
   return it->second;
 }
 
-double Options::number(const std::string& name, double fallback) const {
+std::optional<double> Options::written_number(const std::string& name) const {
   const auto it = values_.find(name);
-  if (it == values_.end()) return fallback;
+  if (it == values_.end()) return std::nullopt;
   try {
     std::size_t used = 0;
     const double v = std::stod(it->second, &used);
-    if (used != it->second.size() || !std::isfinite(v)) throw std::invalid_argument(it->second);
-    return v;
-  } catch (const std::exception&) {
-    throw UsageError("option " + name + ": '" + it->second + "' is not a finite number");
+    if (used == it->second.size()) return v;
+  } catch (const std::exception&) {  // no number, or one beyond a double's range (1e999)
   }
+  throw UsageError("option " + name + ": '" + it->second + "' is not a finite number");
+}
+
+double Options::number(const std::string& name, double fallback) const {
+  const std::optional<double> v = written_number(name);
+  if (!v) return fallback;
+  if (!std::isfinite(*v)) throw UsageError("option " + name + ": '" + get(name, "") + "' is not a finite number");
+  return *v;
+}
+
+double Options::number_in(const std::string& name, double fallback, double lo, double hi,
+                          const std::string& unit) const {
+  const double v = written_number(name).value_or(fallback);
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream why;
+    why << name << " must be a finite number in [" << lo << ", " << hi << "]" << (unit.empty() ? "" : " ") << unit
+        << " (got " << get(name, "") << ")";
+    throw UsageError(why.str());
+  }
+  return v;
 }
 
 long long Options::integer(const std::string& name, long long fallback) const {

@@ -23,14 +23,14 @@ refused() {  # expected substring, arguments...
 
 refused "--pattern is required" --driver trace
 refused "--pattern must be forward or spin" --pattern sideways --driver trace
-refused "option --speed: 'nan' is not a finite number" --pattern forward --driver trace --speed nan
-refused "option --speed: 'inf' is not a finite number" --pattern forward --driver trace --speed inf
+refused "--speed must be a finite number" --pattern forward --driver trace --speed nan
+refused "--speed must be a finite number" --pattern forward --driver trace --speed inf
 refused "--speed must be a finite number in [-0.3, 0.3] [m/s] (got 1e9)" --pattern forward --driver trace --speed 1e9
 refused "--speed must not be 0" --pattern spin --driver trace --speed 0
 refused "--max-wheel-speed must be a finite number in [0.01, 10]" --pattern forward --driver trace --max-wheel-speed 0
 refused "--min-duty must be a finite number in [0, 0.95]" --pattern forward --driver trace --min-duty 1
 refused "--wheel-separation must be a finite number in [0.01, 2]" --pattern spin --driver trace --wheel-separation 0
-refused "option --trim-left: 'nan' is not a finite number" --pattern forward --driver trace --trim-left nan
+refused "--trim-left must be a finite number in [0.5, 1.5]" --pattern forward --driver trace --trim-left nan
 refused "--steps must be 1..1000 (got 0)" --pattern forward --driver trace --steps 0
 refused "--driver must be sim, tb6612 or trace" --pattern forward --driver bogus
 refused "--trace-out goes with --driver trace" --pattern forward --driver sim --trace-out "$work/x.csv"
