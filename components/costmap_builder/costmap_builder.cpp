@@ -15,7 +15,9 @@
 #include <sensor_msgs/msg/Image.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 
@@ -115,14 +117,15 @@ class CostmapBuilder : public runtime::Node {
   void on_camera_info(const sensor_msgs::msg::CameraInfo& c, const runtime::MessageInfo& info) {
     if (const std::string bad = ros_conversions::non_finite_field(c); !bad.empty())
       return warn_dropped(info_sub_->topic(), info, "camera_info " + bad + " is not finite");
-    if (!(c.k()[0] > 0) || !(c.k()[4] > 0) || c.width() == 0 || c.height() == 0 || c.width() > 1u << 15 ||
-        c.height() > 1u << 15)
-      return warn_dropped(info_sub_->topic(), info,
-                          "camera_info needs fx, fy > 0 and a size of 1 to 32768 px (fx " + std::to_string(c.k()[0]) +
-                              ", fy " + std::to_string(c.k()[4]) + ", " + std::to_string(c.width()) + " x " +
-                              std::to_string(c.height()) + ")");
-    intrinsics_ = costmap_2d::PinholeIntrinsics{
-        static_cast<int>(c.width()), static_cast<int>(c.height()), c.k()[0], c.k()[4], c.k()[2], c.k()[5]};
+    const costmap_2d::PinholeIntrinsics k{static_cast<int>(std::min<std::uint32_t>(c.width(), INT32_MAX)),
+                                          static_cast<int>(std::min<std::uint32_t>(c.height(), INT32_MAX)),
+                                          c.k()[0],
+                                          c.k()[4],
+                                          c.k()[2],
+                                          c.k()[5]};
+    if (const std::string problem = costmap_2d::intrinsics_problem(k); !problem.empty())
+      return warn_dropped(info_sub_->topic(), info, "camera_info " + problem);
+    intrinsics_ = k;
   }
 
   void on_tf(const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& info) {

@@ -1,6 +1,19 @@
 #include "alphanav/costmap_2d/camera_model.hpp"
 
+#include <cmath>
+
 namespace alphanav::costmap_2d {
+
+std::string intrinsics_problem(const PinholeIntrinsics& k) {
+  constexpr int kMaxSide = 1 << 15;  // [px] far beyond any depth camera; bounds what a message can make us allocate
+  if (k.width <= 0 || k.height <= 0 || k.width > kMaxSide || k.height > kMaxSide)
+    return "size " + std::to_string(k.width) + " x " + std::to_string(k.height) + " px is not 1 to 32768 each way";
+  if (!(k.fx > 0) || !(k.fy > 0) || !std::isfinite(k.fx) || !std::isfinite(k.fy))
+    return "K has no usable focal length (fx " + std::to_string(k.fx) + ", fy " + std::to_string(k.fy) + ")";
+  if (!std::isfinite(k.cx) || !std::isfinite(k.cy))
+    return "K's principal point is not finite (cx " + std::to_string(k.cx) + ", cy " + std::to_string(k.cy) + ")";
+  return {};
+}
 
 Eigen::Matrix3d optical_in_camera_link() {
   Eigen::Matrix3d r;

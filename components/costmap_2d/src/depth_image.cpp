@@ -36,10 +36,7 @@ std::string validate_depth(const DepthImage& image, std::size_t data_size, const
   if (k.width != image.width || k.height != image.height)
     return "camera_info is " + std::to_string(k.width) + " x " + std::to_string(k.height) + ", image " +
            std::to_string(image.width) + " x " + std::to_string(image.height);
-  if (!(k.fx > 0) || !(k.fy > 0) || !std::isfinite(k.fx) || !std::isfinite(k.fy) || !std::isfinite(k.cx) ||
-      !std::isfinite(k.cy))
-    return "camera_info K has no usable focal length (fx " + std::to_string(k.fx) + ", fy " + std::to_string(k.fy) +
-           ")";
+  if (const std::string problem = intrinsics_problem(k); !problem.empty()) return "camera_info " + problem;
   if (image.encoding == DepthEncoding::k16UC1 && !(image.depth_scale > 0)) return "depth scale must be > 0";
   return {};
 }

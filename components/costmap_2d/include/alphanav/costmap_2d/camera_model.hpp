@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <string>
 
 namespace alphanav::costmap_2d {
 
@@ -16,6 +17,10 @@ struct PinholeIntrinsics {
   double fx = 0, fy = 0;      ///< [px]
   double cx = 0, cy = 0;      ///< [px]
 };
+
+/// Why `k` cannot project depth, or "": the size must be 1 to 32768 px each
+/// way, fx and fy finite and > 0, cx and cy finite.
+std::string intrinsics_problem(const PinholeIntrinsics& k);
 
 /// The optical frame's axes in camera_link: columns are optical x, y, z.
 Eigen::Matrix3d optical_in_camera_link();
