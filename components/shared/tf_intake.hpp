@@ -39,8 +39,7 @@ class TfIntake {
       const auto now = std::chrono::steady_clock::now();
       const auto it = conflicts_.try_emplace(key, Conflict{now, false}).first;
       if (it->second.warned) continue;
-      const bool named = node_.describe_publisher(c.other).find("not known") == std::string::npos &&
-                         node_.describe_publisher(info.publisher).find("not known") == std::string::npos;
+      const bool named = !node_.publisher_node(c.other).empty() && !node_.publisher_node(info.publisher).empty();
       if (!named && now - it->second.first_seen < kNameWait) continue;
       it->second.warned = true;
       node_.logger().warn("two publishers set '" + c.parent + "' -> '" + c.child + "' on " + topic + ": " +

@@ -15,6 +15,7 @@
 #include "alphanav/msgs/type_support.hpp"
 #include "alphanav/runtime/context.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/names.hpp"
 #include "alphanav/runtime/qos.hpp"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
 
@@ -40,10 +41,6 @@ std::string gid_text(const Gid& gid) {
 }
 
 namespace {
-std::string node_fqn_text(const std::string& ns, const std::string& name) {
-  return ns.empty() || ns == "/" ? "/" + name : ns + "/" + name;
-}
-
 Gid from_msg(const rmw_dds_common::msg::Gid& msg) {
   Gid out{};
   std::copy(msg.data().begin(), msg.data().begin() + static_cast<std::ptrdiff_t>(out.size()), out.begin());
@@ -135,7 +132,7 @@ void GraphPublisher::remove_writer(const std::string& ns, const std::string& nam
 std::string GraphPublisher::node_of_writer(const Gid& writer) const {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [key, entities] : nodes_)
-    if (entities.writers.count(writer) != 0) return node_fqn_text(key.first, key.second);
+    if (entities.writers.count(writer) != 0) return node_fqn(key.first, key.second);
   return {};
 }
 
@@ -167,7 +164,7 @@ void GraphCache::on_data_available(dds::DataReader* reader) {
     std::map<Gid, std::string> writers;
     for (const auto& node : info.node_entities_info_seq())
       for (const auto& w : node.writer_gid_seq())
-        writers[from_msg(w)] = node_fqn_text(std::string(node.node_namespace()), std::string(node.node_name()));
+        writers[from_msg(w)] = node_fqn(node.node_namespace().c_str(), node.node_name().c_str());
     std::lock_guard<std::mutex> lock(mutex_);
     writers_[from_msg(info.gid())] = std::move(writers);
   }

@@ -136,9 +136,14 @@ void Node::stop() {
   for (auto* w : workers) w->stop();  // joins
 }
 
-std::string Node::describe_publisher(const Gid& writer) const {
+std::string Node::publisher_node(const Gid& writer) const {
+  // Our own nodes first: the graph cache hears of them only once ros_discovery_info has looped back.
   std::string node = context_->graph().node_of_writer(writer);
-  if (node.empty()) node = context_->graph_cache().node_of_writer(writer);
+  return node.empty() ? context_->graph_cache().node_of_writer(writer) : node;
+}
+
+std::string Node::describe_publisher(const Gid& writer) const {
+  const std::string node = publisher_node(writer);
   const std::string w = "writer " + gid_text(writer);
   return node.empty() ? w + " (node not known)" : node + " (" + w + ")";
 }

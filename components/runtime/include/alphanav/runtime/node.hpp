@@ -113,6 +113,9 @@ class Node {
   /// and publisher every 10 s (with the count dropped meanwhile), naming the
   /// topic, the publisher (its node when the graph knows it) and `problem`.
   void warn_dropped(const std::string& topic, const MessageInfo& info, const std::string& problem);
+  /// "/ns/name" of the node that owns `writer` (this process' or one the
+  /// graph announced), or "" while it is not known.
+  std::string publisher_node(const Gid& writer) const;
   /// "/node_name (writer 01.0f…)", or the writer alone while its node is not known.
   std::string describe_publisher(const Gid& writer) const;
 
