@@ -36,34 +36,6 @@ using namespace planner_core;
 namespace {
 namespace codes = ros_conversions::stats_codes;
 
-// The wire's error codes are planner_core's, then the server's own for
-// requests that never reach a planner; the core keeps its numbers, and this
-// is where the two are held equal.
-static_assert(static_cast<std::uint8_t>(ErrorCode::kNone) == codes::ERROR_NONE);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kStartOutsideMap) == codes::ERROR_START_OUTSIDE_MAP);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOutsideMap) == codes::ERROR_GOAL_OUTSIDE_MAP);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kStartOccupied) == codes::ERROR_START_OCCUPIED);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOccupied) == codes::ERROR_GOAL_OCCUPIED);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kNoPath) == codes::ERROR_NO_PATH);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kTimeout) == codes::ERROR_TIMEOUT);
-static_assert(static_cast<std::uint8_t>(ErrorCode::kInvalidMap) == codes::ERROR_INVALID_MAP);
-
-// A switch, so a new core code without a wire constant is a -Wswitch warning.
-std::uint8_t wire_error(ErrorCode e) {
-  switch (e) {
-    case ErrorCode::kNone:
-    case ErrorCode::kStartOutsideMap:
-    case ErrorCode::kGoalOutsideMap:
-    case ErrorCode::kStartOccupied:
-    case ErrorCode::kGoalOccupied:
-    case ErrorCode::kNoPath:
-    case ErrorCode::kTimeout:
-    case ErrorCode::kInvalidMap:
-      return static_cast<std::uint8_t>(e);  // equal by the static_asserts above
-  }
-  return codes::ERROR_INVALID_MAP;  // not reached: every enumerator is listed
-}
-
 std::uint8_t wire_reason(Reason r) {
   switch (r) {
     case Reason::kInitial:
@@ -228,7 +200,8 @@ class PlannerServer : public runtime::Node {
                                            : algorithm_code_ == codes::ALGORITHM_DSTAR_LITE ? codes::REPAIR_DSTAR_LITE
                                                                                             : codes::REPAIR_SEARCH);
       if (r.stats.reason == Reason::kError) {
-        fail(stats, {wire_error(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
+        fail(stats,
+             {ros_conversions::wire_error(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
       } else {
         fill_path(req, r.path, res.plan());
         stats.path_cost(r.stats.path_cost);

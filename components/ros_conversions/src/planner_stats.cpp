@@ -51,24 +51,46 @@ const char* repair_text(std::uint8_t repair_code) {
   }
 }
 
+// The wire's error codes are planner_core's, then the server's own for
+// requests that never reach a planner; the core keeps its numbers, and this
+// is where the two are held equal.
+using planner_core::ErrorCode;
+static_assert(static_cast<std::uint8_t>(ErrorCode::kNone) == c::ERROR_NONE);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kStartOutsideMap) == c::ERROR_START_OUTSIDE_MAP);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOutsideMap) == c::ERROR_GOAL_OUTSIDE_MAP);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kStartOccupied) == c::ERROR_START_OCCUPIED);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOccupied) == c::ERROR_GOAL_OCCUPIED);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kNoPath) == c::ERROR_NO_PATH);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kTimeout) == c::ERROR_TIMEOUT);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kInvalidMap) == c::ERROR_INVALID_MAP);
+
+// A switch, so a new core code without a wire constant is a -Wswitch warning.
+std::uint8_t wire_error(ErrorCode e) {
+  switch (e) {
+    case ErrorCode::kNone:
+    case ErrorCode::kStartOutsideMap:
+    case ErrorCode::kGoalOutsideMap:
+    case ErrorCode::kStartOccupied:
+    case ErrorCode::kGoalOccupied:
+    case ErrorCode::kNoPath:
+    case ErrorCode::kTimeout:
+    case ErrorCode::kInvalidMap:
+      return static_cast<std::uint8_t>(e);  // equal by the static_asserts above
+  }
+  return c::ERROR_INVALID_MAP;  // not reached: every enumerator is listed
+}
+
 const char* error_text(std::uint8_t error_code) {
   switch (error_code) {
     case c::ERROR_NONE:
-      return "none";
     case c::ERROR_START_OUTSIDE_MAP:
-      return "start_outside_map";
     case c::ERROR_GOAL_OUTSIDE_MAP:
-      return "goal_outside_map";
     case c::ERROR_START_OCCUPIED:
-      return "start_occupied";
     case c::ERROR_GOAL_OCCUPIED:
-      return "goal_occupied";
     case c::ERROR_NO_PATH:
-      return "no_path";
     case c::ERROR_TIMEOUT:
-      return "timeout";
     case c::ERROR_INVALID_MAP:
-      return "invalid_map";
+      return planner_core::error_code_name(static_cast<ErrorCode>(error_code));  // the core's own names
     case c::ERROR_NO_COSTMAP:
       return "no_costmap";
     case c::ERROR_STALE_COSTMAP:

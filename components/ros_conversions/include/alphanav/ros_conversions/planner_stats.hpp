@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "alphanav/planner_core/errors.hpp"
+
 namespace alphanav::ros_conversions {
 
 /// ERROR_*, REASON_*, ALGORITHM_*, REPAIR_* as the IDL defines them.
@@ -20,6 +22,10 @@ const char* reason_text(std::uint8_t reason_code);
 const char* algorithm_text(std::uint8_t algorithm_code);
 /// "guided", "dstar_lite", "new_plan", "search"; "" for REPAIR_NONE; "unknown" for any other value.
 const char* repair_text(std::uint8_t repair_code);
+/// The wire code of a planner_core error: the wire's first ERROR_* are
+/// planner_core's codes, held equal in planner_stats.cpp.
+std::uint8_t wire_error(planner_core::ErrorCode e);
+
 /// "none", planner_core's error names ("no_path", ...), then "no_costmap",
 /// "stale_costmap", "bad_request", "map_too_large"; "unknown" for any other value.
 const char* error_text(std::uint8_t error_code);
