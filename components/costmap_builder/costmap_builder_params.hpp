@@ -158,7 +158,8 @@ inline CostmapBuilderParams declare_costmap_builder_params(const runtime::Parame
       "max_map_cells", static_cast<std::int64_t>(out.max_map_cells),
       describe("[cells] refuse a bigger grid (width x height / resolution^2)").range(1.0, 4e9)));
   // Checked before anything is allocated: width 1e4 at 0.005 m/cell asked for 4e12 cells (std::bad_alloc).
-  const double cells = std::ceil(out.width / out.resolution) * std::ceil(out.height / out.resolution);
+  const double cells =
+      std::round(out.width / out.resolution) * std::round(out.height / out.resolution);  // as allocated
   if (!out.use_static_map && cells > static_cast<double>(out.max_map_cells)) {
     std::ostringstream why;
     why << "and height " << out.height << " m at resolution " << out.resolution << " m/cell make " << cells

@@ -84,9 +84,9 @@ class MotorStepController : public runtime::Node {
           if (const std::string bad = ros_conversions::non_finite_field(t); !bad.empty()) {
             controller_->stop();
             warn_dropped(cmd_sub_->topic(), info, bad + " is not finite; motors off");
-          } else if (!controller_->command(t.linear().x(), t.angular().z(), now())) {
-            warn_dropped(cmd_sub_->topic(), info, "the command is not finite; motors off");
+            return;
           }
+          controller_->command(t.linear().x(), t.angular().z(), now());
         });
     timer_ = create_timer(std::chrono::duration<double>(params_.tick_period), [this] { on_tick(); });
   }

@@ -1,6 +1,7 @@
 #include "alphanav/runtime/parameters.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "alphanav/runtime/errors.hpp"
@@ -88,8 +89,9 @@ ParameterValue ParameterStore::declare_value(const std::string& name, ParameterV
     if (given.index() == default_value.index()) {
       value = given;
       auto* path = std::get_if<std::string>(&value);
-      if (desc.is_input_file && path != nullptr && !path->empty() && (*path)[0] != '/' && !it->second.base_dir.empty())
-        *path = it->second.base_dir + "/" + *path;
+      if (desc.is_input_file && path != nullptr && !path->empty() && std::filesystem::path(*path).is_relative() &&
+          !it->second.base_dir.empty())
+        *path = (std::filesystem::path(it->second.base_dir) / *path).lexically_normal().string();
     } else if (std::holds_alternative<double>(default_value) && std::holds_alternative<std::int64_t>(given)) {
       value = static_cast<double>(std::get<std::int64_t>(given));  // YAML "1" for a double is fine
     } else if (std::holds_alternative<std::vector<double>>(default_value) &&
