@@ -15,7 +15,7 @@ DStarLite::DStarLite(CostModel model)
       field_(exact_),
       deferred_(exact_),
       field_path_(exact_),
-      guided_(exact_) {}
+      guided_(exact_, search_state_) {}
 
 void DStarLite::set_field_margin(double margin) {
   if (!(margin >= 0.0 && margin <= 10.0))
@@ -38,16 +38,10 @@ GridPath DStarLite::plan_from_scratch(const Costmap& map, Cell start, Cell goal,
     cell_flags_.bits.assign(map.size(), 0);
     field_path_.forget();
   }
-  field_.reset(map, start, goal);
-  guided_next_ = guided_answer_ = false;
-  if (guided_enabled_) guided_.prepare(map.size());  // allocated with the plan, not in the first repair
+  guided_next_ = guided_answer_ = field_repair_next_ = false;
   request_start_ = start;
-  field_.compute(limits, stats_);
-  const double start_k1 = field_.start_k1();
-  if (field_margin_ > 0.0 && start_k1 != INFINITY) {
-    // On past the start, in key order: the ellipse of paths within the margin.
-    field_.compute(limits, stats_, (1.0 + field_margin_) * start_k1);
-  }
+  // On past the start, in key order: the ellipse of paths within the margin.
+  field_.plan(map, start, goal, field_margin_, limits, stats_, search_state_);
   planned_ = true;    // a field to repair: a plan() that threw left none
   keep_field_path();  // the path, and what a guided search looks up later
   return path();
@@ -56,6 +50,12 @@ GridPath DStarLite::plan_from_scratch(const Costmap& map, Cell start, Cell goal,
 void DStarLite::repair(const SearchLimits& limits) {
   if (guided_next_) {
     guided_answer_ = true;
+    if (field_repair_next_) {
+      // One budget for both: the guided search checks the expansions in
+      // stats_, which count the repair's too.
+      field_.compute(limits, stats_);
+      field_repair_next_ = false;
+    }
     keep_field_path();
     guided_.search(field_, deferred_, field_path_, request_start_, limits, stats_);
   } else {
@@ -70,7 +70,7 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   if (!field_costs.contains(new_start))
     throw StartOutsideMap("start cell " + cell_text(new_start) + " is outside the map");
   stats_ = {};
-  guided_next_ = guided_answer_ = false;
+  guided_next_ = guided_answer_ = field_repair_next_ = false;
   request_start_ = new_start;
   // Recorded before anything can throw: the current costs and the deferred
   // list stay in step.
@@ -83,11 +83,15 @@ void DStarLite::apply(const std::vector<CellChange>& changes, Cell new_start) {
   if (weights_[now.cells[goal]] == INFINITY)
     throw GoalOccupied("the goal cell became blocked (cost " + std::to_string(now.cells[goal]) + ")");
   if (guided_enabled_) {
-    // Nothing cheaper than the field has it: the field stays a lower bound.
-    guided_next_ = std::all_of(changes.begin(), changes.end(), [&](const CellChange& change) {
-      return weights_[now.cells[change.index]] >= weights_[field_costs.cells[change.index]];
-    });
-    if (guided_next_) return;
+    // The field takes what got cheaper than it holds, through D* Lite's own
+    // repair (a lowering wave from those cells); what got dearer stays
+    // deferred. The field's costs are then a lower bound on the current ones
+    // again, and the guided search answers on top of the repaired field.
+    const std::vector<CellChange>& lowered = deferred_.flush_lowered(field_costs, cell_flags_);
+    field_repair_next_ = !lowered.empty();
+    if (field_repair_next_) field_.change(lowered, new_start, stats_);
+    guided_next_ = true;
+    return;
   }
   // The field catches up with every deferred cell.
   field_.change(deferred_.flush(field_costs, cell_flags_), new_start, stats_);

@@ -43,4 +43,21 @@ const std::vector<CellChange>& DeferredChanges::flush(const Costmap& field_costs
   return flush_;
 }
 
+const std::vector<CellChange>& DeferredChanges::flush_lowered(const Costmap& field_costs, CellFlags& flags) {
+  flush_.clear();
+  const auto& weights = exact_.weights();
+  std::size_t kept = 0;
+  for (const std::uint32_t i : deferred_) {
+    const std::uint8_t now = current_.cells[i], field = field_costs.cells[i];
+    if (now != field && !(weights[now] < weights[field])) {
+      deferred_[kept++] = i;  // dearer (or as dear) than the field holds: still deferred
+      continue;
+    }
+    flags.clear(i, CellFlags::kDeferred);
+    if (now != field) flush_.push_back({i, now});
+  }
+  deferred_.resize(kept);
+  return flush_;
+}
+
 }  // namespace alphanav::planner_core::dstar

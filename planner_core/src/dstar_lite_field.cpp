@@ -140,6 +140,7 @@ void Field::compute(const SearchLimits& limits, SearchStats& stats, double settl
 
 void Field::reset(const Costmap& map, Cell start, Cell goal) {
   ++version_;
+  first_search_ = false;
   // Nothing of an earlier search that failed half-way is carried over.
   raise_stack_.clear();
   invalidated_.clear();
@@ -168,8 +169,81 @@ void Field::reset(const Costmap& map, Cell start, Cell goal) {
   open_.push(s_goal_, key(ng, goal.x, goal.y));
 }
 
+// The first search as best_first_search sees it: backward from the goal over
+// predecessors, exact costs, keyed as the field keys (km = 0) but ties in k1
+// to the larger g (the deeper vertex: toward the start). It settles the start,
+// then stops at the first vertex popped at or past (1 + margin) · g(start).
+struct Field::FirstSearchSpace {
+  using Cost = Value;
+  static constexpr Value kInfinity = kInf;
+  const ExactCosts& exact;
+  const Costmap& map;
+  detail::GridView view;
+  const GridSearchState<Value>& state;
+  Cell start;
+  std::uint32_t start_index;
+  double margin;
+  double stop_k1 = INFINITY;  // set when the start is popped
+  int width() const { return view.width; }
+  // Every move into u costs u's entry weight (times √2 on a diagonal): looked up once.
+  template <class F>
+  ALPHANAV_HOT void for_each_move(std::uint32_t u, int ux, int uy, F&& f) const {
+    const Value straight = exact.step(map, u, false), diagonal = exact.step(map, u, true);
+    detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double, int px, int py) ALPHANAV_LAMBDA_HOT {
+      f(p, px != ux && py != uy ? diagonal : straight, px, py);
+    });
+  }
+  ALPHANAV_HOT Value add(Value a, Value b) const { return exact.add(a, b); }
+  ALPHANAV_HOT bool better(Value a, Value b) const { return value(a) < value(b); }
+  // k1 as Field::key rounds it (once, from exact integers), so the keys the
+  // open list is handed over with are the field's bit for bit.
+  ALPHANAV_HOT double k1(Value g, int x, int y) const {
+    const Value h = exact.heuristic(start, {x, y});
+    const std::int64_t a = static_cast<std::int64_t>(g & 0xffffffffu) + static_cast<std::int64_t>(h & 0xffffffffu);
+    const std::int64_t b = static_cast<std::int64_t>(g >> 32) + static_cast<std::int64_t>(h >> 32);
+    return static_cast<double>(a) + static_cast<double>(b) * kSqrt2;
+  }
+  ALPHANAV_HOT Key key(Value g, std::uint32_t, int x, int y) const { return {k1(g, x, y), -value(g)}; }
+  bool is_goal(std::uint32_t u, int x, int y) {
+    const Value g = state.node(u).g;
+    if (u == start_index) {
+      stop_k1 = (1.0 + margin) * value(g);  // the start's k1 is its g (h = 0, km = 0)
+      return false;                         // settled and expanded, as D* Lite does
+    }
+    return k1(g, x, y) >= stop_k1;
+  }
+};
+
+void Field::plan(const Costmap& map, Cell start, Cell goal, double margin, const SearchLimits& limits,
+                 SearchStats& stats, GridSearchState<Value>& scratch) {
+  reset(map, start, goal);
+  open_.clear();  // the goal is queued by the search below instead
+  scratch.prepare(map_.size(), kInf, /*record_touched=*/true);
+  FirstSearchSpace space{exact_, map_, exact_.view(map_), scratch, start, s_start_, margin};
+  const std::uint32_t stopped_at =
+      best_first_search(space, scratch, s_goal_, goal.x, goal.y, SearchBudget(limits), stats);
+  // Closed and expanded: settled (g = rhs). Reached otherwise (queued, or the
+  // vertex the search stopped at, popped but not expanded): overconsistent,
+  // rhs its g through an expanded successor, which is the field's one-step
+  // lookahead exactly, as every expanded successor relaxed it.
+  const auto width = static_cast<std::uint32_t>(map_.width);
+  for (const std::uint32_t v : scratch.touched()) {
+    const SearchNode<Value>& a = scratch.node(v);
+    Node& n = touch(v);
+    n.rhs = a.g;
+    if ((a.stamp & GridSearchState<Value>::kClosed) != 0 && v != stopped_at) {
+      n.g = a.g;
+    } else {
+      const int x = static_cast<int>(v % width), y = static_cast<int>(v / width);
+      open_.push(v, key(n, x, y));
+    }
+  }
+  first_search_ = true;
+}
+
 void Field::change(const std::vector<CellChange>& changes, Cell new_start, SearchStats& stats) {
   ++version_;
+  first_search_ = false;
   for (const CellChange& c : changes) map_.cells[c.index] = c.cost;
 
   const Value moved = exact_.heuristic(last_, new_start);

@@ -203,8 +203,9 @@ TEST_CASE("D* Lite settles each vertex once on an inflated map, and repairs with
 }
 
 // Raised costs leave the field a lower bound: the guided search answers them
-// without touching it, and the first lowered cost feeds the field everything.
-TEST_CASE("D* Lite's guided repair of raised costs equals from-scratch Dijkstra, and hands over on a lowered one") {
+// without touching it. A lowered cost goes to the field (D* Lite's own
+// repair), the raised ones stay deferred, and the guided search answers on top.
+TEST_CASE("D* Lite's guided repair equals from-scratch Dijkstra, the field taking only the lowered costs") {
   const char* env = std::getenv("ALPHANAV_PROPERTY_SEEDS");
   const std::uint32_t seeds = env ? static_cast<std::uint32_t>(std::stoul(env)) : 60;
   const double margin = GENERATE(0.0, 0.1);
@@ -244,8 +245,21 @@ TEST_CASE("D* Lite's guided repair of raised costs equals from-scratch Dijkstra,
       start = {std::clamp(start.x + step(rng), 0, w - 1), std::clamp(start.y + step(rng), 0, h - 1)};
       INFO("round " << round << (raises_only ? " (raises only)" : " (some lowered)"));
       check_against_dijkstra(m, model, start, goal, d, [&] { return d.update(changes, start); });
-      CHECK(d.last_repair_guided() == raises_only);
-      if (!raises_only) CHECK(d.field_costs().cells == m.cells);
+      CHECK(d.last_repair_guided());
+      // The field's costs are a lower bound on the current ones, and equal
+      // them wherever a cost fell below what the field had.
+      std::size_t above = 0, lowered_missed = 0;
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        above += w_of[d.field_costs().cells[i]] > w_of[m.cells[i]] ? 1 : 0;
+      }
+      if (!raises_only)
+        for (const CellChange& ch : changes)
+          lowered_missed += d.field_costs().cells[ch.index] != m.cells[ch.index] &&
+                                    w_of[m.cells[ch.index]] < w_of[d.field_costs().cells[ch.index]]
+                                ? 1
+                                : 0;
+      CHECK(above == 0);
+      CHECK(lowered_missed == 0);
     }
   }
 }
@@ -335,13 +349,18 @@ TEST_CASE("D* Lite keeps every change through a GoalOccupied, and repeats of a c
   changes.push_back({at(goal), cost::kLethal});
   CHECK_THROWS_AS(d.update(changes, start), GoalOccupied);
   // The goal clears (back to what the field has) and a cost drops below the
-  // field's: the field gets the wall and the raised cell too.
+  // field's: the field gets that one; the wall and the raised cell, dearer
+  // than the field has them, stay deferred, and the guided search answers.
+  const Costmap before = m;
   const GridPath p = d.update({{at(goal), 0}, {at({20, 3}), 0}}, start);
   for (int y = 0; y < 18; ++y) m.at({15, y}) = cost::kLethal;
   m.at({5, 5}) = 102;
   m.at({20, 3}) = 0;
-  CHECK_FALSE(d.last_repair_guided());
-  CHECK(d.field_costs().cells == m.cells);
+  CHECK(d.last_repair_guided());
+  Costmap field_expected = before;
+  field_expected.at({20, 3}) = 0;
+  CHECK(d.field_costs().cells == field_expected.cells);
+  CHECK(d.costs().cells == m.cells);
   CHECK(p.cost == Approx(cost_to_goal(m, model, goal)[m.index(start)]).epsilon(1e-12));
 }
 

@@ -12,14 +12,17 @@
 // - ExactCosts (exact_costs.hpp): costs as exact integers a + b·√2, so two
 //   paths of equal cost have bit-equal values (no rounding noise for a search
 //   to re-expand on, or for a repair to mistake for a cost increase).
-// - Field (field.hpp): D* Lite's own search and repair, with eager raises.
-// - GuidedSearch (guided_search.hpp), on by default: a change that only
-//   raises costs is not fed to the field at all; a forward A* from the robot
-//   on the current costs, with the field as its heuristic, finds the optimal
-//   path, and stops at the first vertex whose field path to the goal no
-//   change touched. DeferredChanges (deferred_changes.hpp) keeps those
-//   changes, and feeds them to the field, with D* Lite's own repair, on the
-//   first change that lowers any cost below what the field holds.
+// - Field (field.hpp): D* Lite's own search and repair, with eager raises;
+//   its first search a backward A* on grid_search.hpp's core, handed over.
+// - GuidedSearch (guided_search.hpp), on by default: a cost that rose is not
+//   fed to the field at all; a forward A* from the robot on the current
+//   costs, with the field as its heuristic, finds the optimal path, and stops
+//   at the first vertex whose field path to the goal no change touched.
+//   DeferredChanges (deferred_changes.hpp) keeps those changes. A cost that
+//   fell below what the field holds goes to the field (D* Lite's own repair,
+//   a lowering wave) before the guided search, so the field's costs are
+//   always a lower bound on the current ones; the raised ones stay deferred
+//   until a new plan renews the field.
 // - FieldPathCache (field_path.hpp): the field's path, kept while the field
 //   is unchanged, so the guided search looks it up instead of walking it.
 #pragma once
@@ -44,8 +47,9 @@ class DStarLite : public IncrementalPlanner {
   explicit DStarLite(CostModel model = {});
   Algorithm algorithm() const override { return Algorithm::kDStarLite; }
 
-  // IncrementalPlanner. apply() also invalidates what the increases undermined
-  // (unless deferred for the guided search); a repair's stats count an
+  // IncrementalPlanner. apply() feeds the field what the guided search cannot
+  // take (every change with the guided repair off, else the lowered costs),
+  // invalidating what increases undermined; a repair's stats count an
   // invalidated vertex as an update, a settled one as an expansion.
   void apply(const std::vector<CellChange>& changes, Cell new_start) override;
   bool next_repair_guided() const override { return guided_next_; }
@@ -84,6 +88,10 @@ class DStarLite : public IncrementalPlanner {
   void keep_field_path();
 
   dstar::ExactCosts exact_;
+  // The per-cell state of the searches on grid_search.hpp's core, one at a
+  // time: the field's first search (handed over to the field as it ends),
+  // then the guided searches.
+  GridSearchState<dstar::Value> search_state_;
   dstar::Field field_;
   dstar::DeferredChanges deferred_;
   dstar::FieldPathCache field_path_;
@@ -91,6 +99,7 @@ class DStarLite : public IncrementalPlanner {
   dstar::CellFlags cell_flags_;                 // DeferredChanges' and FieldPathCache's flags per cell
   std::vector<std::uint32_t> field_path_hits_;  // apply()'s changes on cells of the kept path
   bool guided_enabled_ = true, guided_next_ = false, guided_answer_ = false;
+  bool field_repair_next_ = false;  // apply() fed the field lowered costs: repair() repairs it first
   bool planned_ = false;
   double field_margin_ = 0.0;
   Cell request_start_;

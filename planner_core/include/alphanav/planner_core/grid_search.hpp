@@ -51,8 +51,12 @@ class GridSearchState {
   static constexpr std::uint32_t kMaxSearchId = (1u << (32 - kFlagBits)) - 1;
 
   /// Starts a new search over `cells` vertices; g of each is `infinity` until
-  /// touched. (Re)allocates only when the map's size changed.
-  void prepare(std::size_t cells, Cost infinity) {
+  /// touched. (Re)allocates only when the map's size changed. With
+  /// `record_touched`, touched() lists every vertex the search reaches (for a
+  /// user that hands the search's result on, as D* Lite's first search does).
+  void prepare(std::size_t cells, Cost infinity, bool record_touched = false) {
+    record_touched_ = record_touched;
+    touched_.clear();
     if (nodes_.size() != cells) {
       open_.clear();
       nodes_.assign(cells, SearchNode<Cost>{infinity, 0, 0});
@@ -73,9 +77,13 @@ class GridSearchState {
     if ((n.stamp >> kFlagBits) != search_id_) {
       n.stamp = search_id_ << kFlagBits;
       n.g = infinity_;
+      if (record_touched_) touched_.push_back(v);
     }
     return n;
   }
+  /// The vertices this search reached, in the order it reached them (empty
+  /// unless prepare()d with record_touched).
+  const std::vector<std::uint32_t>& touched() const { return touched_; }
   /// Whether this search reached v (else v's node is another search's).
   bool reached(std::uint32_t v) const { return (nodes_[v].stamp >> kFlagBits) == search_id_; }
   SearchNode<Cost>& node(std::uint32_t v) { return nodes_[v]; }
@@ -103,6 +111,8 @@ class GridSearchState {
   IndexedHeap open_;
   std::uint32_t search_id_ = 0;
   Cost infinity_{};
+  bool record_touched_ = false;
+  std::vector<std::uint32_t> touched_;
 };
 
 /// Best-first search from `start` (at start_x, start_y) until a popped vertex

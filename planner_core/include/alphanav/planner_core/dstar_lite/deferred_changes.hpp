@@ -1,7 +1,8 @@
 // The changes D* Lite has not fed to its field yet: the current costs, and
 // the cells where they may differ from the field's. Increases wait here while
-// the guided search answers them; the first change that lowers a cost below
-// the field's flushes them all into the field.
+// the guided search answers them; a cost that falls below the field's leaves
+// for the field at once (flush_lowered), and everything does when the guided
+// repair is off (flush).
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,10 @@ class DeferredChanges {
   /// Every deferred cell's current cost that differs from `field_costs`, for
   /// the field to take; nothing is deferred after.
   const std::vector<CellChange>& flush(const Costmap& field_costs, CellFlags& flags);
+  /// The deferred cells whose current entry weight is below the field's (a
+  /// cost that fell, or a blocked cell that opened), for the field to take;
+  /// the rest stay deferred (costs at least the field's: a lower bound still).
+  const std::vector<CellChange>& flush_lowered(const Costmap& field_costs, CellFlags& flags);
 
   bool empty() const { return deferred_.empty(); }
   /// The current costs: the field's with every deferred change applied.

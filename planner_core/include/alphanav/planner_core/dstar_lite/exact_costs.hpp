@@ -27,6 +27,8 @@
 // Inlined into the loops (GCC declined on its own: each was a call per edge
 // in the profile).
 #define ALPHANAV_HOT [[gnu::always_inline]] inline
+// The same for a lambda handed to a grid_moves.hpp loop (after its parameter list).
+#define ALPHANAV_LAMBDA_HOT __attribute__((always_inline))
 
 namespace alphanav::planner_core::dstar {
 

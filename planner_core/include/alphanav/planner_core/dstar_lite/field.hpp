@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "alphanav/planner_core/dstar_lite/exact_costs.hpp"
+#include "alphanav/planner_core/grid_search.hpp"
 #include "alphanav/planner_core/incremental_planner.hpp"
 #include "alphanav/planner_core/indexed_heap.hpp"
 
@@ -37,6 +38,18 @@ class Field {
 
   /// A new field on a copy of `map` for start → goal: only the goal queued.
   void reset(const Costmap& map, Cell start, Cell goal);
+  /// A new field on a copy of `map` for start → goal, searched: what reset()
+  /// and compute(limits, stats, (1 + margin) · g(start)) leave, up to ties,
+  /// for less. Its search is a backward A* on grid_search.hpp's core in
+  /// `scratch` (a first search has no rhs to scan predecessors for, and ties
+  /// go to the deeper vertex, so a plateau of equal keys is not swept), which
+  /// settles the start and goes on while keys are below (1 + margin) ·
+  /// g(start); its closed vertices become the field's settled ones, its open
+  /// list the field's (overconsistent, rhs = its g). D* Lite's invariants
+  /// hold from any such state (see compute()), so repairs go on from it.
+  /// Throws Timeout past `limits`, leaving no field to repair.
+  void plan(const Costmap& map, Cell start, Cell goal, double margin, const SearchLimits& limits, SearchStats& stats,
+            GridSearchState<Value>& scratch);
   /// D* Lite's main loop: settles vertices in key order until the start is
   /// consistent and keyed below the open list's top, and on while the top
   /// key's k1 is below `settle_below_k1` (a field margin past the start).
@@ -52,7 +65,11 @@ class Field {
   Value g(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].g : kInf; }
   Value rhs(std::uint32_t s) const { return nodes_[s].stamp == search_id_ ? nodes_[s].rhs : kInf; }
   /// Whether g(s) is exact: s consistent and keyed below `top` (the open
-  /// list's top key; see guided_search.hpp for why).
+  /// list's top key; see guided_search.hpp for why), or, until the first
+  /// change(), settled at all: the first search is an A* with a consistent
+  /// heuristic, so each vertex it closed has its exact g, and a vertex with
+  /// g* + h(start, ·) below top.k1 was closed (guided_search.hpp's two
+  /// facts, for the keys tied with the start's that it left queued).
   bool exact(std::uint32_t s, int x, int y, const Key& top) const;
   /// The open list's top key; ∞ when empty.
   Key top() const { return open_.empty() ? Key{INFINITY, INFINITY} : open_.top_key(); }
@@ -82,6 +99,7 @@ class Field {
   };
   static_assert(sizeof(Node) == 24, "Node must pack to 24 bytes");
 
+  struct FirstSearchSpace;
   Key key(const Node& n, int x, int y) const;
   Node& touch(std::uint32_t s);
   void update_vertex(std::uint32_t s, const Node& n, int x, int y, SearchStats& stats);
@@ -103,7 +121,8 @@ class Field {
   IndexedHeap open_;
   std::uint32_t search_id_ = 0;
   std::uint64_t version_ = 0;
-  Cell start_, goal_, last_;  // last_: where km was last measured to
+  bool first_search_ = false;  // the field is plan()'s search, unchanged since
+  Cell start_, goal_, last_;   // last_: where km was last measured to
   std::uint32_t s_start_ = 0, s_goal_ = 0;
   std::int64_t km_a_ = 0, km_b_ = 0;  // km, exact, as the a and b of a + b·√2
   std::vector<std::uint32_t> mark_;   // dedup of affected vertices per change
@@ -128,7 +147,7 @@ ALPHANAV_HOT Key Field::key(const Node& n, int x, int y) const {
 
 ALPHANAV_HOT bool Field::exact(std::uint32_t s, int x, int y, const Key& top) const {
   const Node& n = nodes_[s];
-  return n.stamp == search_id_ && n.g == n.rhs && n.g != kInf && key(n, x, y) < top;
+  return n.stamp == search_id_ && n.g == n.rhs && n.g != kInf && (first_search_ || key(n, x, y) < top);
 }
 
 }  // namespace alphanav::planner_core::dstar

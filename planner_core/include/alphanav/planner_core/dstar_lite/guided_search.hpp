@@ -45,10 +45,9 @@ namespace alphanav::planner_core::dstar {
 
 class GuidedSearch {
  public:
-  explicit GuidedSearch(const ExactCosts& exact) : exact_(exact) {}
-
-  /// Allocates for a map of `cells` (with the plan, not in the first repair).
-  void prepare(std::size_t cells) { state_.prepare(cells, kInf); }
+  /// `state`: the per-cell search state, shared with other searches that
+  /// never run during one of these (D* Lite's first search).
+  GuidedSearch(const ExactCosts& exact, GridSearchState<Value>& state) : exact_(exact), state_(state) {}
   /// The optimal path from `start` to the field's goal on deferred.costs(),
   /// given that those only rose from field.costs(); `path_cache` kept for the
   /// field's current version. Counts in `stats`; throws NoPath, Timeout (past
@@ -68,7 +67,7 @@ class GuidedSearch {
               int x, int y);
 
   ExactCosts exact_;
-  GridSearchState<Value> state_;  // g from the request's start, on the current costs
+  GridSearchState<Value>& state_;  // g from the request's start, on the current costs
   std::vector<std::uint32_t> chain_;
   GridPath path_;
   GridPath found_;  // the answer while it is built (its storage reused)
