@@ -68,7 +68,7 @@ alphanav_add_catch_test(test_planner_core
   SOURCES planner_core/test_costmap.cpp planner_core/test_errors.cpp planner_core/test_policy.cpp
           planner_core/test_snapshot_history.cpp planner_core/test_indexed_heap.cpp
           planner_core/test_dstar_properties.cpp planner_core/test_policy_recovery.cpp
-          planner_core/test_grid_geometry.cpp
+          planner_core/test_grid_geometry.cpp planner_core/test_policy_noisy_streams.cpp
   LIBS alphanav_planner_core alphanav_costmap_2d)
 alphanav_add_catch_test(test_planner_data
   SOURCES planner_core/test_movingai.cpp planner_core/test_nav2_events.cpp

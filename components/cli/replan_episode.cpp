@@ -17,6 +17,7 @@ PolicyConfig policy_for_run(const std::string& run, const EpisodeOptions& o) {
   PolicyConfig c;
   c.diff_threshold = o.diff_threshold;
   c.catch_up_below_threshold = o.catch_up;
+  c.catch_up_radius = o.catch_up_radius;
   if (run == "dstar_lite" || run == "dstar_lite_repair") {
     c.algorithm = Algorithm::kDStarLite;
     c.guided_repair = run == "dstar_lite";

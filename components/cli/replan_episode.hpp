@@ -32,6 +32,8 @@ struct EpisodeOptions {
   bool noisy_events = false;
   /// PolicyConfig::catch_up_below_threshold.
   bool catch_up = planner_core::PolicyConfig{}.catch_up_below_threshold;
+  /// PolicyConfig::catch_up_radius [m].
+  double catch_up_radius = planner_core::PolicyConfig{}.catch_up_radius;
 };
 
 struct EpisodeRequest {

@@ -50,6 +50,11 @@ inline planner_core::PolicyConfig declare_policy_params(const runtime::Parameter
   out.catch_up_below_threshold =
       p.declare("catch_up_below_threshold", out.catch_up_below_threshold,
                 describe("a replan also feeds the cells that changed by less than diff_threshold"));
+  out.catch_up_radius =
+      p.declare("catch_up_radius", out.catch_up_radius,
+                describe("[m] the catch-up reaches this far from a cell past diff_threshold (the costmap's "
+                         "inflation_radius; negative: the whole map)")
+                    .range(-1.0, 1000.0));
   out.guided_repair =
       p.declare("guided_repair", out.guided_repair,
                 describe("D* Lite answers raised costs with a forward search on its cost-to-goal field"));

@@ -49,6 +49,7 @@ ReplanningPolicy::ReplanningPolicy(PolicyConfig config) : config_(config) {
 void ReplanningPolicy::reset() {
   has_previous_ = false;
   exact_revision_.reset();
+  unfed_ = {};
   previous_ = {};
   progress_ = 0;
 }
@@ -89,6 +90,9 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
   // one that differs. A chunk that differs only below it is remembered, and
   // the catch-up takes its cells only if some other chunk passed.
   const bool catch_up_now = catch_up && thr > 0;
+  // The fringe's catch-up (a radius): the cells past the threshold first,
+  // then the fringe around them in the chunks that differ.
+  const bool fringe = catch_up_now && config_.catch_up_radius >= 0.0;
   constexpr std::size_t kChunk = 4096, kBlock = 64, kVector = 16;
   std::size_t changed = 0;
   // Cells differing by more than `above`; counts those past the threshold.
@@ -131,9 +135,12 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
       const std::size_t c_end = std::min(c + kChunk, end);
       if (std::memcmp(a + c, b + c, c_end - c) == 0) continue;
       identical_ = false;
-      if (!catch_up_now)
+      if (!catch_up_now) {
         scan_chunk(c, c_end, thr);
-      else if (passes_threshold(c, c_end))
+      } else if (fringe) {
+        scan_chunk(c, c_end, thr);
+        pending_chunks_.emplace_back(c, c_end);
+      } else if (passes_threshold(c, c_end))
         scan_chunk(c, c_end, 0);
       else
         pending_chunks_.emplace_back(c, c_end);
@@ -150,9 +157,103 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
       for (std::size_t y = y0; y <= y1; ++y) scan_range(y * w + x0, y * w + x1 + 1);
     }
   }
-  if (changed > 0 && catch_up_now)
+  fed_all_ = identical_ || (changed > 0 && catch_up_now && !fringe) || thr == 0;
+  if (changed > 0 && fringe) {
+    const int radius = static_cast<int>(std::ceil(config_.catch_up_radius / map.resolution));
+    fed_all_ = catch_up_fringe(map, thr, radius, out);
+  } else if (changed > 0 && catch_up_now) {
     for (const auto& [begin, end] : pending_chunks_) scan_chunk(begin, end, 0);
+  }
   return changed;
+}
+
+bool ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, std::vector<CellChange>& out) {
+  const int w = map.width, h = map.height;
+  // Each row's extent of cells past the threshold, then grown by the radius
+  // both ways: a box around each cell, merged per row (cells of one row
+  // between two changes are taken too: a bounded superset).
+  row_lo_.assign(static_cast<std::size_t>(h), w);
+  row_hi_.assign(static_cast<std::size_t>(h), -1);
+  std::vector<int>& lo = change_lo_;
+  std::vector<int>& hi = change_hi_;
+  lo.assign(static_cast<std::size_t>(h), w);
+  hi.assign(static_cast<std::size_t>(h), -1);
+  for (const CellChange& c : out) {
+    const int y = static_cast<int>(c.index / static_cast<std::uint32_t>(w));
+    const int x = static_cast<int>(c.index % static_cast<std::uint32_t>(w));
+    lo[static_cast<std::size_t>(y)] = std::min(lo[static_cast<std::size_t>(y)], x);
+    hi[static_cast<std::size_t>(y)] = std::max(hi[static_cast<std::size_t>(y)], x);
+  }
+  for (int y = 0; y < h; ++y) {
+    if (hi[static_cast<std::size_t>(y)] < 0) continue;
+    const int l = std::max(0, lo[static_cast<std::size_t>(y)] - radius);
+    const int r = std::min(w - 1, hi[static_cast<std::size_t>(y)] + radius);
+    for (int yy = std::max(0, y - radius); yy <= std::min(h - 1, y + radius); ++yy) {
+      row_lo_[static_cast<std::size_t>(yy)] = std::min(row_lo_[static_cast<std::size_t>(yy)], l);
+      row_hi_[static_cast<std::size_t>(yy)] = std::max(row_hi_[static_cast<std::size_t>(yy)], r);
+    }
+  }
+  const std::uint8_t* a = map.cells.data();
+  const std::uint8_t* b = used_.cells.data();
+  bool all = true;
+  unfed_ = {};
+  const auto wz = static_cast<std::size_t>(w);
+  auto fringe_of_row = [&](std::size_t y, std::size_t& f_lo, std::size_t& f_hi) {
+    f_lo = y * wz + static_cast<std::size_t>(std::max(row_lo_[y], 0));
+    f_hi = row_hi_[y] < 0 ? 0 : y * wz + static_cast<std::size_t>(row_hi_[y]) + 1;
+  };
+  for (const auto& [begin, end] : pending_chunks_) {
+    // A chunk (which differs) wholly outside the fringe is left out as it is:
+    // on a noisy costmap that is most of them, and comparing them again would
+    // read the map a second time.
+    bool touches = false;
+    for (std::size_t seg = begin; seg < end && !touches;) {
+      const std::size_t y = seg / wz, row_end = std::min(end, (y + 1) * wz);
+      std::size_t f_lo, f_hi;
+      fringe_of_row(y, f_lo, f_hi);
+      touches = std::max(seg, f_lo) < std::min(row_end, f_hi);
+      seg = row_end;
+    }
+    if (!touches) {
+      const int y0 = static_cast<int>(begin / wz), y1 = static_cast<int>((end - 1) / wz);
+      const int x0 = y0 == y1 ? static_cast<int>(begin % wz) : 0;
+      const int x1 = y0 == y1 ? static_cast<int>((end - 1) % wz) : w - 1;
+      unfed_ = box_union(unfed_, CellBox{x0, y0, x1, y1});
+      all = false;
+      continue;
+    }
+    // The chunk's row segments, each cut to the fringe's extent in its row.
+    for (std::size_t seg = begin; seg < end;) {
+      const std::size_t y = seg / wz, row_end = std::min(end, (y + 1) * wz);
+      std::size_t f_lo, f_hi;
+      fringe_of_row(y, f_lo, f_hi);
+      const std::size_t from = std::max(seg, f_lo), to = std::min(row_end, f_hi);
+      // What is left out is fed only if it does not differ at all.
+      // The unfed box holds what is left out and differs: the next diff reads it again.
+      auto left_out_differs = [&](std::size_t i0, std::size_t i1) {
+        if (i0 >= i1 || std::memcmp(a + i0, b + i0, i1 - i0) == 0) return false;
+        const int yy = static_cast<int>(y);
+        unfed_ = box_union(unfed_, CellBox{static_cast<int>(i0 - y * wz), yy, static_cast<int>(i1 - 1 - y * wz), yy});
+        return true;
+      };
+      if (from >= to) {
+        if (left_out_differs(seg, row_end)) all = false;
+      } else {
+        if (left_out_differs(seg, from) | left_out_differs(to, row_end)) all = false;
+        std::size_t n = out.size();
+        out.resize(n + (to - from));
+        CellChange* o = out.data();
+        for (std::size_t i = from; i < to; ++i) {
+          const int d = std::abs(int{a[i]} - int{b[i]});
+          o[n] = {static_cast<std::uint32_t>(i), a[i]};
+          n += static_cast<std::size_t>(d > 0 && d <= thr);
+        }
+        out.resize(n);
+      }
+      seg = row_end;
+    }
+  }
+  return all;
 }
 
 void ReplanningPolicy::remember(const GridPath& path) {
@@ -278,6 +379,7 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     if (config_.always_plan || !has_previous_ || goal != goal_ || !map.same_geometry(used_)) {
       auto result = plan_from_scratch(map, start, goal, Reason::kInitial, stats);
       exact_revision_ = revision;
+      unfed_ = {};
       return result;
     }
 
@@ -289,6 +391,8 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
       box = w.empty() ? CellBox{}
                       : CellBox{std::max(w.x0, 0), std::max(w.y0, 0), std::min(w.x1, map.width - 1),
                                 std::min(w.y1, map.height - 1)};
+      // And where the used costs were left unequal to that base (the fringe's catch-up).
+      box = box_union(box, unfed_);
     }
     stats.compared_cells =
         box.empty() ? 0 : static_cast<std::size_t>(box.x1 - box.x0 + 1) * static_cast<std::size_t>(box.y1 - box.y0 + 1);
@@ -298,9 +402,13 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     if (stats.changed_cells > 0) {
       // Fed every differing cell (the catch-up, or threshold 0): used_ is
       // now the snapshot. Otherwise it is no snapshot at all.
-      const bool caught_up = config_.catch_up_below_threshold || config_.diff_threshold == 0;
+      // The used costs are now the snapshot, but for the unfed box when the
+      // catch-up left noise out (fed_all_ otherwise); without the catch-up
+      // they are no snapshot at all.
+      const bool fringe_caught_up = !fed_all_ && config_.catch_up_below_threshold && config_.diff_threshold > 0;
       auto result = replan(start, Reason::kReplan, changes_, stats);
-      exact_revision_ = caught_up ? revision : std::nullopt;
+      exact_revision_ = fed_all_ || fringe_caught_up ? revision : std::nullopt;
+      if (fed_all_ || !fringe_caught_up) unfed_ = {};
       return result;
     }
     // Nothing differs at all (not merely below the threshold): used_ is this

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "alphanav/planner_core/astar.hpp"
@@ -148,21 +149,34 @@ TEST_CASE("reuse follows the path forward and does not short-cut a U-turn") {
   CHECK(again.path.cost == Approx(optimum(m, {2, 3}, goal)).epsilon(1e-9));
 }
 
-TEST_CASE("a real change also feeds the accumulated sub-threshold noise, unless told not to") {
-  for (const bool catch_up : {true, false}) {
+// The catch-up takes the sub-threshold changes within catch_up_radius of a
+// real one (its fringe), or, with a negative radius, all of them; off, none.
+TEST_CASE("a real change also feeds the sub-threshold changes in its fringe, or all, or none") {
+  struct Mode {
+    bool catch_up;
+    double radius;  // [m]
+    std::size_t fed;
+    int far_noise, near_noise;  // used costs after
+  };
+  for (const Mode mode : {Mode{true, 0.7, 2, 0, 8}, Mode{true, -1.0, 32, 8, 8}, Mode{false, 0.7, 1, 0, 0}}) {
     PolicyConfig c = config(Algorithm::kDStarLite, 10);
-    c.catch_up_below_threshold = catch_up;
+    c.catch_up_below_threshold = mode.catch_up;
+    c.catch_up_radius = mode.radius;
+    INFO("catch-up " << mode.catch_up << " radius " << mode.radius);
     ReplanningPolicy policy(c);
-    Costmap m = open_map();
+    Costmap m = open_map();  // 0.05 m cells: the radius 0.7 m is 14 cells
     const Cell goal{55, 30};
     REQUIRE(policy.request(m, {2, 2}, goal).stats.reason == Reason::kInitial);
-    for (int x = 10; x < 40; ++x) m.at({x, 5}) = 8;  // noise: below the threshold
+    for (int x = 10; x < 40; ++x) m.at({x, 5}) = 8;  // noise: below the threshold, 15 rows off
+    m.at({33, 33}) = 8;                              // and 13 cells off, diagonally: in the fringe
     m.at({20, 20}) = cost::kLethal;                  // a real change
     auto r = policy.request(m, {2, 2}, goal);
     CHECK(r.stats.reason == Reason::kReplan);
     CHECK(r.stats.changed_cells == 1);
-    CHECK(r.stats.fed_cells == (catch_up ? 31u : 1u));
-    CHECK(policy.used().at({15, 5}) == (catch_up ? 8 : 0));
+    CHECK(r.stats.fed_cells == mode.fed);
+    CHECK(policy.used().at({15, 5}) == mode.far_noise);
+    CHECK(policy.used().at({33, 33}) == mode.near_noise);
+    CHECK(policy.used().at({20, 20}) == cost::kLethal);
     CHECK(path_cost(policy.used(), {}, r.path.cells) == Approx(r.path.cost).epsilon(1e-9));
   }
 }
@@ -219,6 +233,7 @@ TEST_CASE("the costmap diff counts exactly the cells past the threshold") {
       for (const bool catch_up : {false, true}) {
         PolicyConfig c = config(Algorithm::kAStar, thr);
         c.catch_up_below_threshold = catch_up;
+        c.catch_up_radius = -1.0;  // the whole map: every differing cell
         ReplanningPolicy policy(c);
         Costmap m(w, h, 0.05);
         std::uniform_int_distribution<int> cost(0, 200), pick(0, 99), delta(-60, 60);
@@ -242,6 +257,54 @@ TEST_CASE("the costmap diff counts exactly the cells past the threshold") {
         CHECK(r.stats.fed_cells == (catch_up ? differing : expected));
         if (catch_up) CHECK(policy.used().cells == next.cells);
       }
+    }
+  }
+}
+
+// The fringe's catch-up, against a cell-by-cell reading of its rule: every
+// sub-threshold change within the radius (a square of cells) of one past the
+// threshold is fed, nothing that does not differ is, and the used costs stay
+// within the threshold of the snapshot everywhere.
+TEST_CASE("the fringe's catch-up feeds every sub-threshold change near a real one") {
+  std::mt19937 rng(12);
+  for (const auto& [w, h] : {std::pair{37, 41}, std::pair{300, 211}, std::pair{1000, 9}}) {
+    for (const double radius : {0.0, 0.15, 0.7}) {
+      const int thr = 5, r_cells = static_cast<int>(std::ceil(radius / 0.05));
+      PolicyConfig c = config(Algorithm::kAStar, thr);
+      c.catch_up_radius = radius;
+      ReplanningPolicy policy(c);
+      Costmap m(w, h, 0.05);
+      const Cell start{0, 0}, goal{w - 1, h - 1};
+      REQUIRE(policy.request(m, start, goal).stats.reason == Reason::kInitial);
+      Costmap next = m;
+      std::uniform_int_distribution<int> pick(0, 999), small(1, thr), xd(0, w - 1), yd(0, h - 1);
+      for (std::size_t i = 0; i < next.size(); ++i)
+        if (pick(rng) < 20) next.cells[i] = static_cast<std::uint8_t>(small(rng));  // noise
+      std::vector<Cell> real;
+      for (int k = 0; k < 3; ++k) {
+        const Cell cell{xd(rng), yd(rng)};
+        if (cell == start || cell == goal) continue;
+        next.at(cell) = 100;
+        real.push_back(cell);
+      }
+      REQUIRE_FALSE(real.empty());
+      INFO(w << "x" << h << " radius " << radius);
+      const auto result = policy.request(next, start, goal);
+      CHECK(result.stats.changed_cells == real.size());
+      std::size_t missed = 0, wrong = 0, off = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const int used = policy.used().at({x, y}), now = next.at({x, y}), before = m.at({x, y});
+          const bool near = std::any_of(real.begin(), real.end(), [&](const Cell& r) {
+            return std::abs(r.x - x) <= r_cells && std::abs(r.y - y) <= r_cells;
+          });
+          if (near && used != now) ++missed;
+          if (used != before && used != now) ++wrong;
+          if (std::abs(used - now) > thr) ++off;
+        }
+      CHECK(missed == 0);
+      CHECK(wrong == 0);
+      CHECK(off == 0);
     }
   }
 }

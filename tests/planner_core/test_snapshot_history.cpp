@@ -72,11 +72,14 @@ TEMPLATE_TEST_CASE_SIG("a diff inside the producer's windows decides as the full
                        Algorithm::kDStarLite, Algorithm::kAStar) {
   std::mt19937 rng(17);
   for (int seed = 0; seed < 25; ++seed) {
-    for (const bool catch_up : {true, false}) {
+    // The catch-up of the whole map, of the fringe (its unfed noise read again), none.
+    for (const double radius : {-1.0, 0.3, 0.0}) {
+      const bool catch_up = radius != 0.0;
       PolicyConfig c;
       c.algorithm = A;
       c.diff_threshold = 6;
       c.catch_up_below_threshold = catch_up;
+      c.catch_up_radius = radius;
       c.path_deviation_tolerance = 0.3;
       ReplanningPolicy windowed(c), full(c);
       const int w = 90, h = 70;
@@ -111,7 +114,7 @@ TEMPLATE_TEST_CASE_SIG("a diff inside the producer's windows decides as the full
         const auto change = history.since(windowed.exact_revision());
         const PolicyResult rw = windowed.request(m, robot, goal, 0.0, &change);
         const PolicyResult rf = full.request(m, robot, goal);
-        INFO("seed " << seed << " step " << step << " catch-up " << catch_up);
+        INFO("seed " << seed << " step " << step << " catch-up radius " << radius);
         REQUIRE(rw.stats.reason == rf.stats.reason);
         CHECK(rw.stats.changed_cells == rf.stats.changed_cells);
         CHECK(rw.stats.fed_cells == rf.stats.fed_cells);
@@ -122,8 +125,11 @@ TEMPLATE_TEST_CASE_SIG("a diff inside the producer's windows decides as the full
         if (rw.path.cells.size() > 3) robot = rw.path.cells[3];
         if (robot == goal) break;
       }
-      // The point of the windows: most requests read only what changed.
-      if (catch_up) CHECK(windowed_reads * 2 < full_reads);
+      // The point of the windows: most requests read only what changed
+      // (with the whole map caught up: the fringe's leaves noise unfed, which
+      // every later diff reads again until a change feeds it).
+      CHECK(windowed_reads <= full_reads);
+      if (radius < 0.0) CHECK(windowed_reads * 2 < full_reads);
     }
   }
 }

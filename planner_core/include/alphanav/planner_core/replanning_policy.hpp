@@ -5,8 +5,9 @@
 //   goal changed / map geometry changed / first request / policy "always"
 //       → plan from scratch                                  (reason kInitial)
 //   cells with |new − used| > diff_threshold
-//       → D* Lite: feed exactly those cells, move start, repair (kReplan);
-//         a change that only raised costs is answered by its guided search
+//       → D* Lite: feed exactly those cells (and the smaller changes in
+//         their fringe), move start, repair (kReplan): its field takes the
+//         lowered costs, its guided search answers on top of it
 //         A*/Dijkstra: plan from scratch on the updated costs (kReplan)
 //   nothing changed, robot within path_deviation_tolerance of the path
 //       → the previous path from the waypoint closest to the robot (kReuse)
@@ -36,14 +37,21 @@ struct PolicyConfig {
   int diff_threshold = 0;                 ///< [cost units] a cell changed when |new − used| > this
   double path_deviation_tolerance = 0.5;  ///< [m]
   /// Once a change above the threshold triggers a replan, also feed the cells
-  /// that differ by less (the fringe of the change, and accumulated noise):
-  /// the path is then exactly optimal on the current costmap. false feeds
+  /// near it that differ by less (its fringe, catch_up_radius), so the
+  /// repaired path is exact on the costmap around the change. false feeds
   /// only the cells above the threshold (the paper's rule, planning on a
-  /// slightly stale picture of the noise). On a noisy costmap the catch-up is
-  /// dear: the noise's lowered costs go through D* Lite's own repair, all over
-  /// the map (README, "On a noisy costmap", has the figures of
-  /// `bench replan --noisy-events`).
+  /// slightly stale picture of the change's soft edge too).
   bool catch_up_below_threshold = true;
+  /// [m] How far from a cell past the threshold the catch-up reaches: the
+  /// fringe of a real change. Set it to the costmap's inflation_radius: every
+  /// cost a new obstacle changes lies within that of the obstacle's own cells,
+  /// which pass any threshold below lethal. Noise farther away stays unfed
+  /// (the used costs stay within the threshold of the snapshot there, and a
+  /// path is optimal on the used costs). Negative: the whole map, every cell
+  /// that differs (the path exact on the snapshot itself; dear on a noisy
+  /// costmap, where the noise's lowered costs all go through D* Lite's own
+  /// repair: README, "On a noisy costmap").
+  double catch_up_radius = 0.7;
   /// D* Lite repairs are usually far cheaper than a new search, but a change
   /// near the goal can cascade through most of the search tree. A repair that
   /// expands more than this many times the vertices of the last from-scratch
@@ -106,9 +114,11 @@ class ReplanningPolicy {
                        const SnapshotChange* change = nullptr);
   /// Forgets the previous request (next one plans from scratch).
   void reset();
-  /// The revision of the snapshot the used costs equal byte for byte: the
-  /// last one planned on from scratch or caught up with (catch_up_below_threshold,
-  /// or threshold 0) that came with a SnapshotChange. nullopt when none.
+  /// The revision of the snapshot the used costs equal byte for byte, but
+  /// for the noise a fringe's catch-up left out (in a box the policy keeps and
+  /// reads again): the last one planned on from scratch or caught up with
+  /// (catch_up_below_threshold, or threshold 0) that came with a
+  /// SnapshotChange. nullopt when none.
   std::optional<std::uint64_t> exact_revision() const { return exact_revision_; }
   const PolicyConfig& config() const { return config_; }
   /// The costs the last plan used (empty before the first).
@@ -121,6 +131,11 @@ class ReplanningPolicy {
   /// used costs; `out` gets those cells, or, with `catch_up` and any such
   /// cell, every cell of the box that differs at all.
   std::size_t diff(const Costmap& map, const CellBox& box, int threshold, bool catch_up, std::vector<CellChange>& out);
+  /// The catch-up of the fringe: appends to `out` the cells of the differing
+  /// chunks (pending_chunks_) that differ by 1..threshold and lie within
+  /// `radius` [cells] of a cell `out` holds (one past the threshold); returns
+  /// whether every differing cell is fed now.
+  bool catch_up_fringe(const Costmap& map, int threshold, int radius, std::vector<CellChange>& out);
   void finish(PolicyResult& result, double resolution);
   /// Keeps `path` as the one to reuse, with its cost from every waypoint on.
   void remember(const GridPath& path);
@@ -140,10 +155,16 @@ class ReplanningPolicy {
   std::size_t progress_ = 0;            // index in previous_ the robot was last matched to
   std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
-  bool identical_ = false;  // the last diff found no byte differing
+  bool identical_ = false;                  // the last diff found no byte differing
+  bool fed_all_ = false;                    // the last diff fed every cell that differs
+  std::vector<int> row_lo_, row_hi_;        // per row: the fringe's x extent [cells] (lo > hi: none)
+  std::vector<int> change_lo_, change_hi_;  // per row: the x extent of the cells past the threshold
   // [begin, end) of the last diff's chunks that differ, but only below the threshold
   std::vector<std::pair<std::size_t, std::size_t>> pending_chunks_;
   std::optional<std::uint64_t> exact_revision_;
+  // Where the used costs may differ from exact_revision_'s snapshot: the
+  // noise the fringe's catch-up left out (empty: nowhere).
+  CellBox unfed_;
 };
 
 }  // namespace alphanav::planner_core
