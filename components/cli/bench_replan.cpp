@@ -24,7 +24,7 @@ using namespace costmap_2d;
 int bench_replan(const Args& args) {
   const Options o(args,
                   {"--map", "--events", "--pairs", "--threshold", "--runs", "--robot-radius", "--inflation-radius",
-                   "--cost-scaling-factor", "--field-margin", "--guided-budget"},
+                   "--cost-scaling-factor", "--field-margin", "--guided-budget", "--catch-up-radius"},
                   {"--json", "--split", "--full-diff", "--noisy-events", "--no-catch-up"});
   const std::string map_path = o.require("--map");
   const std::string events_path = o.require("--events");
@@ -35,6 +35,7 @@ int bench_replan(const Args& args) {
   eo.snapshot_windows = !o.has("--full-diff");
   eo.noisy_events = o.has("--noisy-events");
   if (o.has("--no-catch-up")) eo.catch_up = false;
+  eo.catch_up_radius = o.number("--catch-up-radius", eo.catch_up_radius);
   const long long max_pairs = o.integer("--pairs", 0);
   const auto params = inflation_from(o);
   const Costmap source = map_io::to_costmap(map_io::load_occupancy_map(map_path));
@@ -87,6 +88,7 @@ int bench_replan(const Args& args) {
     j.field("snapshot_windows", eo.snapshot_windows);
     j.field("noisy_events", eo.noisy_events);
     j.field("catch_up_below_threshold", eo.catch_up);
+    j.field("catch_up_radius", eo.catch_up_radius);
     j.key("runs").begin_object();
     for (const auto& run : runs) {
       j.key(run).begin_array();
@@ -128,6 +130,14 @@ int bench_replan(const Args& args) {
     for (const char* kind : kinds) {
       auto [us, exp, mm] = select(run, kind);
       all_mismatches += mm;
+      // Time per expansion over the kind's requests: whole request times
+      // (its fixed costs included) over all their expansions.
+      double us_sum = 0, exp_sum = 0;
+      for (std::size_t k = 0; k < us.size(); ++k) {
+        us_sum += us[k];
+        exp_sum += exp[k];
+      }
+      const double ns_per_expansion = exp_sum > 0 ? 1000.0 * us_sum / exp_sum : 0.0;
       if (o.has("--json")) {
         j.key(kind)
             .begin_object()
@@ -136,12 +146,16 @@ int bench_replan(const Args& args) {
             .field("p90_us", quantile(us, 0.9))
             .field("p95_us", quantile(us, 0.95))
             .field("max_us", quantile(us, 1.0))
+            .field("total_us", us_sum)
             .field("p50_expanded", quantile(exp, 0.5))
+            .field("total_expanded", exp_sum)
+            .field("ns_per_expansion", ns_per_expansion)
             .field("mismatches", mm)
             .end_object();
       } else {
-        std::printf("  %-12s n=%-3zu %10.1f / %10.1f / %10.1f   exp %9.0f   mismatches %zu\n", kind, us.size(),
-                    quantile(us, 0.5), quantile(us, 0.95), quantile(us, 1.0), quantile(exp, 0.5), mm);
+        std::printf("  %-12s n=%-3zu %10.1f / %10.1f / %10.1f   exp %9.0f (%.0f ns each)   mismatches %zu\n", kind,
+                    us.size(), quantile(us, 0.5), quantile(us, 0.95), quantile(us, 1.0), quantile(exp, 0.5),
+                    ns_per_expansion, mm);
         if (o.has("--split")) {
           std::vector<double> d, u, s, x;
           for (const auto& r : results[run])
@@ -198,6 +212,45 @@ int bench_replan(const Args& args) {
   };
   speedup("dstar_lite", "event_speedup_vs_astar", "D* Lite");
   speedup("dstar_lite_repair", "event_speedup_vs_astar_repair_only", "D* Lite repair only");
+  // The whole episode, D* Lite + diff against A* + diff (the same policy, a
+  // new A* for each change): the ratio of the episode p50s (the issue's
+  // measure), of the totals over all episodes, and the p50 of the
+  // per-episode ratios; and the two from-scratch plans of an episode.
+  if (results.count("dstar_lite") && results.count("astar_diff")) {
+    const auto d = episode_totals("dstar_lite"), a = episode_totals("astar_diff");
+    std::vector<double> per_episode;
+    double d_sum = 0, a_sum = 0;
+    for (std::size_t k = 0; k < d.size() && k < a.size(); ++k) {
+      per_episode.push_back(d[k] / std::max(a[k], 1e-3));
+      d_sum += d[k];
+      a_sum += a[k];
+    }
+    const double p50_ratio = quantile(d, 0.5) / std::max(quantile(a, 0.5), 1e-3);
+    const double total_ratio = d_sum / std::max(a_sum, 1e-3);
+    auto kind_ratio = [&](const std::string& kind) {
+      std::vector<double> d_us, a_us;
+      for (const auto& r : results["dstar_lite"])
+        if (r.kind == kind) d_us.push_back(r.us);
+      for (const auto& r : results["astar_diff"])
+        if (r.kind == kind) a_us.push_back(r.us);
+      return quantile(d_us, 0.5) / std::max(quantile(a_us, 0.5), 1e-3);
+    };
+    if (o.has("--json")) {
+      j.key("episode_vs_astar_diff")
+          .begin_object()
+          .field("p50_ratio", p50_ratio)
+          .field("total_ratio", total_ratio)
+          .field("per_episode_ratio_p50", quantile(per_episode, 0.5))
+          .field("initial_p50_ratio", kind_ratio("initial"))
+          .field("goal_change_p50_ratio", kind_ratio("goal_change"))
+          .end_object();
+    } else {
+      std::printf(
+          "episodes, D* Lite + diff / A* + diff: p50 %.2f, total %.2f, per episode p50 %.2f; "
+          "first plan p50 %.2f, goal change p50 %.2f\n",
+          p50_ratio, total_ratio, quantile(per_episode, 0.5), kind_ratio("initial"), kind_ratio("goal_change"));
+    }
+  }
   if (o.has("--json")) {
     j.field("mismatches", all_mismatches).end_object().end_object();
     std::cout << "\n";

@@ -43,10 +43,12 @@ const CommandHelp kCommands[] = {
 )"},
     {"bench replan",
      R"(  bench replan --map M.yaml --events E.tsv [--pairs N] [--threshold T] [--runs R,..] [--field-margin F]
-               [--guided-budget B] [--full-diff] [--noisy-events] [--json] [--split]
+               [--guided-budget B] [--catch-up-radius R] [--no-catch-up] [--full-diff] [--noisy-events]
+               [--json] [--split]
                   the shared two-obstacle events as 2 Hz episodes, D* Lite vs A*/Dijkstra;
                   --full-diff: no snapshot windows, every diff reads the whole map;
-                  --noisy-events: each event's snapshot carries fresh sub-threshold noise too
+                  --noisy-events: each event's snapshot carries fresh sub-threshold noise too;
+                  --catch-up-radius R [m]: how far the catch-up reaches (negative: the whole map)
 )"},
     {"bench paper", R"(  bench paper [--shared DIR] [--pairs N] [--json]
                   the seed paper's Tables II and III on tb3_sandbox
