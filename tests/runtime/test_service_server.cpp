@@ -117,8 +117,11 @@ TEST_CASE("replies to a client whose reply reader never matches wait aside and d
   // Held replies end: dropped after the timeout, with a warning that says why.
   service->set_reply_match_timeout(100ms);
   for (int i = 10; i < 13; ++i) vanished.send(i);
-  REQUIRE(wait_until([&] { return served == 14 && service->held_replies() == 10; }, 30s));
-  CHECK(warnings.contains("reply reader did not match within 100 ms (the client left?)"));
+  // Served, then set aside, then dropped: wait for the drop's warning, not
+  // for the count alone (it is 10 too before the three are set aside).
+  const char* dropped = "reply reader did not match within 100 ms (the client left?)";
+  CHECK(wait_until([&] { return served == 14 && warnings.contains(dropped) && service->held_replies() == 10; }, 30s));
+  CHECK(service->held_replies() == 10);
   client_node.stop();
   server_node.stop();
 }
