@@ -55,6 +55,25 @@ void ReplanningPolicy::reset() {
 }
 
 namespace {
+// Appends to `out` the cells i of [begin, end) with above < |a[i] − b[i]| ≤
+// at_most (their cost a[i]); returns how many differ by more than
+// count_above. Without a branch per cell: an obstacle's window differs in
+// most cells, noise in a random few, and either way a branch would mispredict.
+std::size_t append_cells(const std::uint8_t* a, const std::uint8_t* b, std::size_t begin, std::size_t end, int above,
+                         int at_most, int count_above, std::vector<CellChange>& out) {
+  std::size_t n = out.size(), counted = 0;
+  out.resize(n + (end - begin));
+  CellChange* o = out.data();
+  for (std::size_t i = begin; i < end; ++i) {
+    const int d = std::abs(int{a[i]} - int{b[i]});
+    o[n] = {static_cast<std::uint32_t>(i), a[i]};
+    n += static_cast<std::size_t>(d > above && d <= at_most);
+    counted += static_cast<std::size_t>(d > count_above);
+  }
+  out.resize(n);
+  return counted;
+}
+
 // Whether any |a[i] − b[i]| of `vectors` × 16 bytes exceeds thr, 16 bytes at
 // a time in GCC vector types (SSE2 on x86-64, NEON on aarch64): a per-cell
 // test branches on every cell of a noisy block.
@@ -96,19 +115,8 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
   constexpr std::size_t kChunk = 4096, kBlock = 64, kVector = 16;
   std::size_t changed = 0;
   // Cells differing by more than `above`; counts those past the threshold.
-  // Without a branch per cell: an obstacle's window differs in most cells,
-  // noise in a random few, and either way a branch would mispredict.
   auto push_cells = [&](std::size_t begin, std::size_t end, int above) {
-    std::size_t n = out.size();
-    out.resize(n + (end - begin));
-    CellChange* o = out.data();
-    for (std::size_t i = begin; i < end; ++i) {
-      const int d = std::abs(int{a[i]} - int{b[i]});
-      o[n] = {static_cast<std::uint32_t>(i), a[i]};
-      n += static_cast<std::size_t>(d > above);
-      changed += static_cast<std::size_t>(d > thr);
-    }
-    out.resize(n);
+    changed += append_cells(a, b, begin, end, above, 255, thr, out);
   };
   // A window's rows are often narrower than a block: 16 bytes at a time too.
   auto scan_chunk = [&](std::size_t begin, std::size_t end, int above) {
@@ -240,15 +248,7 @@ bool ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, 
         if (left_out_differs(seg, row_end)) all = false;
       } else {
         if (left_out_differs(seg, from) | left_out_differs(to, row_end)) all = false;
-        std::size_t n = out.size();
-        out.resize(n + (to - from));
-        CellChange* o = out.data();
-        for (std::size_t i = from; i < to; ++i) {
-          const int d = std::abs(int{a[i]} - int{b[i]});
-          o[n] = {static_cast<std::uint32_t>(i), a[i]};
-          n += static_cast<std::size_t>(d > 0 && d <= thr);
-        }
-        out.resize(n);
+        append_cells(a, b, from, to, 0, thr, 255, out);
       }
       seg = row_end;
     }
