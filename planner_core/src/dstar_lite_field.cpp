@@ -89,7 +89,7 @@ void Field::requeue_invalidated(SearchStats& stats) {
   invalidated_.clear();
 }
 
-void Field::compute(const SearchLimits& limits, SearchStats& stats, double settle_below_k1) {
+void Field::compute(const SearchLimits& limits, SearchStats& stats) {
   ++version_;
   const detail::GridView view = exact_.view(map_);
   const SearchBudget budget(limits);
@@ -98,7 +98,6 @@ void Field::compute(const SearchLimits& limits, SearchStats& stats, double settl
   auto must_continue = [&] {
     if (open_.empty()) return false;
     if (rhs(s_start_) != g(s_start_)) return true;
-    if (open_.top_key().k1 < settle_below_k1) return true;
     return open_.top_key() < key(nodes_[s_start_], start_.x, start_.y);
   };
   while (must_continue()) {
@@ -164,23 +163,21 @@ void Field::reset(const Costmap& map, Cell start, Cell goal) {
   s_start_ = static_cast<std::uint32_t>(map_.index(start));
   s_goal_ = static_cast<std::uint32_t>(map_.index(goal));
   km_a_ = km_b_ = 0;
-  Node& ng = touch(s_goal_);
-  ng.rhs = 0;
-  open_.push(s_goal_, key(ng, goal.x, goal.y));
+  touch(s_goal_).rhs = 0;
 }
 
 // The first search as best_first_search sees it: backward from the goal over
-// predecessors, exact costs, keyed as the field keys (km = 0) but ties in k1
-// to the larger g (the deeper vertex: toward the start). It settles the start,
-// then stops at the first vertex popped at or past (1 + margin) · g(start).
+// predecessors, exact costs, keyed as the field keys (Field::k1, km = 0) but
+// ties in k1 to the larger g (the deeper vertex: toward the start). It settles
+// the start, then stops at the first vertex popped at or past (1 + margin) · g(start).
 struct Field::FirstSearchSpace {
   using Cost = Value;
   static constexpr Value kInfinity = kInf;
+  const Field& field;
   const ExactCosts& exact;
   const Costmap& map;
   detail::GridView view;
   const GridSearchState<Value>& state;
-  Cell start;
   std::uint32_t start_index;
   double margin;
   double stop_k1 = INFINITY;  // set when the start is popped
@@ -195,31 +192,23 @@ struct Field::FirstSearchSpace {
   }
   ALPHANAV_HOT Value add(Value a, Value b) const { return exact.add(a, b); }
   ALPHANAV_HOT bool better(Value a, Value b) const { return value(a) < value(b); }
-  // k1 as Field::key rounds it (once, from exact integers), so the keys the
-  // open list is handed over with are the field's bit for bit.
-  ALPHANAV_HOT double k1(Value g, int x, int y) const {
-    const Value h = exact.heuristic(start, {x, y});
-    const std::int64_t a = static_cast<std::int64_t>(g & 0xffffffffu) + static_cast<std::int64_t>(h & 0xffffffffu);
-    const std::int64_t b = static_cast<std::int64_t>(g >> 32) + static_cast<std::int64_t>(h >> 32);
-    return static_cast<double>(a) + static_cast<double>(b) * kSqrt2;
-  }
-  ALPHANAV_HOT Key key(Value g, std::uint32_t, int x, int y) const { return {k1(g, x, y), -value(g)}; }
+  // The field's own k1, so the keys the open list is handed over with are the field's bit for bit.
+  ALPHANAV_HOT Key key(Value g, std::uint32_t, int x, int y) const { return {field.k1(g, x, y), -value(g)}; }
   bool is_goal(std::uint32_t u, int x, int y) {
     const Value g = state.node(u).g;
     if (u == start_index) {
       stop_k1 = (1.0 + margin) * value(g);  // the start's k1 is its g (h = 0, km = 0)
       return false;                         // settled and expanded, as D* Lite does
     }
-    return k1(g, x, y) >= stop_k1;
+    return field.k1(g, x, y) >= stop_k1;
   }
 };
 
 void Field::plan(const Costmap& map, Cell start, Cell goal, double margin, const SearchLimits& limits,
                  SearchStats& stats, GridSearchState<Value>& scratch) {
   reset(map, start, goal);
-  open_.clear();  // the goal is queued by the search below instead
   scratch.prepare(map_.size(), kInf, /*record_touched=*/true);
-  FirstSearchSpace space{exact_, map_, exact_.view(map_), scratch, start, s_start_, margin};
+  FirstSearchSpace space{*this, exact_, map_, exact_.view(map_), scratch, s_start_, margin};
   const std::uint32_t stopped_at =
       best_first_search(space, scratch, s_goal_, goal.x, goal.y, SearchBudget(limits), stats);
   // Closed and expanded: settled (g = rhs). Reached otherwise (queued, or the

@@ -107,10 +107,10 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
   // are skipped by memcmp at memory speed. A chunk with a cell past the
   // threshold gives its cells at once: past it, or with the catch-up every
   // one that differs. A chunk that differs only below it is remembered, and
-  // the catch-up takes its cells only if some other chunk passed.
+  // the catch-up takes its cells only if some other chunk passed. The
+  // fringe's catch-up instead takes the cells past the threshold first, and
+  // remembers every chunk that differs for catch_up_fringe().
   const bool catch_up_now = catch_up && thr > 0;
-  // The fringe's catch-up (a radius): the cells past the threshold first,
-  // then the fringe around them in the chunks that differ.
   const bool fringe = catch_up_now && config_.catch_up_radius >= 0.0;
   constexpr std::size_t kChunk = 4096, kBlock = 64, kVector = 16;
   std::size_t changed = 0;
@@ -165,17 +165,19 @@ std::size_t ReplanningPolicy::diff(const Costmap& map, const CellBox& box, int t
       for (std::size_t y = y0; y <= y1; ++y) scan_range(y * w + x0, y * w + x1 + 1);
     }
   }
-  fed_all_ = identical_ || (changed > 0 && catch_up_now && !fringe) || thr == 0;
-  if (changed > 0 && fringe) {
-    const int radius = static_cast<int>(std::ceil(config_.catch_up_radius / map.resolution));
-    fed_all_ = catch_up_fringe(map, thr, radius, out);
-  } else if (changed > 0 && catch_up_now) {
-    for (const auto& [begin, end] : pending_chunks_) scan_chunk(begin, end, 0);
+  if (changed > 0) {
+    unfed_ = {};  // set anew by the fringe's catch-up: what it leaves out
+    if (fringe) {
+      const int radius = static_cast<int>(std::ceil(config_.catch_up_radius / map.resolution));
+      catch_up_fringe(map, thr, radius, out);
+    } else if (catch_up_now) {
+      for (const auto& [begin, end] : pending_chunks_) scan_chunk(begin, end, 0);
+    }
   }
   return changed;
 }
 
-bool ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, std::vector<CellChange>& out) {
+void ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, std::vector<CellChange>& out) {
   const int w = map.width, h = map.height;
   // Each row's extent of cells past the threshold, then grown by the radius
   // both ways: a box around each cell, merged per row (cells of one row
@@ -203,8 +205,6 @@ bool ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, 
   }
   const std::uint8_t* a = map.cells.data();
   const std::uint8_t* b = used_.cells.data();
-  bool all = true;
-  unfed_ = {};
   const auto wz = static_cast<std::size_t>(w);
   auto fringe_of_row = [&](std::size_t y, std::size_t& f_lo, std::size_t& f_hi) {
     f_lo = y * wz + static_cast<std::size_t>(std::max(row_lo_[y], 0));
@@ -227,7 +227,6 @@ bool ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, 
       const int x0 = y0 == y1 ? static_cast<int>(begin % wz) : 0;
       const int x1 = y0 == y1 ? static_cast<int>((end - 1) % wz) : w - 1;
       unfed_ = box_union(unfed_, CellBox{x0, y0, x1, y1});
-      all = false;
       continue;
     }
     // The chunk's row segments, each cut to the fringe's extent in its row.
@@ -236,24 +235,22 @@ bool ReplanningPolicy::catch_up_fringe(const Costmap& map, int thr, int radius, 
       std::size_t f_lo, f_hi;
       fringe_of_row(y, f_lo, f_hi);
       const std::size_t from = std::max(seg, f_lo), to = std::min(row_end, f_hi);
-      // What is left out is fed only if it does not differ at all.
-      // The unfed box holds what is left out and differs: the next diff reads it again.
-      auto left_out_differs = [&](std::size_t i0, std::size_t i1) {
-        if (i0 >= i1 || std::memcmp(a + i0, b + i0, i1 - i0) == 0) return false;
+      // What is left out and differs goes into the unfed box: the next diff reads it again.
+      auto leave_out = [&](std::size_t i0, std::size_t i1) {
+        if (i0 >= i1 || std::memcmp(a + i0, b + i0, i1 - i0) == 0) return;
         const int yy = static_cast<int>(y);
         unfed_ = box_union(unfed_, CellBox{static_cast<int>(i0 - y * wz), yy, static_cast<int>(i1 - 1 - y * wz), yy});
-        return true;
       };
       if (from >= to) {
-        if (left_out_differs(seg, row_end)) all = false;
+        leave_out(seg, row_end);
       } else {
-        if (left_out_differs(seg, from) | left_out_differs(to, row_end)) all = false;
+        leave_out(seg, from);
+        leave_out(to, row_end);
         append_cells(a, b, from, to, 0, thr, 255, out);
       }
       seg = row_end;
     }
   }
-  return all;
 }
 
 void ReplanningPolicy::remember(const GridPath& path) {
@@ -400,15 +397,12 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     stats.fed_cells = changes_.size();
     stats.diff_us = us_since(t0);
     if (stats.changed_cells > 0) {
-      // Fed every differing cell (the catch-up, or threshold 0): used_ is
-      // now the snapshot. Otherwise it is no snapshot at all.
-      // The used costs are now the snapshot, but for the unfed box when the
-      // catch-up left noise out (fed_all_ otherwise); without the catch-up
-      // they are no snapshot at all.
-      const bool fringe_caught_up = !fed_all_ && config_.catch_up_below_threshold && config_.diff_threshold > 0;
+      // Caught up (or threshold 0): used_ is now the snapshot, but for the
+      // unfed box (the noise the fringe's catch-up left out), which the next
+      // diff reads again. Otherwise it is no snapshot at all.
+      const bool caught_up = config_.catch_up_below_threshold || config_.diff_threshold == 0;
       auto result = replan(start, Reason::kReplan, changes_, stats);
-      exact_revision_ = fed_all_ || fringe_caught_up ? revision : std::nullopt;
-      if (fed_all_ || !fringe_caught_up) unfed_ = {};
+      exact_revision_ = caught_up ? revision : std::nullopt;
       return result;
     }
     // Nothing differs at all (not merely below the threshold): used_ is this

@@ -129,13 +129,14 @@ class ReplanningPolicy {
   PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats);
   /// The number of cells in `box` differing by more than `threshold` from the
   /// used costs; `out` gets those cells, or, with `catch_up` and any such
-  /// cell, every cell of the box that differs at all.
+  /// cell, every cell that differs in their fringe (catch_up_radius; a
+  /// negative one: the whole box). Sets unfed_ when it feeds.
   std::size_t diff(const Costmap& map, const CellBox& box, int threshold, bool catch_up, std::vector<CellChange>& out);
   /// The catch-up of the fringe: appends to `out` the cells of the differing
   /// chunks (pending_chunks_) that differ by 1..threshold and lie within
-  /// `radius` [cells] of a cell `out` holds (one past the threshold); returns
-  /// whether every differing cell is fed now.
-  bool catch_up_fringe(const Costmap& map, int threshold, int radius, std::vector<CellChange>& out);
+  /// `radius` [cells] of a cell `out` holds (one past the threshold); unfed_
+  /// gets the box of what differs and is left out.
+  void catch_up_fringe(const Costmap& map, int threshold, int radius, std::vector<CellChange>& out);
   void finish(PolicyResult& result, double resolution);
   /// Keeps `path` as the one to reuse, with its cost from every waypoint on.
   void remember(const GridPath& path);
@@ -156,7 +157,6 @@ class ReplanningPolicy {
   std::size_t scratch_expansions_ = 0;  // of the last from-scratch plan
   std::vector<CellChange> changes_;
   bool identical_ = false;                  // the last diff found no byte differing
-  bool fed_all_ = false;                    // the last diff fed every cell that differs
   std::vector<int> row_lo_, row_hi_;        // per row: the fringe's x extent [cells] (lo > hi: none)
   std::vector<int> change_lo_, change_hi_;  // per row: the x extent of the cells past the threshold
   // [begin, end) of the last diff's chunks that differ, but only below the threshold

@@ -36,11 +36,10 @@ class Field {
  public:
   explicit Field(const ExactCosts& exact) : exact_(exact) {}
 
-  /// A new field on a copy of `map` for start → goal: only the goal queued.
-  void reset(const Costmap& map, Cell start, Cell goal);
-  /// A new field on a copy of `map` for start → goal, searched: what reset()
-  /// and compute(limits, stats, (1 + margin) · g(start)) leave, up to ties,
-  /// for less. Its search is a backward A* on grid_search.hpp's core in
+  /// A new field on a copy of `map` for start → goal, searched: what D* Lite's
+  /// own loop from the goal alone, run on past the start while keys are below
+  /// (1 + margin) · g(start), leaves, up to ties, for less. Its search is a
+  /// backward A* on grid_search.hpp's core in
   /// `scratch` (a first search has no rhs to scan predecessors for, and ties
   /// go to the deeper vertex, so a plateau of equal keys is not swept), which
   /// settles the start and goes on while keys are below (1 + margin) ·
@@ -51,11 +50,10 @@ class Field {
   void plan(const Costmap& map, Cell start, Cell goal, double margin, const SearchLimits& limits, SearchStats& stats,
             GridSearchState<Value>& scratch);
   /// D* Lite's main loop: settles vertices in key order until the start is
-  /// consistent and keyed below the open list's top, and on while the top
-  /// key's k1 is below `settle_below_k1` (a field margin past the start).
-  /// Counts a settled vertex as an expansion in `stats`; throws Timeout past
-  /// `limits` (the field stays valid: the next compute() goes on).
-  void compute(const SearchLimits& limits, SearchStats& stats, double settle_below_k1 = 0.0);
+  /// consistent and keyed below the open list's top. Counts a settled vertex
+  /// as an expansion in `stats`; throws Timeout past `limits` (the field stays
+  /// valid: the next compute() goes on).
+  void compute(const SearchLimits& limits, SearchStats& stats);
   /// Sets the costs of `changes`, moves the start to `new_start` (km grows by
   /// h(last start, new start)), and invalidates what the increases undermined;
   /// compute() then repairs. Counts vertex updates in `stats`.
@@ -100,6 +98,12 @@ class Field {
   static_assert(sizeof(Node) == 24, "Node must pack to 24 bytes");
 
   struct FirstSearchSpace;
+  /// A new field on a copy of `map` for start → goal: nothing queued, only
+  /// the goal's rhs set (0).
+  void reset(const Costmap& map, Cell start, Cell goal);
+  /// k1 of a vertex at (x, y) with min(g, rhs) = m (finite): m + h(start, ·) + km,
+  /// rounded once from exact integers, so equal sums give equal keys.
+  double k1(Value m, int x, int y) const;
   Key key(const Node& n, int x, int y) const;
   Node& touch(std::uint32_t s);
   void update_vertex(std::uint32_t s, const Node& n, int x, int y, SearchStats& stats);
@@ -133,16 +137,19 @@ class Field {
 };
 
 // Inline: the field's loops and the guided search's call these per edge.
+ALPHANAV_HOT double Field::k1(Value m, int x, int y) const {
+  const Value h = exact_.heuristic(start_, {x, y});
+  const std::int64_t a =
+      static_cast<std::int64_t>(m & 0xffffffffu) + static_cast<std::int64_t>(h & 0xffffffffu) + km_a_;
+  const std::int64_t b = static_cast<std::int64_t>(m >> 32) + static_cast<std::int64_t>(h >> 32) + km_b_;
+  return static_cast<double>(a) + static_cast<double>(b) * kSqrt2;
+}
+
 ALPHANAV_HOT Key Field::key(const Node& n, int x, int y) const {
   Value m = kInf;
   if (n.stamp == search_id_) m = value(n.g) <= value(n.rhs) ? n.g : n.rhs;
   if (m == kInf) return {INFINITY, INFINITY};
-  const Value h = exact_.heuristic(start_, {x, y});
-  // k1 rounds once, from exact integers: equal sums give equal keys.
-  const std::int64_t a =
-      static_cast<std::int64_t>(m & 0xffffffffu) + static_cast<std::int64_t>(h & 0xffffffffu) + km_a_;
-  const std::int64_t b = static_cast<std::int64_t>(m >> 32) + static_cast<std::int64_t>(h >> 32) + km_b_;
-  return {static_cast<double>(a) + static_cast<double>(b) * kSqrt2, value(m)};
+  return {k1(m, x, y), value(m)};
 }
 
 ALPHANAV_HOT bool Field::exact(std::uint32_t s, int x, int y, const Key& top) const {
