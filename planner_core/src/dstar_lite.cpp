@@ -35,7 +35,7 @@ GridPath DStarLite::plan_from_scratch(const Costmap& map, Cell start, Cell goal,
   // still has the old map's size).
   deferred_.reset(map, cell_flags_);
   if (cell_flags_.bits.size() != map.size()) {
-    cell_flags_.bits.assign(map.size(), 0);
+    cell_flags_.bits.reset(map.size());
     field_path_.forget();
   }
   guided_next_ = guided_answer_ = field_repair_next_ = false;

@@ -145,10 +145,11 @@ void Field::reset(const Costmap& map, Cell start, Cell goal) {
   invalidated_.clear();
   if (nodes_.size() != map.size()) {
     open_.clear();
-    nodes_.assign(map.size(), Node{kInf, kInf, 0});
-    pos_.assign(map.size(), IndexedHeap::kNotInHeap);
-    open_.rebind({pos_.data(), 1});
-    mark_.assign(map.size(), 0);
+    // Zero pages (zeroed_array.hpp): stamp 0 is no search's, position 0 none.
+    nodes_.reset(map.size());
+    pos_.reset(map.size());
+    open_.rebind({pos_.data()});
+    mark_.reset(map.size());
     search_id_ = 0;
     mark_id_ = 0;
   }

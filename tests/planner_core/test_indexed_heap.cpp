@@ -1,5 +1,6 @@
 // The indexed heap under random pushes, key changes both ways, removals and
-// pops, against an ordered reference.
+// pops, against an ordered reference; its positions in a ZeroedArray, as the
+// searches keep them (zero bytes: no cell in the heap).
 #include <catch2/catch.hpp>
 
 #include <map>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "alphanav/planner_core/indexed_heap.hpp"
+#include "alphanav/planner_core/zeroed_array.hpp"
 
 using namespace alphanav::planner_core;
 
@@ -15,8 +17,9 @@ TEST_CASE("the indexed heap pops in key order through updates and removals") {
   std::mt19937 rng(3);
   constexpr std::uint32_t kCells = 500;
   for (int round = 0; round < 20; ++round) {
-    std::vector<std::int32_t> pos(kCells, IndexedHeap::kNotInHeap);
-    IndexedHeap heap({pos.data(), 1});
+    ZeroedArray<std::int32_t> pos;
+    pos.reset(kCells);
+    IndexedHeap heap({pos.data()});
     std::map<std::uint32_t, Key> in;  // the reference: cell -> key
     std::uniform_int_distribution<std::uint32_t> cell(0, kCells - 1);
     std::uniform_int_distribution<int> op(0, 9), k(0, 40);  // few distinct keys: many ties
@@ -60,4 +63,23 @@ TEST_CASE("the indexed heap pops in key order through updates and removals") {
     CHECK(in.empty());
     for (const auto p : pos) CHECK(p == IndexedHeap::kNotInHeap);
   }
+}
+
+TEST_CASE("a ZeroedArray starts as zero bytes, and reset() drops what was written") {
+  struct Cell3 {
+    double g;
+    std::uint32_t a, b;
+  };
+  ZeroedArray<Cell3> cells;
+  CHECK(cells.size() == 0);
+  cells.reset(1u << 20);  // large: fresh pages from the OS
+  REQUIRE(cells.size() == (1u << 20));
+  for (std::size_t i = 0; i < cells.size(); i += 4099) CHECK((cells[i].g == 0.0 && cells[i].a == 0 && cells[i].b == 0));
+  cells[7] = {1.5, 2, 3};
+  cells[cells.size() - 1].a = 9;
+  cells.reset(100);  // small: from the heap, where calloc clears what it reuses
+  for (const Cell3& c : cells) CHECK((c.g == 0.0 && c.a == 0 && c.b == 0));
+  cells.reset(0);
+  CHECK(cells.size() == 0);
+  CHECK(cells.data() == nullptr);
 }

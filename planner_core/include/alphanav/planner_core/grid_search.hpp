@@ -28,10 +28,12 @@
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/planner_core/indexed_heap.hpp"
 #include "alphanav/planner_core/planner.hpp"
+#include "alphanav/planner_core/zeroed_array.hpp"
 
 namespace alphanav::planner_core {
 
 /// One vertex of a search: what an expansion reads and writes, in 16 bytes.
+/// All zero bytes: not reached by any search (stamps start at 1).
 template <class Cost>
 struct SearchNode {
   Cost g;                // from the search's start [the Space's cost units]
@@ -51,7 +53,8 @@ class GridSearchState {
   static constexpr std::uint32_t kMaxSearchId = (1u << (32 - kFlagBits)) - 1;
 
   /// Starts a new search over `cells` vertices; g of each is `infinity` until
-  /// touched. (Re)allocates only when the map's size changed. With
+  /// touched. (Re)allocates only when the map's size changed, as zero pages
+  /// (zeroed_array.hpp): the first search faults in only what it reaches. With
   /// `record_touched`, touched() lists every vertex the search reaches (for a
   /// user that hands the search's result on, as D* Lite's first search does).
   void prepare(std::size_t cells, Cost infinity, bool record_touched = false) {
@@ -59,9 +62,9 @@ class GridSearchState {
     touched_.clear();
     if (nodes_.size() != cells) {
       open_.clear();
-      nodes_.assign(cells, SearchNode<Cost>{infinity, 0, 0});
-      pos_.assign(cells, IndexedHeap::kNotInHeap);
-      open_.rebind({pos_.data(), 1});
+      nodes_.reset(cells);
+      pos_.reset(cells);
+      open_.rebind({pos_.data()});
       search_id_ = 0;
     }
     infinity_ = infinity;
@@ -104,10 +107,10 @@ class GridSearchState {
   }
 
  private:
-  std::vector<SearchNode<Cost>> nodes_;
+  ZeroedArray<SearchNode<Cost>> nodes_;
   // Heap positions apart from the nodes: every sift step writes some, and a
   // compact array keeps those writes in cache.
-  std::vector<std::int32_t> pos_;
+  ZeroedArray<std::int32_t> pos_;
   IndexedHeap open_;
   std::uint32_t search_id_ = 0;
   Cost infinity_{};

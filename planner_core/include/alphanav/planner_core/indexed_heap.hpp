@@ -1,6 +1,8 @@
 // A binary min-heap of cell indices with two-component keys and
 // decrease/increase-key and removal by cell, positions kept in a caller-owned
 // array (so no per-search allocation: the array is stamped, not cleared).
+// A position is stored plus one, so an array of zero bytes (ZeroedArray) is
+// one where no cell is in the heap.
 #pragma once
 
 #include <cstdint>
@@ -14,21 +16,19 @@ struct Key {
   friend bool operator<(const Key& a, const Key& b) { return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2); }
 };
 
-/// Where the heap keeps each cell's position: an int32 per cell, possibly a
-/// member of a larger per-cell record (stride in int32 units), so the search
-/// state of a cell shares one cache line.
+/// Where the heap keeps each cell's position: an int32 per cell (its heap
+/// index + 1, or kNotInHeap).
 struct PositionArray {
   std::int32_t* base = nullptr;
-  std::size_t stride = 1;
-  std::int32_t& operator[](std::uint32_t cell) const { return base[static_cast<std::size_t>(cell) * stride]; }
+  std::int32_t& operator[](std::uint32_t cell) const { return base[cell]; }
 };
 
 class IndexedHeap {
  public:
-  static constexpr std::int32_t kNotInHeap = -1;
+  static constexpr std::int32_t kNotInHeap = 0;
 
-  /// `pos[i]` is where cell i sits in the heap, or kNotInHeap; the caller
-  /// resets entries of cells it (re)initialises.
+  /// `pos[i]` is where cell i sits in the heap (+ 1), or kNotInHeap (0); the
+  /// caller starts it all kNotInHeap.
   IndexedHeap() = default;
   explicit IndexedHeap(PositionArray pos) : pos_(pos) {}
   /// Re-points the heap at a (re)allocated position array; the heap must be empty.
@@ -46,11 +46,11 @@ class IndexedHeap {
 
   void push(std::uint32_t cell, Key key) {
     heap_.push_back({key, cell});
-    pos_[cell] = static_cast<std::int32_t>(heap_.size() - 1);
+    pos_[cell] = static_cast<std::int32_t>(heap_.size());
     sift_up(heap_.size() - 1);
   }
   void update(std::uint32_t cell, Key key) {
-    const std::size_t i = static_cast<std::size_t>(pos_[cell]);
+    const std::size_t i = static_cast<std::size_t>(pos_[cell] - 1);
     const bool up = key < heap_[i].key;
     heap_[i].key = key;
     if (up)
@@ -65,12 +65,12 @@ class IndexedHeap {
       push(cell, key);
   }
   void remove(std::uint32_t cell) {
-    const std::size_t i = static_cast<std::size_t>(pos_[cell]);
+    const std::size_t i = static_cast<std::size_t>(pos_[cell] - 1);
     pos_[cell] = kNotInHeap;
     const std::size_t last = heap_.size() - 1;
     if (i != last) {
       heap_[i] = heap_[last];
-      pos_[heap_[i].cell] = static_cast<std::int32_t>(i);
+      pos_[heap_[i].cell] = static_cast<std::int32_t>(i + 1);
       heap_.pop_back();
       if (i > 0 && heap_[i].key < heap_[(i - 1) / 2].key)
         sift_up(i);
@@ -97,11 +97,11 @@ class IndexedHeap {
       const std::size_t parent = (i - 1) / 2;
       if (!(e.key < heap_[parent].key)) break;
       heap_[i] = heap_[parent];
-      pos_[heap_[i].cell] = static_cast<std::int32_t>(i);
+      pos_[heap_[i].cell] = static_cast<std::int32_t>(i + 1);
       i = parent;
     }
     heap_[i] = e;
-    pos_[e.cell] = static_cast<std::int32_t>(i);
+    pos_[e.cell] = static_cast<std::int32_t>(i + 1);
   }
   void sift_down(std::size_t i) {
     Entry e = heap_[i];
@@ -112,11 +112,11 @@ class IndexedHeap {
       if (child + 1 < n && heap_[child + 1].key < heap_[child].key) ++child;
       if (!(heap_[child].key < e.key)) break;
       heap_[i] = heap_[child];
-      pos_[heap_[i].cell] = static_cast<std::int32_t>(i);
+      pos_[heap_[i].cell] = static_cast<std::int32_t>(i + 1);
       i = child;
     }
     heap_[i] = e;
-    pos_[e.cell] = static_cast<std::int32_t>(i);
+    pos_[e.cell] = static_cast<std::int32_t>(i + 1);
   }
   std::vector<Entry> heap_;
   PositionArray pos_;

@@ -23,6 +23,7 @@
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/planner_core/errors.hpp"
 #include "alphanav/planner_core/grid_moves.hpp"
+#include "alphanav/planner_core/zeroed_array.hpp"
 
 // Inlined into the loops (GCC declined on its own: each was a call per edge
 // in the profile).
@@ -97,7 +98,7 @@ struct CellFlags {
   static constexpr std::uint8_t kFieldPathCell = 2;    // on the kept field path
   static constexpr std::uint8_t kFieldPathCorner = 4;  // a corner of one of its diagonal steps
   static constexpr std::uint8_t kOnFieldPath = kFieldPathCell | kFieldPathCorner;
-  std::vector<std::uint8_t> bits;
+  ZeroedArray<std::uint8_t> bits;  // zero pages until touched
   void clear(std::uint32_t cell, std::uint8_t flags) { bits[cell] &= static_cast<std::uint8_t>(~flags); }
 };
 

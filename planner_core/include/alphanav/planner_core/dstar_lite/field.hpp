@@ -29,6 +29,7 @@
 #include "alphanav/planner_core/grid_search.hpp"
 #include "alphanav/planner_core/incremental_planner.hpp"
 #include "alphanav/planner_core/indexed_heap.hpp"
+#include "alphanav/planner_core/zeroed_array.hpp"
 
 namespace alphanav::planner_core::dstar {
 
@@ -118,10 +119,10 @@ class Field {
 
   ExactCosts exact_;
   Costmap map_;
-  std::vector<Node> nodes_;
+  ZeroedArray<Node> nodes_;
   // Heap positions live apart from the nodes: every sift step writes some,
   // and a compact array keeps those writes in cache.
-  std::vector<std::int32_t> pos_;
+  ZeroedArray<std::int32_t> pos_;
   IndexedHeap open_;
   std::uint32_t search_id_ = 0;
   std::uint64_t version_ = 0;
@@ -129,7 +130,7 @@ class Field {
   Cell start_, goal_, last_;   // last_: where km was last measured to
   std::uint32_t s_start_ = 0, s_goal_ = 0;
   std::int64_t km_a_ = 0, km_b_ = 0;  // km, exact, as the a and b of a + b·√2
-  std::vector<std::uint32_t> mark_;   // dedup of affected vertices per change
+  ZeroedArray<std::uint32_t> mark_;   // dedup of affected vertices per change
   std::uint32_t mark_id_ = 0;
   std::vector<std::uint32_t> affected_;
   std::vector<std::pair<std::uint32_t, Value>> raise_stack_;  // (vertex, its g before the raise)
