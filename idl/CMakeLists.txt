@@ -25,6 +25,13 @@ set(ALPHANAV_IDL_FILES
   nav_msgs/msg/Path.idl
   nav_msgs/msg/Odometry.idl
   nav_msgs/srv/GetPlan.idl
+  unique_identifier_msgs/msg/UUID.idl
+  action_msgs/msg/GoalInfo.idl
+  action_msgs/msg/GoalStatus.idl
+  action_msgs/msg/GoalStatusArray.idl
+  action_msgs/srv/CancelGoal.idl
+  nav2_msgs/action/ComputePathToPose.idl
+  nav2_msgs/action/ComputePathThroughPoses.idl
   sensor_msgs/msg/RegionOfInterest.idl
   sensor_msgs/msg/Image.idl
   sensor_msgs/msg/CameraInfo.idl
@@ -79,6 +86,19 @@ foreach(rel IN LISTS ALPHANAV_IDL_FILES)
     string(APPEND traits
       "namespace ${pkg} { namespace srv { struct ${name} {\n"
       "  using Request = ${name}_Request;\n  using Response = ${name}_Response;\n"
+      "  static constexpr const char* kRosName = \"${dir}/${name}\";\n} ; } }\n")
+  elseif(dir MATCHES "/action$")
+    # rosidl's action layout: the three parts, the two services, the feedback message.
+    foreach(part Goal Result Feedback SendGoal_Request SendGoal_Response GetResult_Request GetResult_Response
+                 FeedbackMessage)
+      string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}_${part}, ${ns}::${name}_${part}PubSubType)\n")
+    endforeach()
+    string(APPEND traits
+      "namespace ${pkg} { namespace action { struct ${name} {\n"
+      "  using Goal = ${name}_Goal;\n  using Result = ${name}_Result;\n  using Feedback = ${name}_Feedback;\n"
+      "  using FeedbackMessage = ${name}_FeedbackMessage;\n"
+      "  struct SendGoal { using Request = ${name}_SendGoal_Request; using Response = ${name}_SendGoal_Response; };\n"
+      "  struct GetResult { using Request = ${name}_GetResult_Request; using Response = ${name}_GetResult_Response; };\n"
       "  static constexpr const char* kRosName = \"${dir}/${name}\";\n} ; } }\n")
   else()
     string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}, ${ns}::${name}PubSubType)\n")

@@ -1,5 +1,5 @@
 # Runs fastddsgen once over every IDL file into a scratch folder, then copies each
-# file's own outputs into OUT_DIR/<pkg>/<msg|srv>/ so the generated #include
+# file's own outputs into OUT_DIR/<pkg>/<msg|srv|action>/ so the generated #include
 # "pkg/msg/X.h" paths resolve. fastddsgen also regenerates every *included* type
 # next to the including one; copying only a file's own outputs keeps exactly one
 # definition of each type.

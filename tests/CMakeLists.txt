@@ -46,6 +46,10 @@ alphanav_add_catch_test(test_runtime_config
           runtime/test_clock.cpp
   LIBS alphanav_runtime)
 
+alphanav_add_catch_test(test_action_goals SOURCES runtime/test_action_goals.cpp LIBS alphanav_action_goals)
+alphanav_add_catch_test(test_action_server SOURCES runtime/test_action_server.cpp runtime/test_action_wire.cpp
+  LIBS alphanav_runtime)
+
 alphanav_add_catch_test(test_registry SOURCES runtime/test_registry.cpp LIBS alphanav_components)
 string(REPLACE ";" "," component_names "${ALPHANAV_COMPONENTS}")
 target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${component_names}")
@@ -113,6 +117,11 @@ target_link_libraries(rmw_style_client PRIVATE alphanav_runtime alphanav_warning
 alphanav_script_test(planner_two_process 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_two_process.sh
                      $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_client> ${PROJECT_SOURCE_DIR}/params/planner_demo.yaml
                      $<TARGET_FILE:dds_probe>)
+add_executable(rmw_style_action_client planner_server/rmw_style_action_client.cpp)
+target_link_libraries(rmw_style_action_client PRIVATE alphanav_runtime alphanav_warnings)
+alphanav_script_test(planner_action 120 ${CMAKE_CURRENT_SOURCE_DIR}/planner_server/run_action.sh
+                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_action_client>
+                     ${PROJECT_SOURCE_DIR}/params/nav2_planner.yaml $<TARGET_FILE:dds_probe>)
 
 # --- motor -------------------------------------------------------------------------
 alphanav_add_catch_test(test_motor SOURCES motor/test_step_controller.cpp motor/test_tb6612.cpp

@@ -6,6 +6,11 @@
 // the round trip minus the server's own planning time from PlannerStats.
 // Each request's stats say (reason_code) whether it really was the case it
 // stands for; those that were not are counted as `other_reason`.
+// The action series (action_max) is bt_navigator's way of asking the same:
+// ComputePathToPose's send_goal, then get_result (answered when the goal
+// ends), its planning time the result's planning_time; a goal that did not
+// succeed counts as other_reason.
+#include <nav2_msgs/action/ComputePathToPose.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -43,6 +48,7 @@ int run_server_child(const std::string& ns) {
   runtime::ParamsFileEntry params;
   params.node_pattern = ns + "/planner_server";
   params.params["costmap_timeout"] = {0.0, "bench service"};
+  params.params["tolerance"] = {0.2, "bench service"};  // as the GetPlan requests ask
   spec.parameters.push_back(params);
   container.add(spec);
   container.start();
@@ -158,6 +164,34 @@ int bench_service(const Args& args) {
       series.push_back(reuse);
       series.push_back(replan);
     }
+    using Action = nav2_msgs::action::ComputePathToPose;
+    auto send = node.create_client<Action::SendGoal>("compute_path_to_pose/_action/send_goal");
+    auto get = node.create_client<Action::GetResult>("compute_path_to_pose/_action/get_result");
+    if (!send->wait_for_service(20s) || !get->wait_for_service(20s))
+      throw std::runtime_error("the planner_server child serves no compute_path_to_pose action");
+    Series action{"action_max", ros_conversions::stats_codes::REASON_REUSE, {}, {}};
+    for (int i = 0; i < requests; ++i) {
+      const auto& p = route[std::min(route.size() - 1, static_cast<std::size_t>(i % 20))].pose().position();
+      Action::SendGoal::Request req;
+      std::array<std::uint8_t, 16> id{};
+      for (int k = 0; k < 4; ++k) id[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>((i + 1) >> (8 * k));
+      req.goal_id().uuid(id);
+      req.goal().start() = pose(start);
+      req.goal().start().pose().position().x(p.x());
+      req.goal().start().pose().position().y(p.y());
+      req.goal().goal() = pose(goal);
+      req.goal().use_start(true);
+      Action::GetResult::Request rr;
+      rr.goal_id(req.goal_id());
+      auto t0 = BenchClock::now();
+      const bool accepted = send->call(req, 10000ms).accepted();
+      const auto res = accepted ? get->call(rr, 10000ms) : Action::GetResult::Response{};
+      action.rtt.push_back(micros(t0, BenchClock::now()));
+      action.planning.push_back(res.result().planning_time().sec() * 1e6 +
+                                res.result().planning_time().nanosec() * 1e-3);
+      action.other_reason += res.status() != 4;
+    }
+    series.push_back(action);
     node.stop();
   } catch (const std::exception& e) {
     std::cerr << "alphanav bench service: " << e.what() << "\n";

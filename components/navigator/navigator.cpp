@@ -82,16 +82,7 @@ class Navigator : public runtime::Node {
 
     cmd_pub_ = create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
     result_pub_ = create_publisher<alphanav_msgs::msg::NavigationResult>("navigator/result", runtime::QoS::latched());
-    tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf", runtime::QoS::default_profile(),
-        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) {
-          tf_intake_.add(tf_sub_->topic(), m, i, false);
-        });
-    tf_static_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
-        "/tf_static", runtime::QoS::latched(),
-        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) {
-          tf_intake_.add(tf_static_sub_->topic(), m, i, true);
-        });
+    tf_intake_.subscribe();
     goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(
         "goal_pose", runtime::QoS::default_profile(),
         [this](const geometry_msgs::msg::PoseStamped& g, const runtime::MessageInfo& i) { on_goal(g, i); });
@@ -298,7 +289,6 @@ class Navigator : public runtime::Node {
   runtime::ThrottledLog throttled_{std::chrono::seconds(3)};
   std::shared_ptr<runtime::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
   std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::NavigationResult>> result_pub_;
-  std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_sub_, tf_static_sub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::unique_ptr<runtime::Timer> control_timer_, plan_timer_;
 };

@@ -1,8 +1,15 @@
 // planner_server: the paper's planning service. Serves `plan` as
-// nav_msgs/srv/GetPlan on the latest `costmap` (latched OccupancyGrid) with
-// planner_core's ReplanningPolicy (D* Lite repair / reuse / new plan), and
-// publishes the path on `plan` (nav_msgs/Path) and one
+// nav_msgs/srv/GetPlan and `compute_path_to_pose` as Nav2's
+// nav2_msgs/action/ComputePathToPose on the latest `costmap` (latched
+// OccupancyGrid) with planner_core's ReplanningPolicy (D* Lite repair / reuse
+// / new plan), and publishes the path on `plan` (nav_msgs/Path) and one
 // alphanav_msgs/PlannerStats per request on `planner/stats`.
+//
+// The action as Nav2's planner_server answers it: accepted at once, planned
+// on the strand after the reply, each goal to its end in the order they came
+// (a plan is one strand task; Nav2 too lets a goal that arrives mid-plan wait
+// for the plan to end); a cancel that comes before a goal's plan starts ends
+// it CANCELED; errors ABORT with Nav2's error_code and error_msg.
 //
 // GetPlan has no error field: an error returns an empty path, the stats
 // message carries the typed error, and the log says it once per cause.
@@ -13,10 +20,13 @@
 //
 // Parameters: planner_server_params.hpp.
 #include <alphanav_msgs/msg/PlannerStats.h>
+#include <nav2_msgs/action/ComputePathToPose.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Path.h>
 #include <nav_msgs/srv/GetPlan.h>
+#include <tf2_msgs/msg/TFMessage.h>
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -27,7 +37,9 @@
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/tf_buffer/transform_buffer.hpp"
 #include "planner_server_params.hpp"
+#include "shared/tf_intake.hpp"
 
 namespace alphanav::components {
 
@@ -75,6 +87,29 @@ struct RequestError {
   std::string cause;  // for "log once per cause"
   std::string message;
 };
+
+using ComputePathToPose = nav2_msgs::action::ComputePathToPose;
+namespace nav2_codes = nav2_msgs::action::ComputePathToPose_Result_Constants;
+
+// A PlannerStats error as Nav2's ComputePathToPose error_code.
+std::uint16_t nav2_error(std::uint8_t stats_error) {
+  switch (stats_error) {
+    case codes::ERROR_START_OUTSIDE_MAP:
+      return nav2_codes::START_OUTSIDE_MAP;
+    case codes::ERROR_GOAL_OUTSIDE_MAP:
+      return nav2_codes::GOAL_OUTSIDE_MAP;
+    case codes::ERROR_START_OCCUPIED:
+      return nav2_codes::START_OCCUPIED;
+    case codes::ERROR_GOAL_OCCUPIED:
+      return nav2_codes::GOAL_OCCUPIED;
+    case codes::ERROR_NO_PATH:
+      return nav2_codes::NO_VALID_PATH;
+    case codes::ERROR_TIMEOUT:
+      return nav2_codes::TIMEOUT;
+    default:  // no costmap (yet), stale, invalid or too large, a bad request
+      return nav2_codes::UNKNOWN;
+  }
+}
 }  // namespace
 
 class PlannerServer : public runtime::Node {
@@ -99,7 +134,18 @@ class PlannerServer : public runtime::Node {
     service_ = create_service<nav_msgs::srv::GetPlan>(
         p.service_name,
         [this](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) { serve(req, res); });
-    logger().info("serving " + service_->name() + " (" + algorithm_ + ", policy " +
+    planner_id_ = p.action.planner_id;
+    tolerance_ = p.action.tolerance;
+    base_frame_ = p.action.robot_base_frame;
+    transform_tolerance_ = p.action.transform_tolerance;
+    tf_intake_.subscribe();
+    action_ = create_action_server<ComputePathToPose>(
+        p.action.action_name,
+        {[](const runtime::GoalId&, const ComputePathToPose::Goal&) { return true; },
+         [this](const runtime::GoalId& id, const ComputePathToPose::Goal& g) { execute(id, g); },
+         [this](const runtime::GoalId& id) { return runtime::is_active(action_->state(id)); }},
+        p.action.result_timeout);
+    logger().info("serving " + service_->name() + " and " + action_->name() + " (" + algorithm_ + ", policy " +
                   (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_sub_->topic());
   }
 
@@ -134,7 +180,9 @@ class PlannerServer : public runtime::Node {
     }
   }
 
-  std::optional<RequestError> check(const nav_msgs::srv::GetPlan::Request& req, Cell& start, Cell& goal) const {
+  std::optional<RequestError> check(const geometry_msgs::msg::PoseStamped& start_pose,
+                                    const geometry_msgs::msg::PoseStamped& goal_pose, double tolerance, Cell& start,
+                                    Cell& goal) const {
     if (!costmap_) {
       if (costmap_error_) return costmap_error_;
       return RequestError{kNoCostmap, "no_costmap", "no costmap received yet on " + costmap_sub_->topic()};
@@ -145,8 +193,8 @@ class PlannerServer : public runtime::Node {
                           "costmap is " + std::to_string(age) + " s old (costmap_timeout " +
                               std::to_string(costmap_timeout_) + " s)" +
                               (costmap_error_ ? "; the newer ones were dropped: " + costmap_error_->message : "")};
-    for (const auto* p : {&req.start(), &req.goal()}) {
-      const char* which = p == &req.start() ? "start" : "goal";
+    for (const auto* p : {&start_pose, &goal_pose}) {
+      const char* which = p == &start_pose ? "start" : "goal";
       if (const std::string bad = ros_conversions::non_finite_field(p->pose()); !bad.empty())
         return RequestError{kBadRequest, "bad_request", std::string(which) + " " + bad + " is not finite"};
       const auto& f = p->header().frame_id();
@@ -154,37 +202,50 @@ class PlannerServer : public runtime::Node {
         return RequestError{kBadRequest, "bad_frame",
                             std::string(which) + " is in frame '" + f + "', the costmap in '" + frame_ + "'"};
     }
-    if (!std::isfinite(req.tolerance()) || req.tolerance() < 0)
+    if (!std::isfinite(tolerance) || tolerance < 0)
       return RequestError{kBadRequest, "bad_request", "tolerance must be a finite number >= 0"};
-    const auto s = costmap_->world_to_cell(req.start().pose().position().x(), req.start().pose().position().y());
-    const auto g = costmap_->world_to_cell(req.goal().pose().position().x(), req.goal().pose().position().y());
+    const auto& sp = start_pose.pose().position();
+    const auto& gp = goal_pose.pose().position();
+    const auto s = costmap_->world_to_cell(sp.x(), sp.y());
+    const auto g = costmap_->world_to_cell(gp.x(), gp.y());
     if (!s)
-      return RequestError{codes::ERROR_START_OUTSIDE_MAP, "start_outside_map",
-                          "start (" + std::to_string(req.start().pose().position().x()) + ", " +
-                              std::to_string(req.start().pose().position().y()) + ") is outside the costmap"};
+      return RequestError{
+          codes::ERROR_START_OUTSIDE_MAP, "start_outside_map",
+          "start (" + std::to_string(sp.x()) + ", " + std::to_string(sp.y()) + ") is outside the costmap"};
     if (!g)
-      return RequestError{codes::ERROR_GOAL_OUTSIDE_MAP, "goal_outside_map",
-                          "goal (" + std::to_string(req.goal().pose().position().x()) + ", " +
-                              std::to_string(req.goal().pose().position().y()) + ") is outside the costmap"};
+      return RequestError{
+          codes::ERROR_GOAL_OUTSIDE_MAP, "goal_outside_map",
+          "goal (" + std::to_string(gp.x()) + ", " + std::to_string(gp.y()) + ") is outside the costmap"};
     start = *s;
     goal = *g;
     return std::nullopt;
   }
 
   void serve(const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) {
+    plan(req.start(), req.goal(), req.tolerance(), res.plan());
+  }
+
+  // One planning request, GetPlan's or the action's: `path` is the answer
+  // (empty on an error), and the stats published say how it went.
+  alphanav_msgs::msg::PlannerStats plan(const geometry_msgs::msg::PoseStamped& start_pose,
+                                        const geometry_msgs::msg::PoseStamped& goal_pose, double tolerance,
+                                        nav_msgs::msg::Path& path) {
     alphanav_msgs::msg::PlannerStats stats;
+    last_planning_ = {};
     stats.header().stamp(ros_conversions::now());
     stats.header().frame_id(frame_);
     stats.request_id(++requests_);
     ros_conversions::set_algorithm(stats, algorithm_code_);
-    res.plan().header().frame_id(frame_);
-    res.plan().header().stamp(stats.header().stamp());
+    path.header().frame_id(frame_);
+    path.header().stamp(stats.header().stamp());
     Cell start, goal;
-    if (auto error = check(req, start, goal)) {
+    if (auto error = check(start_pose, goal_pose, tolerance, start, goal)) {
       fail(stats, *error);
     } else {
       const SnapshotChange change = snapshots_.since(policy_->exact_revision());
-      const PolicyResult r = policy_->request(*costmap_, start, goal, req.tolerance(), &change);
+      const auto t0 = std::chrono::steady_clock::now();
+      const PolicyResult r = policy_->request(*costmap_, start, goal, tolerance, &change);
+      last_planning_ = std::chrono::steady_clock::now() - t0;
       ros_conversions::set_reason(stats, wire_reason(r.stats.reason));
       stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
       stats.compared_cells(static_cast<std::uint32_t>(r.stats.compared_cells));
@@ -203,14 +264,65 @@ class PlannerServer : public runtime::Node {
         fail(stats,
              {ros_conversions::wire_error(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
       } else {
-        fill_path(req, r.path, res.plan());
+        fill_path(start_pose, goal_pose, r.path, path);
         stats.path_cost(r.stats.path_cost);
-        stats.path_length(path_length(res.plan()));
+        stats.path_length(path_length(path));
         logged_causes_.clear();  // a success: the next failure is news again
       }
     }
     stats_pub_->publish(stats);
-    path_pub_->publish(res.plan());
+    path_pub_->publish(path);
+    return stats;
+  }
+
+  void execute(const runtime::GoalId& id, const ComputePathToPose::Goal& g) {
+    ComputePathToPose::Result result;
+    if (action_->state(id) == runtime::GoalState::kCanceling) return action_->canceled(id, result);
+    // plan() logs its own errors once per cause; the action's are logged here the same way.
+    const auto abort = [&](std::uint16_t code, const std::string& message, bool logged = false) {
+      result.error_code(code);
+      result.error_msg(message);
+      if (!logged && logged_causes_.insert("action_" + std::to_string(code)).second)
+        logger().warn("compute_path_to_pose goal " + runtime::goal_id_text(id) + " aborted: " + message);
+      action_->abort(id, result);
+    };
+    if (!g.planner_id().empty() && g.planner_id() != planner_id_)
+      return abort(nav2_codes::INVALID_PLANNER,
+                   "planner_id '" + g.planner_id() + "' is not configured (planner_id: '" + planner_id_ + "')");
+    geometry_msgs::msg::PoseStamped start = g.start();
+    if (!g.use_start()) {
+      try {
+        start = robot_pose();
+      } catch (const tf_buffer::TransformError& e) {
+        return abort(nav2_codes::TF_ERROR, std::string("no robot pose for the start: ") + e.what());
+      }
+    }
+    const alphanav_msgs::msg::PlannerStats stats = plan(start, g.goal(), tolerance_, result.path());
+    // The planner's own time, as Nav2's planning_time (the policy's request alone).
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(last_planning_);
+    result.planning_time().sec(static_cast<std::int32_t>(ns.count() / 1000000000));
+    result.planning_time().nanosec(static_cast<std::uint32_t>(ns.count() % 1000000000));
+    if (stats.reason_code() == codes::REASON_ERROR)
+      return abort(nav2_error(stats.error_code()), stats.error_message(), /*logged=*/true);
+    action_->succeed(id, result);
+  }
+
+  // The robot's pose in the costmap's frame, from /tf.
+  geometry_msgs::msg::PoseStamped robot_pose() const {
+    const double now = ros_conversions::to_seconds(ros_conversions::now());
+    const Eigen::Isometry3d t = tf_.lookup(frame_, base_frame_, now, transform_tolerance_);
+    geometry_msgs::msg::PoseStamped p;
+    p.header().frame_id(frame_);
+    p.header().stamp(ros_conversions::now());
+    p.pose().position().x(t.translation().x());
+    p.pose().position().y(t.translation().y());
+    p.pose().position().z(t.translation().z());
+    const Eigen::Quaterniond q(t.rotation());
+    p.pose().orientation().x(q.x());
+    p.pose().orientation().y(q.y());
+    p.pose().orientation().z(q.z());
+    p.pose().orientation().w(q.w());
+    return p;
   }
 
   void fail(alphanav_msgs::msg::PlannerStats& stats, const RequestError& e) {
@@ -221,7 +333,8 @@ class PlannerServer : public runtime::Node {
   }
 
   // Poses at cell centres between the exact start and goal, each facing the next.
-  void fill_path(const nav_msgs::srv::GetPlan::Request& req, const GridPath& path, nav_msgs::msg::Path& out) const {
+  void fill_path(const geometry_msgs::msg::PoseStamped& start, const geometry_msgs::msg::PoseStamped& goal,
+                 const GridPath& path, nav_msgs::msg::Path& out) const {
     std::vector<std::pair<double, double>> xy;
     xy.reserve(path.cells.size());
     for (const auto& c : path.cells) {
@@ -229,10 +342,9 @@ class PlannerServer : public runtime::Node {
       costmap_->cell_to_world(c, wx, wy);
       xy.emplace_back(wx, wy);
     }
-    xy.front() = {req.start().pose().position().x(), req.start().pose().position().y()};
-    if (path.cells.back() ==
-        *costmap_->world_to_cell(req.goal().pose().position().x(), req.goal().pose().position().y()))
-      xy.back() = {req.goal().pose().position().x(), req.goal().pose().position().y()};
+    xy.front() = {start.pose().position().x(), start.pose().position().y()};
+    if (path.cells.back() == *costmap_->world_to_cell(goal.pose().position().x(), goal.pose().position().y()))
+      xy.back() = {goal.pose().position().x(), goal.pose().position().y()};
     auto& poses = out.poses();
     poses.resize(xy.size());
     for (std::size_t i = 0; i < xy.size(); ++i) {
@@ -246,7 +358,7 @@ class PlannerServer : public runtime::Node {
       else if (xy.size() > 1)
         yaw = std::atan2(xy[i].second - xy[i - 1].second, xy[i].first - xy[i - 1].first);
       else
-        yaw = ros_conversions::yaw_from_quaternion(req.goal().pose().orientation());
+        yaw = ros_conversions::yaw_from_quaternion(goal.pose().orientation());
       p.pose().orientation(ros_conversions::quaternion_from_yaw(yaw));
     }
   }
@@ -277,6 +389,14 @@ class PlannerServer : public runtime::Node {
   std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::PlannerStats>> stats_pub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::OccupancyGrid>> costmap_sub_;
   std::shared_ptr<runtime::Service<nav_msgs::srv::GetPlan>> service_;
+  std::string planner_id_;
+  double tolerance_ = 0.5;
+  std::string base_frame_;
+  double transform_tolerance_ = 0.5;
+  tf_buffer::TransformBuffer tf_;
+  TfIntake tf_intake_{*this, tf_};
+  std::unique_ptr<runtime::ActionServer<ComputePathToPose>> action_;
+  std::chrono::steady_clock::duration last_planning_{};  // of the last plan()'s policy request
 };
 
 }  // namespace alphanav::components

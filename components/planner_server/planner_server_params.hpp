@@ -75,6 +75,35 @@ inline planner_core::PolicyConfig declare_policy_params(const runtime::Parameter
   return out;
 }
 
+/// The ComputePathToPose action, as Nav2's planner_server serves it.
+struct ActionParams {
+  std::string action_name = "compute_path_to_pose";
+  std::string planner_id = "GridBased";        ///< the one planner_id a goal may name ("" names it too)
+  double result_timeout = 900.0;               ///< [s] a finished goal's result is kept this long
+  double tolerance = 0.5;                      ///< [m] goal tolerance (NavFn's GridBased.tolerance)
+  std::string robot_base_frame = "base_link";  ///< the start when a goal's use_start is false
+  double transform_tolerance = 0.5;            ///< [s] max age of that transform
+};
+
+inline ActionParams declare_action_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  ActionParams out;
+  out.action_name = p.declare("action_name", out.action_name,
+                              describe("nav2_msgs/action/ComputePathToPose served here (bt_navigator's name)"));
+  out.planner_id =
+      p.declare("planner_id", out.planner_id, describe("the planner_id goals name (Nav2's planner_plugins entry)"));
+  out.result_timeout =
+      p.declare("action_server_result_timeout", out.result_timeout,
+                describe("[s] how long a finished goal's result is kept for get_result").range(0.0, 1e7));
+  out.tolerance = p.declare("tolerance", out.tolerance, describe("[m] the action's goal tolerance").range(0.0, 1e3));
+  out.robot_base_frame = p.declare("robot_base_frame", out.robot_base_frame,
+                                   describe("a goal without use_start starts at this frame's pose (/tf)"));
+  out.transform_tolerance =
+      p.declare("transform_tolerance", out.transform_tolerance,
+                describe("[s] max age of the costmap frame -> robot_base_frame transform").range(0.0, 1e3));
+  return out;
+}
+
 /// Every parameter of the planner_server node.
 struct PlannerServerParams {
   planner_core::PolicyConfig policy;
@@ -85,6 +114,7 @@ struct PlannerServerParams {
   std::string service_name = "plan";
   std::string path_topic = "plan";
   std::string stats_topic = "planner/stats";
+  ActionParams action;
 };
 
 inline PlannerServerParams declare_planner_server_params(const runtime::ParameterScope& p) {
@@ -103,6 +133,7 @@ inline PlannerServerParams declare_planner_server_params(const runtime::Paramete
   out.service_name = p.declare("service_name", out.service_name, describe("nav_msgs/srv/GetPlan served here"));
   out.path_topic = p.declare("path_topic", out.path_topic, describe("nav_msgs/Path, every answer"));
   out.stats_topic = p.declare("stats_topic", out.stats_topic, describe("alphanav_msgs/PlannerStats, one per request"));
+  out.action = declare_action_params(p);
   return out;
 }
 

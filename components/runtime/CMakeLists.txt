@@ -4,6 +4,11 @@ add_library(alphanav_clock STATIC src/clock.cpp)
 target_include_directories(alphanav_clock PUBLIC include)
 target_link_libraries(alphanav_clock PRIVATE alphanav_warnings)
 
+# An action server's goals (rcl_action's state machine, cancel policy, expiry): no DDS.
+add_library(alphanav_action_goals STATIC src/action_goals.cpp)
+target_include_directories(alphanav_action_goals PUBLIC include)
+target_link_libraries(alphanav_action_goals PRIVATE alphanav_warnings)
+
 # The DDS runtime: nodes, pub/sub, services, graph, parameters, launch and the
 # container. The only library that talks to Fast DDS.
 add_library(alphanav_runtime STATIC
@@ -31,5 +36,5 @@ add_library(alphanav_runtime STATIC
 )
 target_include_directories(alphanav_runtime PUBLIC include)
 target_link_libraries(alphanav_runtime
-  PUBLIC alphanav_msgs alphanav_clock fastrtps fastcdr Threads::Threads
+  PUBLIC alphanav_msgs alphanav_clock alphanav_action_goals fastrtps fastcdr Threads::Threads
   PRIVATE yaml-cpp alphanav_warnings)

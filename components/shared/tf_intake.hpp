@@ -26,6 +26,19 @@ class TfIntake {
 
   TfIntake(runtime::Node& node, tf_buffer::TransformBuffer& buffer) : node_(node), buffer_(buffer) {}
 
+  /// Subscribes the node to /tf and /tf_static (latched), each message add()ed
+  /// here: tf2_ros::TransformListener's two subscriptions.
+  void subscribe() {
+    tf_ = node_.create_subscription<tf2_msgs::msg::TFMessage>(
+        "/tf", runtime::QoS::default_profile(),
+        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) { add(tf_->topic(), m, i, false); });
+    tf_static_ = node_.create_subscription<tf2_msgs::msg::TFMessage>(
+        "/tf_static", runtime::QoS::latched(),
+        [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) {
+          add(tf_static_->topic(), m, i, true);
+        });
+  }
+
   /// Takes `m`, received on `topic` (/tf, or /tf_static when `is_static`).
   void add(const std::string& topic, const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& info,
            bool is_static) {
@@ -56,6 +69,7 @@ class TfIntake {
     bool warned;
   };
   std::map<std::tuple<std::string, runtime::Gid, runtime::Gid>, Conflict> conflicts_;  // each pair once per frame
+  std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_, tf_static_;
 };
 
 }  // namespace alphanav::components

@@ -12,12 +12,13 @@ set(cyclone_types
   builtin_interfaces/msg/Time std_msgs/msg/Header std_msgs/msg/String
   geometry_msgs/msg/Point geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
   nav_msgs/msg/MapMetaData nav_msgs/msg/OccupancyGrid
+  unique_identifier_msgs/msg/UUID action_msgs/msg/GoalInfo action_msgs/msg/GoalStatus action_msgs/msg/GoalStatusArray
   # Not exchanged: built so idlc proves it reads the constants module (PlannerStats_Constants) too.
   alphanav_msgs/msg/PlannerStats)
 set(gen "${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen")
 # IDL identifiers may not collide with a keyword case-insensitively, so idlc
 # rejects rosidl's `struct String`; the IDL 4 escape `_String` names the same
-# type. Fast DDS' generator accepts the original, which stays untouched.
+# type. Nor with each other (UUID's member `uuid`): idlc's case-sensitive mode. Fast DDS' generator accepts the original, which stays untouched.
 set(cyclone_idl "${CMAKE_CURRENT_BINARY_DIR}/cyclone_idl")
 foreach(t IN LISTS cyclone_types)
   file(READ "${ALPHANAV_IDL_DIR}/${t}.idl" text)
@@ -30,18 +31,29 @@ foreach(t IN LISTS cyclone_types)
   add_custom_command(
     OUTPUT "${gen}/${t}.c" "${gen}/${t}.h"
     COMMAND ${CMAKE_COMMAND} -E make_directory "${gen}/${dir}"
-    COMMAND ${CYCLONE_IDLC} -x final -t -I "${cyclone_idl}" -o "${gen}/${dir}" "${cyclone_idl}/${t}.idl"
+    COMMAND ${CYCLONE_IDLC} -f case-sensitive -x final -t -I "${cyclone_idl}" -o "${gen}/${dir}" "${cyclone_idl}/${t}.idl"
     DEPENDS "${cyclone_idl}/${t}.idl"
     COMMENT "idlc (Cyclone) ${t}.idl")
   list(APPEND cyclone_sources "${gen}/${t}.c")
 endforeach()
 
-add_executable(cyclone_peer cyclone_peer.c ${cyclone_sources})
-target_include_directories(cyclone_peer PRIVATE "${gen}")
-target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
+add_library(alphanav_cyclone_types STATIC ${cyclone_sources})
+target_include_directories(alphanav_cyclone_types PUBLIC "${gen}")
+target_link_libraries(alphanav_cyclone_types PUBLIC CycloneDDS::ddsc)
+
+add_executable(cyclone_peer cyclone_peer.c)
+target_link_libraries(cyclone_peer PRIVATE alphanav_cyclone_types)
+# The action's transient-local status, read by Cyclone after the goals ended
+# (the planner_action script with this reader as its last step).
+add_executable(cyclone_action_status cyclone_action_status.c)
+target_link_libraries(cyclone_action_status PRIVATE alphanav_cyclone_types)
 
 add_executable(alphanav_peer alphanav_peer.cpp)
 target_link_libraries(alphanav_peer PRIVATE alphanav_runtime alphanav_warnings)
 
 alphanav_script_test(interop_cyclone 90 ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh $<TARGET_FILE:alphanav_peer>
                      $<TARGET_FILE:cyclone_peer>)
+alphanav_script_test(planner_action_cyclone 120 ${CMAKE_CURRENT_SOURCE_DIR}/../planner_server/run_action.sh
+                     $<TARGET_FILE:alphanav> $<TARGET_FILE:rmw_style_action_client>
+                     ${PROJECT_SOURCE_DIR}/params/nav2_planner.yaml $<TARGET_FILE:dds_probe>
+                     $<TARGET_FILE:cyclone_action_status>)

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <alphanav_msgs/msg/PlannerStats.h>
+#include <nav2_msgs/action/ComputePathToPose.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/srv/GetPlan.h>
 
@@ -319,5 +320,62 @@ TEST_CASE("planner_server: the stats carry reason, algorithm, repair and error a
   h.plan(0, 0, 1, 1, 0.0f, "odom");
   s = h.stats_of(++n);
   CHECK(s.error_code() == codes::ERROR_BAD_REQUEST);
+  server->stop();
+}
+
+TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and Nav2's error codes") {
+  using Action = nav2_msgs::action::ComputePathToPose;
+  Harness h;
+  auto costmap = open_costmap();
+  for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;  // a wall to go round
+  h.publish(costmap);
+  runtime::NodeOptions o = server_options();
+  o.parameters["tolerance"] = {0.0, "test"};
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
+  server->start();
+  auto send = h.node.create_client<Action::SendGoal>("/ps_test/compute_path_to_pose/_action/send_goal");
+  auto result = h.node.create_client<Action::GetResult>("/ps_test/compute_path_to_pose/_action/get_result");
+  REQUIRE(send->wait_for_service(60s));
+  REQUIRE(result->wait_for_service(60s));
+  h.server_has_costmap();
+  h.stats_flowing();
+  std::uint8_t next_id = 1;
+  // A goal from (sx, sy) to (gx, gy); its result and the stats of its plan.
+  auto run = [&](double sx, double sy, double gx, double gy, const std::string& planner_id, bool use_start) {
+    Action::SendGoal::Request req;
+    runtime::GoalId id{};
+    id[15] = next_id++;
+    req.goal_id(runtime::to_uuid(id));
+    req.goal().planner_id(planner_id);
+    req.goal().use_start(use_start);
+    req.goal().start().header().frame_id("map");
+    req.goal().start().pose().position().x(sx);
+    req.goal().start().pose().position().y(sy);
+    req.goal().goal().header().frame_id("map");
+    req.goal().goal().pose().position().x(gx);
+    req.goal().goal().pose().position().y(gy);
+    REQUIRE(send->call(req, 60000ms).accepted());
+    Action::GetResult::Request rr;
+    rr.goal_id(req.goal_id());
+    return result->call(rr, 60000ms);
+  };
+  auto ok = run(0.0, 0.0, 4.0, 2.0, "GridBased", true);
+  CHECK(ok.status() == 4);
+  CHECK(ok.result().error_code() == 0);
+  REQUIRE(ok.result().path().poses().size() > 2);
+  CHECK(ok.result().path().poses().back().pose().position().x() == Approx(4.0));
+  const auto s = h.stats_of(1);  // the action's plan is a request like GetPlan's
+  CHECK(s.error_code() == 0);
+  CHECK(s.path_cost() == Approx(optimum(costmap, {20, 20}, {100, 60})).epsilon(1e-9));
+  // An empty planner_id names the one planner there is (Nav2's rule with one plugin).
+  CHECK(run(0.0, 0.0, 4.0, 2.0, "", true).status() == 4);
+  const auto bad_planner = run(0.0, 0.0, 4.0, 2.0, "AStar", true);
+  CHECK(bad_planner.status() == 6);
+  CHECK(bad_planner.result().error_code() == 201);
+  CHECK_THAT(bad_planner.result().error_msg(), Catch::Contains("AStar"));
+  CHECK(run(0.0, 0.0, 40.0, 2.0, "", true).result().error_code() == 204);
+  CHECK(run(-40.0, 0.0, 4.0, 2.0, "", true).result().error_code() == 203);
+  CHECK(run(0.0, 0.0, 2.0, 0.0, "", true).result().error_code() == 206);   // in the wall
+  CHECK(run(0.0, 0.0, 4.0, 2.0, "", false).result().error_code() == 202);  // no /tf here
   server->stop();
 }

@@ -164,7 +164,21 @@ bool ServiceBase::serve_one() {
   rtps::SampleIdentity reply_to = info.sample_identity;
   if (info.related_sample_identity.writer_guid() != rtps::GUID_t::unknown())
     reply_to.writer_guid(info.related_sample_identity.writer_guid());
+  reply_to_ = reply_to;
   void* response = handle_request();
+  if (response != nullptr)
+    deliver(
+        response, [this] { return copy_response(); }, reply_to);
+  return true;
+}
+
+void ServiceBase::send_reply(std::shared_ptr<void> response, const rtps::SampleIdentity& reply_to) {
+  deliver(
+      response.get(), [response] { return response; }, reply_to);
+}
+
+void ServiceBase::deliver(void* response, const std::function<std::shared_ptr<void>()>& copy,
+                          const rtps::SampleIdentity& reply_to) {
   // rmw_fastrtps names the client's reply reader (an entity of kind reader):
   // a reply written before that reader matched would be lost, so it waits,
   // as do the later replies to the same reader (they stay in order).
@@ -175,7 +189,7 @@ bool ServiceBase::serve_one() {
       std::any_of(held_.begin(), held_.end(), [&](const HeldReply& h) { return h.reply_to.writer_guid() == reader; });
   if (!names_reader || (!waiting_before && reader_matched(reader))) {
     write_reply(response, reply_to);
-    return true;
+    return;
   }
   if (held_.size() >= kMaxHeldReplies) {
     log_message(LogLevel::Warn, owner_.node_name,
@@ -183,7 +197,7 @@ bool ServiceBase::serve_one() {
                     " replies already wait for their clients' reply readers; dropped the oldest");
     held_.pop_front();
   }
-  held_.push_back({reply_to, copy_response(), std::chrono::steady_clock::now() + reply_match_timeout()});
+  held_.push_back({reply_to, copy(), std::chrono::steady_clock::now() + reply_match_timeout()});
   held_count_.store(held_.size());
   if (held_timer_ == 0) {
     std::weak_ptr<ServiceBase> weak = weak_from_this();
@@ -191,7 +205,6 @@ bool ServiceBase::serve_one() {
       if (auto self = weak.lock()) self->flush_held();
     });
   }
-  return true;
 }
 
 void ServiceBase::write_reply(void* response, const rtps::SampleIdentity& reply_to) {

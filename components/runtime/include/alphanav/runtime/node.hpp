@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "alphanav/runtime/action_server.hpp"
 #include "alphanav/runtime/clock.hpp"
 #include "alphanav/runtime/context.hpp"
 #include "alphanav/runtime/endpoint_owner.hpp"
@@ -124,6 +125,17 @@ class Node {
     auto srv = std::make_shared<Service<S>>(owner(), resolve_name(name), std::move(handler));
     srv->init();
     return srv;
+  }
+
+  /// An action server on `name` (resolved as a topic name is, then
+  /// rcl_action's /_action/… suffixes); its callbacks run on this node's
+  /// strand. `result_timeout` [s]: how long a finished goal's result is kept.
+  template <class A>
+  std::unique_ptr<ActionServer<A>> create_action_server(const std::string& name,
+                                                        typename ActionServer<A>::Callbacks callbacks,
+                                                        double result_timeout) {
+    return std::make_unique<ActionServer<A>>(
+        owner(), resolve_name(name), std::move(callbacks), [this] { return now(); }, result_timeout);
   }
 
   /// A service client; its asynchronous calls' callbacks run on this node's

@@ -103,12 +103,19 @@ class ServiceBase : public std::enable_shared_from_this<ServiceBase>,
   std::chrono::milliseconds reply_match_timeout() const {
     return std::chrono::milliseconds(reply_match_timeout_ms_.load());
   }
+  /// A reply to a request answered later (on the node's strand): sent as
+  /// handle_request()'s are, held while the client's reply reader has not matched.
+  void send_reply(std::shared_ptr<void> response, const eprosima::fastrtps::rtps::SampleIdentity& reply_to);
 
  protected:
   /// Takes one request into the derived class' buffer; false when none is left.
   virtual bool take_request(eprosima::fastdds::dds::SampleInfo& info) = 0;
-  /// Runs the handler on the taken request and returns the response to send.
+  /// Runs the handler on the taken request and returns the response to send,
+  /// or nullptr when the derived class answers later with send_reply()
+  /// (reply_to() names the request until then).
   virtual void* handle_request() = 0;
+  /// Who the request handle_request() is running for.
+  const eprosima::fastrtps::rtps::SampleIdentity& reply_to() const { return reply_to_; }
   /// A copy of the last response, for a reply that has to wait.
   virtual std::shared_ptr<void> copy_response() const = 0;
   eprosima::fastdds::dds::DataReader* request_reader() const { return endpoints_->reader(); }
@@ -126,6 +133,9 @@ class ServiceBase : public std::enable_shared_from_this<ServiceBase>,
   // One request, on the strand; true when one was taken.
   bool serve_one();
   bool reader_matched(const eprosima::fastrtps::rtps::GUID_t& reader) const;
+  // Sends `response` now, or holds it (copied by `copy`) until the reader matches.
+  void deliver(void* response, const std::function<std::shared_ptr<void>()>& copy,
+               const eprosima::fastrtps::rtps::SampleIdentity& reply_to);
   void write_reply(void* response, const eprosima::fastrtps::rtps::SampleIdentity& reply_to);
   // On the strand: sends the held replies whose reader matched, drops the expired.
   void flush_held();
@@ -140,37 +150,91 @@ class ServiceBase : public std::enable_shared_from_this<ServiceBase>,
   std::deque<HeldReply> held_;  // on the strand only, oldest first
   std::atomic<std::size_t> held_count_{0};
   std::atomic<std::int64_t> reply_match_timeout_ms_{kReplyMatchTimeout.count()};
-  int held_timer_ = 0;  // the strand timer that expires held replies while there are any
+  int held_timer_ = 0;                                 // the strand timer that expires held replies while there are any
+  eprosima::fastrtps::rtps::SampleIdentity reply_to_;  // of the request being handled
+};
+
+/// What a service of type S shares, answered now or later: the types and
+/// the request buffer.
+template <class S>
+class TypedService : public ServiceBase {
+ public:
+  using Request = typename S::Request;
+  using Response = typename S::Response;
+
+ protected:
+  TypedService(EndpointOwner owner, std::string service_fqn)
+      : ServiceBase(std::move(owner), std::move(service_fqn),
+                    eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<Request>::type()),
+                    eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<Response>::type())) {}
+  bool take_request(eprosima::fastdds::dds::SampleInfo& info) override {
+    return request_reader()->take_next_sample(&request_, &info) == ReturnCode_t::RETCODE_OK;
+  }
+  Request request_;
 };
 
 template <class S>
-class Service : public ServiceBase {
+class Service : public TypedService<S> {
  public:
   using Request = typename S::Request;
   using Response = typename S::Response;
   using Handler = std::function<void(const Request&, Response&)>;
 
   Service(EndpointOwner owner, std::string service_fqn, Handler handler)
-      : ServiceBase(std::move(owner), std::move(service_fqn),
-                    eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<Request>::type()),
-                    eprosima::fastdds::dds::TypeSupport(new typename msgs::TypeSupport<Response>::type())),
-        handler_(std::move(handler)) {}
+      : TypedService<S>(std::move(owner), std::move(service_fqn)), handler_(std::move(handler)) {}
 
  protected:
-  bool take_request(eprosima::fastdds::dds::SampleInfo& info) override {
-    return request_reader()->take_next_sample(&request_, &info) == ReturnCode_t::RETCODE_OK;
-  }
   void* handle_request() override {
     response_ = Response();
-    handler_(request_, response_);
+    handler_(this->request_, response_);
     return &response_;
   }
   std::shared_ptr<void> copy_response() const override { return std::make_shared<Response>(response_); }
 
  private:
   Handler handler_;
-  Request request_;
   Response response_;
+};
+
+/// A service whose handler may answer later: it gets a Responder to call
+/// once, now or from a later callback on the node's strand (rclcpp_action's
+/// get_result, which waits for the goal to end). A Responder dropped uncalled
+/// sends nothing.
+template <class S>
+class DeferredService : public TypedService<S> {
+ public:
+  using Request = typename S::Request;
+  using Response = typename S::Response;
+  class Responder {
+   public:
+    Responder() = default;
+    /// Sends `response` (on the node's strand); a second call sends nothing.
+    void operator()(const Response& response) {
+      if (auto s = service_.lock()) s->send_reply(std::make_shared<Response>(response), to_);
+      service_.reset();
+    }
+
+   private:
+    friend class DeferredService;
+    Responder(std::weak_ptr<ServiceBase> s, eprosima::fastrtps::rtps::SampleIdentity to)
+        : service_(std::move(s)), to_(to) {}
+    std::weak_ptr<ServiceBase> service_;
+    eprosima::fastrtps::rtps::SampleIdentity to_;
+  };
+  using Handler = std::function<void(const Request&, Responder)>;
+
+  DeferredService(EndpointOwner owner, std::string service_fqn, Handler handler)
+      : TypedService<S>(std::move(owner), std::move(service_fqn)), handler_(std::move(handler)) {}
+
+ protected:
+  void* handle_request() override {
+    handler_(this->request_, Responder(this->weak_from_this(), this->reply_to()));
+    return nullptr;
+  }
+  std::shared_ptr<void> copy_response() const override { return nullptr; }
+
+ private:
+  Handler handler_;
 };
 
 // ---------------------------------------------------------------- client
