@@ -30,6 +30,10 @@ set(ALPHANAV_IDL_FILES
   action_msgs/msg/GoalStatus.idl
   action_msgs/msg/GoalStatusArray.idl
   action_msgs/srv/CancelGoal.idl
+  nav2_msgs/msg/CostmapMetaData.idl
+  nav2_msgs/msg/Costmap.idl
+  nav2_msgs/msg/CostmapUpdate.idl
+  map_msgs/msg/OccupancyGridUpdate.idl
   nav2_msgs/action/ComputePathToPose.idl
   nav2_msgs/action/ComputePathThroughPoses.idl
   sensor_msgs/msg/RegionOfInterest.idl

@@ -110,6 +110,8 @@ alphanav_add_catch_test(test_costmap_builder_late_frames SOURCES costmap/test_co
 # --- planner service ----------------------------------------------------------------
 alphanav_add_catch_test(test_planner_server SOURCES planner_server/test_planner_server.cpp
   LIBS alphanav_components alphanav_planner_client)
+alphanav_add_catch_test(test_costmap_messages SOURCES ros_conversions/test_costmap_messages.cpp
+  LIBS alphanav_ros_conversions alphanav_planner_core)
 alphanav_add_catch_test(test_planner_stats SOURCES ros_conversions/test_planner_stats.cpp
   LIBS alphanav_ros_conversions alphanav_planner_core)
 add_executable(rmw_style_client planner_server/rmw_style_client.cpp)

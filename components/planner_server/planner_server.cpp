@@ -20,7 +20,10 @@
 //
 // Parameters: planner_server_params.hpp.
 #include <alphanav_msgs/msg/PlannerStats.h>
+#include <map_msgs/msg/OccupancyGridUpdate.h>
 #include <nav2_msgs/action/ComputePathToPose.h>
+#include <nav2_msgs/msg/Costmap.h>
+#include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Path.h>
 #include <nav_msgs/srv/GetPlan.h>
@@ -33,6 +36,7 @@
 
 #include "alphanav/planner_core/replanning_policy.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/ros_conversions/message_checks.hpp"
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
@@ -128,9 +132,32 @@ class PlannerServer : public runtime::Node {
 
     path_pub_ = create_publisher<nav_msgs::msg::Path>(p.path_topic, runtime::QoS::default_profile());
     stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(p.stats_topic, runtime::QoS::default_profile());
-    costmap_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>(
-        p.costmap_topic, runtime::QoS::latched(),
-        [this](const nav_msgs::msg::OccupancyGrid& g, const runtime::MessageInfo& i) { on_costmap(g, i); });
+    // Nav2's QoS for both the full map and its updates: reliable, transient local, keep last 1.
+    const std::string updates_topic = p.costmap_topic + "_updates";
+    if (p.costmap_type == "costmap_raw") {
+      raw_sub_ = create_subscription<nav2_msgs::msg::Costmap>(
+          p.costmap_topic, runtime::QoS::latched(),
+          [this](const nav2_msgs::msg::Costmap& m, const runtime::MessageInfo& i) { on_costmap_raw(m, i); });
+      raw_updates_sub_ = create_subscription<nav2_msgs::msg::CostmapUpdate>(
+          updates_topic, runtime::QoS::latched(),
+          [this](const nav2_msgs::msg::CostmapUpdate& u, const runtime::MessageInfo& i) {
+            on_update(raw_updates_sub_->topic(), u.header(), i,
+                      [&](Costmap& map) { return ros_conversions::apply_update(map, u); });
+          });
+      costmap_topic_ = raw_sub_->topic();
+    } else {
+      costmap_sub_ = create_subscription<nav_msgs::msg::OccupancyGrid>(
+          p.costmap_topic, runtime::QoS::latched(),
+          [this](const nav_msgs::msg::OccupancyGrid& g, const runtime::MessageInfo& i) { on_costmap(g, i); });
+      costmap_topic_ = costmap_sub_->topic();
+      if (p.costmap_type == "occupancy_grid_updates")
+        grid_updates_sub_ = create_subscription<map_msgs::msg::OccupancyGridUpdate>(
+            updates_topic, runtime::QoS::latched(),
+            [this](const map_msgs::msg::OccupancyGridUpdate& u, const runtime::MessageInfo& i) {
+              on_update(grid_updates_sub_->topic(), u.header(), i,
+                        [&](Costmap& map) { return ros_conversions::apply_update(map, u, encoding_); });
+            });
+    }
     service_ = create_service<nav_msgs::srv::GetPlan>(
         p.service_name,
         [this](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) { serve(req, res); });
@@ -146,23 +173,38 @@ class PlannerServer : public runtime::Node {
          [this](const runtime::GoalId& id) { return runtime::is_active(action_->state(id)); }},
         p.action.result_timeout);
     logger().info("serving " + service_->name() + " and " + action_->name() + " (" + algorithm_ + ", policy " +
-                  (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_sub_->topic());
+                  (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_topic_ +
+                  (p.costmap_type == "occupancy_grid" ? "" : " and its updates"));
   }
 
  private:
   // A costmap that cannot be used is dropped and the last good one kept (it
   // goes stale after costmap_timeout, and the stale error then says why).
   void on_costmap(const nav_msgs::msg::OccupancyGrid& g, const runtime::MessageInfo& info) {
-    const auto reject = [&](std::uint8_t code, const std::string& cause, const std::string& message) {
-      warn_dropped(costmap_sub_->topic(), info, message);
-      costmap_error_ = RequestError{code, cause, message};
-    };
-    if (static_cast<std::uint64_t>(g.info().width()) * g.info().height() > max_cells_)
-      return reject(kMapTooLarge, "map_too_large",
-                    "costmap " + std::to_string(g.info().width()) + " x " + std::to_string(g.info().height()) +
-                        " exceeds max_map_cells " + std::to_string(max_cells_));
+    on_full(costmap_topic_, g.header(), info, static_cast<std::uint64_t>(g.info().width()) * g.info().height(),
+            [&] { return ros_conversions::to_costmap(g, encoding_); });
+  }
+  void on_costmap_raw(const nav2_msgs::msg::Costmap& m, const runtime::MessageInfo& info) {
+    on_full(costmap_topic_, m.header(), info, static_cast<std::uint64_t>(m.metadata().size_x()) * m.metadata().size_y(),
+            [&] { return ros_conversions::to_costmap(m); });
+  }
+
+  void reject_costmap(const std::string& topic, const runtime::MessageInfo& info, std::uint8_t code,
+                      const std::string& cause, const std::string& message) {
+    warn_dropped(topic, info, message);
+    costmap_error_ = RequestError{code, cause, message};
+  }
+
+  // A whole costmap: `convert` makes it (throwing ConversionError).
+  template <class Convert>
+  void on_full(const std::string& topic, const std_msgs::msg::Header& header, const runtime::MessageInfo& info,
+               std::uint64_t cells, Convert&& convert) {
+    if (cells > max_cells_)
+      return reject_costmap(
+          topic, info, kMapTooLarge, "map_too_large",
+          "costmap of " + std::to_string(cells) + " cells exceeds max_map_cells " + std::to_string(max_cells_));
     try {
-      Costmap next = ros_conversions::to_costmap(g, encoding_);
+      Costmap next = convert();
       // Where this snapshot differs from the last, found here as it arrives,
       // so a request's diff reads only that (SnapshotHistory).
       if (costmap_ && costmap_->same_geometry(next)) {
@@ -172,11 +214,39 @@ class PlannerServer : public runtime::Node {
         snapshots_.add(++revision_, {});
       }
       costmap_ = std::move(next);
-      frame_ = g.header().frame_id();
-      stamp_ = ros_conversions::to_seconds(g.header().stamp());
+      frame_ = header.frame_id();
+      stamp_ = ros_conversions::to_seconds(header.stamp());
+      full_stamp_ = stamp_;
       costmap_error_.reset();
     } catch (const ros_conversions::ConversionError& e) {
-      reject(kNoCostmap, "bad_costmap", std::string("unusable costmap: ") + e.what());
+      reject_costmap(topic, info, kNoCostmap, "bad_costmap", std::string("unusable costmap: ") + e.what());
+    }
+  }
+
+  // An update window of the last full costmap: `apply` patches it (throwing
+  // ConversionError, the costmap untouched) and returns the window, which is
+  // all a request's diff then reads. One that cannot belong to that map (none
+  // yet, another frame, older than it, a window outside it) is dropped and
+  // the map kept as it was.
+  template <class Apply>
+  void on_update(const std::string& topic, const std_msgs::msg::Header& header, const runtime::MessageInfo& info,
+                 Apply&& apply) {
+    const double stamp = ros_conversions::to_seconds(header.stamp());
+    if (!costmap_) return warn_dropped(topic, info, "an update before any full costmap on " + costmap_topic_);
+    if (header.frame_id() != frame_)
+      return warn_dropped(topic, info,
+                          "an update in frame '" + header.frame_id() + "', the costmap is in '" + frame_ + "'");
+    if (stamp < full_stamp_)
+      return warn_dropped(topic, info,
+                          "an update stamped " + std::to_string(stamp) +
+                              " s, before the full costmap it would patch (" + std::to_string(full_stamp_) +
+                              " s): out of order");
+    try {
+      const CellBox box = apply(*costmap_);
+      snapshots_.add(++revision_, box);
+      stamp_ = std::max(stamp_, stamp);
+    } catch (const ros_conversions::ConversionError& e) {
+      warn_dropped(topic, info, std::string("unusable update: ") + e.what());
     }
   }
 
@@ -185,7 +255,7 @@ class PlannerServer : public runtime::Node {
                                     Cell& goal) const {
     if (!costmap_) {
       if (costmap_error_) return costmap_error_;
-      return RequestError{kNoCostmap, "no_costmap", "no costmap received yet on " + costmap_sub_->topic()};
+      return RequestError{kNoCostmap, "no_costmap", "no costmap received yet on " + costmap_topic_};
     }
     const double age = ros_conversions::to_seconds(ros_conversions::now()) - stamp_;
     if (costmap_timeout_ > 0 && age > costmap_timeout_)
@@ -388,6 +458,11 @@ class PlannerServer : public runtime::Node {
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Path>> path_pub_;
   std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::PlannerStats>> stats_pub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::OccupancyGrid>> costmap_sub_;
+  std::shared_ptr<runtime::Subscription<map_msgs::msg::OccupancyGridUpdate>> grid_updates_sub_;
+  std::shared_ptr<runtime::Subscription<nav2_msgs::msg::Costmap>> raw_sub_;
+  std::shared_ptr<runtime::Subscription<nav2_msgs::msg::CostmapUpdate>> raw_updates_sub_;
+  std::string costmap_topic_;  // the full costmap's (resolved)
+  double full_stamp_ = 0;      // [s] of the last full costmap: an older update is out of order
   std::shared_ptr<runtime::Service<nav_msgs::srv::GetPlan>> service_;
   std::string planner_id_;
   double tolerance_ = 0.5;

@@ -111,6 +111,11 @@ struct PlannerServerParams {
   double costmap_timeout = 5.0;                   ///< [s] older costmaps are stale (0: never)
   std::string costmap_encoding = "nav2_costmap";  ///< "nav2_costmap" or "map" (ros_conversions::OccupancyEncoding)
   std::string costmap_topic = "costmap";
+  /// What costmap_topic carries: "occupancy_grid" (nav_msgs/OccupancyGrid, each one whole),
+  /// "occupancy_grid_updates" (the same, patched by map_msgs/OccupancyGridUpdate on
+  /// <costmap_topic>_updates), "costmap_raw" (nav2_msgs/Costmap, patched by nav2_msgs/CostmapUpdate
+  /// on <costmap_topic>_updates: Nav2's global_costmap/costmap_raw).
+  std::string costmap_type = "occupancy_grid";
   std::string service_name = "plan";
   std::string path_topic = "plan";
   std::string stats_topic = "planner/stats";
@@ -128,8 +133,11 @@ inline PlannerServerParams declare_planner_server_params(const runtime::Paramete
                                   describe("[s] older costmaps are stale (0: never)").range(0.0, 1e6));
   out.costmap_encoding = p.declare("costmap_encoding", out.costmap_encoding,
                                    describe("how occupancy values map back to costs").choices({"nav2_costmap", "map"}));
-  out.costmap_topic =
-      p.declare("costmap_topic", out.costmap_topic, describe("nav_msgs/OccupancyGrid to plan on, latched"));
+  out.costmap_topic = p.declare("costmap_topic", out.costmap_topic, describe("the costmap to plan on, latched"));
+  out.costmap_type =
+      p.declare("costmap_type", out.costmap_type,
+                describe("what costmap_topic carries, and whether update windows come on <costmap_topic>_updates")
+                    .choices({"occupancy_grid", "occupancy_grid_updates", "costmap_raw"}));
   out.service_name = p.declare("service_name", out.service_name, describe("nav_msgs/srv/GetPlan served here"));
   out.path_topic = p.declare("path_topic", out.path_topic, describe("nav_msgs/Path, every answer"));
   out.stats_topic = p.declare("stats_topic", out.stats_topic, describe("alphanav_msgs/PlannerStats, one per request"));

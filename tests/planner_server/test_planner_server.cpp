@@ -4,6 +4,8 @@
 
 #include <alphanav_msgs/msg/PlannerStats.h>
 #include <nav2_msgs/action/ComputePathToPose.h>
+#include <nav2_msgs/msg/Costmap.h>
+#include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/srv/GetPlan.h>
 
@@ -377,5 +379,84 @@ TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and N
   CHECK(run(-40.0, 0.0, 4.0, 2.0, "", true).result().error_code() == 203);
   CHECK(run(0.0, 0.0, 2.0, 0.0, "", true).result().error_code() == 206);   // in the wall
   CHECK(run(0.0, 0.0, 4.0, 2.0, "", false).result().error_code() == 202);  // no /tf here
+  server->stop();
+}
+
+TEST_CASE("planner_server: costmap_raw and its update windows plan as the one full message would") {
+  Harness h;
+  auto raw_pub = h.node.create_publisher<nav2_msgs::msg::Costmap>("/ps_test/costmap_raw", runtime::QoS::latched());
+  auto updates_pub =
+      h.node.create_publisher<nav2_msgs::msg::CostmapUpdate>("/ps_test/costmap_raw_updates", runtime::QoS::latched());
+  planner_core::Costmap costmap = open_costmap();
+  const auto stamp = ros_conversions::now();
+  auto full = [&](const planner_core::Costmap& c) {
+    nav2_msgs::msg::Costmap m;
+    m.header().frame_id("map");
+    m.header().stamp(stamp);
+    m.metadata().size_x(static_cast<std::uint32_t>(c.width));
+    m.metadata().size_y(static_cast<std::uint32_t>(c.height));
+    m.metadata().resolution(static_cast<float>(c.resolution));
+    m.metadata().origin().position().x(c.origin_x);
+    m.metadata().origin().position().y(c.origin_y);
+    m.metadata().origin().orientation().w(1.0);
+    m.data(c.cells);
+    raw_pub->publish(m);
+    if (raw_pub->matched_count() > 0) REQUIRE(raw_pub->wait_for_all_acked(30000ms));
+  };
+  // A window of `c` [cells], stamped `age` s before the full map's stamp when age > 0.
+  auto update = [&](const planner_core::Costmap& c, std::uint32_t x, std::uint32_t y, std::uint32_t w, std::uint32_t hh,
+                    int age = 0) {
+    nav2_msgs::msg::CostmapUpdate u;
+    u.header().frame_id("map");
+    auto t = stamp;
+    t.sec(t.sec() - age);
+    u.header().stamp(t);
+    u.x(x);
+    u.y(y);
+    u.size_x(w);
+    u.size_y(hh);
+    for (std::uint32_t yy = y; yy < y + hh; ++yy)
+      for (std::uint32_t xx = x; xx < x + w; ++xx)
+        u.data().push_back(c.contains({static_cast<int>(xx), static_cast<int>(yy)})
+                               ? c.at({static_cast<int>(xx), static_cast<int>(yy)})
+                               : std::uint8_t{0});
+    updates_pub->publish(u);
+    REQUIRE(updates_pub->wait_for_matched(1, 30000ms));
+    REQUIRE(updates_pub->wait_for_all_acked(30000ms));
+  };
+  full(costmap);
+  auto o = server_options();
+  o.parameters["costmap_type"] = {std::string("costmap_raw"), "test"};
+  o.parameters["costmap_topic"] = {std::string("costmap_raw"), "test"};
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
+  server->start();
+  REQUIRE(h.client->wait_for_service(60s));
+  REQUIRE(raw_pub->wait_for_matched(1, 30000ms));
+  full(costmap);  // acknowledged by the server's reader now
+  h.stats_flowing();
+
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(1).path_cost() == Approx(optimum(costmap, {20, 20}, {100, 60})).epsilon(1e-9));
+  // A wall in one update window: the diff reads that window, and the plan goes round.
+  for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
+  update(costmap, 60, 0, 1, 60);
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  auto s = h.stats_of(2);
+  CHECK(s.reason() == "replan");
+  CHECK(s.changed_cells() == 60);
+  CHECK(s.compared_cells() == 60);  // the window, not the map
+  CHECK(s.path_cost() == Approx(optimum(costmap, {20, 20}, {100, 60})).epsilon(1e-9));
+  // Updates that cannot belong to this map change nothing: a window past its edge, and one older than it.
+  planner_core::Costmap cleared = costmap;
+  for (int y = 0; y < 60; ++y) cleared.at({60, y}) = 0;
+  update(cleared, 118, 0, 4, 2);
+  update(cleared, 60, 0, 1, 60, /*age=*/10);
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(3).reason() == "reuse");
+  // The whole map in one message, equal to what the updates made: nothing differs.
+  full(costmap);
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(4).reason() == "reuse");
+  CHECK(h.stats_of(4).path_cost() == Approx(s.path_cost()).epsilon(1e-12));
   server->stop();
 }

@@ -113,39 +113,48 @@ std::array<std::uint8_t, 101> nav2_inverse() {
 }
 }  // namespace
 
-planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid, OccupancyEncoding encoding) {
+std::uint8_t occupancy_value_to_cost(std::int8_t v, OccupancyEncoding encoding) {
   static const std::array<std::uint8_t, 101> inverse = nav2_inverse();
-  const auto w = grid.info().width(), h = grid.info().height();
+  if (encoding == OccupancyEncoding::kNav2Costmap)
+    return v < 0 ? planner_core::cost::kUnknown : inverse[static_cast<std::size_t>(v)];
+  return planner_core::occupancy_to_cost(v);  // 100 → 254
+}
+
+planner_core::Costmap checked_grid(const GridFields& f, std::uint64_t w, std::uint64_t h, std::size_t values,
+                                   float resolution, const geometry_msgs::msg::Pose& origin) {
+  const std::string msg = f.message;
   // The message carries float32: 0.05f is 0.0500000007, which would put a
   // point at exactly 1.0 m into cell 19 instead of 20. Take the shortest
   // decimal that is the same float (0.05) when there is one.
-  const float res_f = grid.info().resolution();
-  double res = res_f;
-  const double snapped = std::round(static_cast<double>(res_f) * 1e7) / 1e7;
-  if (static_cast<float>(snapped) == res_f) res = snapped;
-  if (w == 0 || h == 0) throw ConversionError("OccupancyGrid info.width/height is 0 (empty map)");
-  if (static_cast<std::uint64_t>(w) * h != grid.data().size())
-    throw ConversionError("OccupancyGrid data has " + std::to_string(grid.data().size()) + " cells, info says " +
+  double res = resolution;
+  const double snapped = std::round(static_cast<double>(resolution) * 1e7) / 1e7;
+  if (static_cast<float>(snapped) == resolution) res = snapped;
+  if (w == 0 || h == 0) throw ConversionError(msg + " " + f.size + " is 0 (empty map)");
+  if (w * h != values)
+    throw ConversionError(msg + " data has " + std::to_string(values) + " cells, " + f.info + " says " +
                           std::to_string(w) + " x " + std::to_string(h));
   if (!(res > 0.0) || !std::isfinite(res))
-    throw ConversionError("OccupancyGrid info.resolution " + std::to_string(res) + " is not > 0");
-  const auto& o = grid.info().origin();
-  if (!std::isfinite(o.position().x()) || !std::isfinite(o.position().y()))
-    throw ConversionError("OccupancyGrid info.origin.position is not finite");
-  const double yaw = yaw_from_quaternion(o.orientation());
+    throw ConversionError(msg + " " + f.info + ".resolution " + std::to_string(res) + " is not > 0");
+  if (!std::isfinite(origin.position().x()) || !std::isfinite(origin.position().y()))
+    throw ConversionError(msg + " " + f.info + ".origin.position is not finite");
+  const double yaw = yaw_from_quaternion(origin.orientation());
   if (std::abs(yaw) > 1e-6)
-    throw ConversionError("OccupancyGrid info.origin is rotated (yaw " + std::to_string(yaw) +
+    throw ConversionError(msg + " " + f.info + ".origin is rotated (yaw " + std::to_string(yaw) +
                           " rad); only axis-aligned grids are supported");
-  planner_core::Costmap c(static_cast<int>(w), static_cast<int>(h), res, o.position().x(), o.position().y());
+  return planner_core::Costmap(static_cast<int>(w), static_cast<int>(h), res, origin.position().x(),
+                               origin.position().y());
+}
+
+planner_core::Costmap to_costmap(const nav_msgs::msg::OccupancyGrid& grid, OccupancyEncoding encoding) {
+  planner_core::Costmap c =
+      checked_grid({"OccupancyGrid", "info", "info.width/height"}, grid.info().width(), grid.info().height(),
+                   grid.data().size(), grid.info().resolution(), grid.info().origin());
   for (std::size_t i = 0; i < c.size(); ++i) {
     const std::int8_t v = grid.data()[i];
     if (v < -1 || v > 100)
       throw ConversionError("OccupancyGrid data[" + std::to_string(i) + "] = " + std::to_string(v) +
                             " is outside -1..100");
-    if (encoding == OccupancyEncoding::kNav2Costmap)
-      c.cells[i] = v < 0 ? planner_core::cost::kUnknown : inverse[static_cast<std::size_t>(v)];
-    else
-      c.cells[i] = planner_core::occupancy_to_cost(v);  // 100 → 254
+    c.cells[i] = occupancy_value_to_cost(v, encoding);
   }
   return c;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <builtin_interfaces/msg/Time.h>
+#include <geometry_msgs/msg/Pose.h>
 #include <geometry_msgs/msg/Quaternion.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <tf2_msgs/msg/TFMessage.h>
@@ -57,6 +58,22 @@ enum class OccupancyEncoding {
   /// 100 → 254, −1 → 255, 1..98 → the smallest cost publishing as v.
   kNav2Costmap,
 };
+
+/// The names a grid message gives its fields, for errors.
+struct GridFields {
+  const char* message;  ///< "OccupancyGrid"
+  const char* info;     ///< "info": where resolution and origin are
+  const char* size;     ///< "info.width/height"
+};
+/// A costmap of w × h cells (all free) with the message's resolution and
+/// origin, after the checks every grid message needs: not empty, `values`
+/// = w · h, resolution > 0 (float32 taken as its shortest decimal), origin
+/// finite and not rotated. Throws ConversionError naming the field.
+planner_core::Costmap checked_grid(const GridFields& fields, std::uint64_t w, std::uint64_t h, std::size_t values,
+                                   float resolution, const geometry_msgs::msg::Pose& origin);
+
+/// One occupancy value (−1..100, checked by the caller) as a cost.
+std::uint8_t occupancy_value_to_cost(std::int8_t v, OccupancyEncoding encoding);
 
 /// An OccupancyGrid as costs. Throws ConversionError for an empty or
 /// inconsistent grid, a non-positive or non-finite resolution, a rotated
