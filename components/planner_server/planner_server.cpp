@@ -21,6 +21,7 @@
 // Parameters: planner_server_params.hpp.
 #include <alphanav_msgs/msg/PlannerStats.h>
 #include <map_msgs/msg/OccupancyGridUpdate.h>
+#include <nav2_msgs/action/ComputePathThroughPoses.h>
 #include <nav2_msgs/action/ComputePathToPose.h>
 #include <nav2_msgs/msg/Costmap.h>
 #include <nav2_msgs/msg/CostmapUpdate.h>
@@ -93,7 +94,12 @@ struct RequestError {
 };
 
 using ComputePathToPose = nav2_msgs::action::ComputePathToPose;
+using ComputePathThroughPoses = nav2_msgs::action::ComputePathThroughPoses;
 namespace nav2_codes = nav2_msgs::action::ComputePathToPose_Result_Constants;
+namespace through_codes = nav2_msgs::action::ComputePathThroughPoses_Result_Constants;
+// ComputePathThroughPoses' codes are ComputePathToPose's + 100 (UNKNOWN 300 … NO_VALID_PATH 308).
+static_assert(through_codes::UNKNOWN == nav2_codes::UNKNOWN + 100 &&
+              through_codes::NO_VALID_PATH == nav2_codes::NO_VALID_PATH + 100);
 
 // A PlannerStats error as Nav2's ComputePathToPose error_code.
 std::uint16_t nav2_error(std::uint8_t stats_error) {
@@ -129,6 +135,7 @@ class PlannerServer : public runtime::Node {
     algorithm_ = algorithm_name(c.algorithm);
     algorithm_code_ = wire_algorithm(c.algorithm);
     policy_.emplace(c);
+    policy_config_ = c;
 
     path_pub_ = create_publisher<nav_msgs::msg::Path>(p.path_topic, runtime::QoS::default_profile());
     stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(p.stats_topic, runtime::QoS::default_profile());
@@ -171,6 +178,13 @@ class PlannerServer : public runtime::Node {
         {[](const runtime::GoalId&, const ComputePathToPose::Goal&) { return true; },
          [this](const runtime::GoalId& id, const ComputePathToPose::Goal& g) { execute(id, g); },
          [this](const runtime::GoalId& id) { return runtime::is_active(action_->state(id)); }},
+        p.action.result_timeout);
+    max_through_poses_ = p.action.max_through_poses;
+    through_action_ = create_action_server<ComputePathThroughPoses>(
+        p.action.through_poses_action_name,
+        {[](const runtime::GoalId&, const ComputePathThroughPoses::Goal&) { return true; },
+         [this](const runtime::GoalId& id, const ComputePathThroughPoses::Goal& g) { execute_through(id, g); },
+         [this](const runtime::GoalId& id) { return runtime::is_active(through_action_->state(id)); }},
         p.action.result_timeout);
     logger().info("serving " + service_->name() + " and " + action_->name() + " (" + algorithm_ + ", policy " +
                   (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_topic_ +
@@ -292,14 +306,17 @@ class PlannerServer : public runtime::Node {
   }
 
   void serve(const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) {
-    plan(req.start(), req.goal(), req.tolerance(), res.plan());
+    plan(*policy_, req.start(), req.goal(), req.tolerance(), res.plan());
   }
 
   // One planning request, GetPlan's or the action's: `path` is the answer
   // (empty on an error), and the stats published say how it went.
-  alphanav_msgs::msg::PlannerStats plan(const geometry_msgs::msg::PoseStamped& start_pose,
+  // `policy`: GetPlan's and ComputePathToPose's one, or a leg's of a
+  // ComputePathThroughPoses goal; `publish_path` false for a leg (the whole
+  // path is published once).
+  alphanav_msgs::msg::PlannerStats plan(ReplanningPolicy& policy, const geometry_msgs::msg::PoseStamped& start_pose,
                                         const geometry_msgs::msg::PoseStamped& goal_pose, double tolerance,
-                                        nav_msgs::msg::Path& path) {
+                                        nav_msgs::msg::Path& path, bool publish_path = true) {
     alphanav_msgs::msg::PlannerStats stats;
     last_planning_ = {};
     stats.header().stamp(ros_conversions::now());
@@ -312,9 +329,9 @@ class PlannerServer : public runtime::Node {
     if (auto error = check(start_pose, goal_pose, tolerance, start, goal)) {
       fail(stats, *error);
     } else {
-      const SnapshotChange change = snapshots_.since(policy_->exact_revision());
+      const SnapshotChange change = snapshots_.since(policy.exact_revision());
       const auto t0 = std::chrono::steady_clock::now();
-      const PolicyResult r = policy_->request(*costmap_, start, goal, tolerance, &change);
+      const PolicyResult r = policy.request(*costmap_, start, goal, tolerance, &change);
       last_planning_ = std::chrono::steady_clock::now() - t0;
       ros_conversions::set_reason(stats, wire_reason(r.stats.reason));
       stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
@@ -341,40 +358,102 @@ class PlannerServer : public runtime::Node {
       }
     }
     stats_pub_->publish(stats);
-    path_pub_->publish(path);
+    if (publish_path) path_pub_->publish(path);
     return stats;
   }
 
-  void execute(const runtime::GoalId& id, const ComputePathToPose::Goal& g) {
-    ComputePathToPose::Result result;
-    if (action_->state(id) == runtime::GoalState::kCanceling) return action_->canceled(id, result);
-    // plan() logs its own errors once per cause; the action's are logged here the same way.
-    const auto abort = [&](std::uint16_t code, const std::string& message, bool logged = false) {
-      result.error_code(code);
-      result.error_msg(message);
-      if (!logged && logged_causes_.insert("action_" + std::to_string(code)).second)
-        logger().warn("compute_path_to_pose goal " + runtime::goal_id_text(id) + " aborted: " + message);
-      action_->abort(id, result);
-    };
-    if (!g.planner_id().empty() && g.planner_id() != planner_id_)
-      return abort(nav2_codes::INVALID_PLANNER,
-                   "planner_id '" + g.planner_id() + "' is not configured (planner_id: '" + planner_id_ + "')");
-    geometry_msgs::msg::PoseStamped start = g.start();
-    if (!g.use_start()) {
-      try {
-        start = robot_pose();
-      } catch (const tf_buffer::TransformError& e) {
-        return abort(nav2_codes::TF_ERROR, std::string("no robot pose for the start: ") + e.what());
-      }
+  // What both actions do first with a goal: ends it CANCELED if a cancel
+  // came before its plan, ABORTED for a planner_id not configured or a start
+  // that /tf cannot give; else true, with `start` set. `code0` is the
+  // action's UNKNOWN code (200 or 300: the others are offsets from it).
+  template <class A>
+  bool begin_goal(runtime::ActionServer<A>& server, const runtime::GoalId& id, const typename A::Goal& g,
+                  std::uint16_t code0, geometry_msgs::msg::PoseStamped& start) {
+    if (server.state(id) == runtime::GoalState::kCanceling) {
+      server.canceled(id, {});
+      return false;
     }
-    const alphanav_msgs::msg::PlannerStats stats = plan(start, g.goal(), tolerance_, result.path());
-    // The planner's own time, as Nav2's planning_time (the policy's request alone).
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(last_planning_);
-    result.planning_time().sec(static_cast<std::int32_t>(ns.count() / 1000000000));
-    result.planning_time().nanosec(static_cast<std::uint32_t>(ns.count() % 1000000000));
+    if (!g.planner_id().empty() && g.planner_id() != planner_id_) {
+      abort_goal(server, id, code0 + 1,
+                 "planner_id '" + g.planner_id() + "' is not configured (planner_id: '" + planner_id_ + "')");
+      return false;
+    }
+    start = g.start();
+    if (g.use_start()) return true;
+    try {
+      start = robot_pose();
+      return true;
+    } catch (const tf_buffer::TransformError& e) {
+      abort_goal(server, id, code0 + 2, std::string("no robot pose for the start: ") + e.what());
+      return false;
+    }
+  }
+
+  // ABORTED with Nav2's error_code and error_msg (and no path). plan() logs
+  // its own errors once per cause (`logged`); the action's are logged here the same way.
+  template <class A>
+  void abort_goal(runtime::ActionServer<A>& server, const runtime::GoalId& id, int code, const std::string& message,
+                  bool logged = false) {
+    typename A::Result result;
+    result.error_code(static_cast<std::uint16_t>(code));
+    result.error_msg(message);
+    if (!logged && logged_causes_.insert(server.name() + std::to_string(code)).second)
+      logger().warn(server.name() + " goal " + runtime::goal_id_text(id) + " aborted: " + message);
+    server.abort(id, result);
+  }
+
+  static builtin_interfaces::msg::Duration to_duration(std::chrono::steady_clock::duration d) {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
+    builtin_interfaces::msg::Duration out;
+    out.sec(static_cast<std::int32_t>(ns / 1000000000));
+    out.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
+    return out;
+  }
+
+  void execute(const runtime::GoalId& id, const ComputePathToPose::Goal& g) {
+    geometry_msgs::msg::PoseStamped start;
+    if (!begin_goal(*action_, id, g, nav2_codes::UNKNOWN, start)) return;
+    ComputePathToPose::Result result;
+    const alphanav_msgs::msg::PlannerStats stats = plan(*policy_, start, g.goal(), tolerance_, result.path());
     if (stats.reason_code() == codes::REASON_ERROR)
-      return abort(nav2_error(stats.error_code()), stats.error_message(), /*logged=*/true);
+      return abort_goal(*action_, id, nav2_error(stats.error_code()), stats.error_message(), /*logged=*/true);
+    result.planning_time(to_duration(last_planning_));  // the planner's own time, as Nav2's planning_time
     action_->succeed(id, result);
+  }
+
+  // One path through the goal's poses in order: leg k from pose k − 1 (the
+  // first from the start) to pose k, each leg with a policy of its own, so a
+  // goal sent again (bt_navigator replans at planner_frequency) repairs or
+  // reuses each leg's D* Lite field as a repeated ComputePathToPose would.
+  void execute_through(const runtime::GoalId& id, const ComputePathThroughPoses::Goal& g) {
+    geometry_msgs::msg::PoseStamped start;
+    if (!begin_goal(*through_action_, id, g, through_codes::UNKNOWN, start)) return;
+    if (g.goals().empty())
+      return abort_goal(*through_action_, id, through_codes::NO_VIAPOINTS_GIVEN, "no poses to plan through");
+    if (g.goals().size() > max_through_poses_)
+      return abort_goal(*through_action_, id, through_codes::UNKNOWN,
+                        std::to_string(g.goals().size()) + " poses, more than max_through_poses " +
+                            std::to_string(max_through_poses_));
+    ComputePathThroughPoses::Result result;
+    while (leg_policies_.size() < g.goals().size())
+      leg_policies_.push_back(std::make_unique<ReplanningPolicy>(policy_config_));
+    std::chrono::steady_clock::duration planning{};
+    auto& poses = result.path().poses();
+    for (std::size_t k = 0; k < g.goals().size(); ++k) {
+      nav_msgs::msg::Path leg;
+      const auto stats =
+          plan(*leg_policies_[k], k == 0 ? start : g.goals()[k - 1], g.goals()[k], tolerance_, leg, false);
+      planning += last_planning_;
+      if (stats.reason_code() == codes::REASON_ERROR)
+        return abort_goal(*through_action_, id, nav2_error(stats.error_code()) + 100,
+                          "pose " + std::to_string(k) + ": " + stats.error_message(), /*logged=*/true);
+      result.path().header() = leg.header();
+      // Each leg after the first begins where the last ended: that pose once.
+      poses.insert(poses.end(), leg.poses().begin() + (k == 0 ? 0 : 1), leg.poses().end());
+    }
+    result.planning_time(to_duration(planning));
+    path_pub_->publish(result.path());
+    through_action_->succeed(id, result);
   }
 
   // The robot's pose in the costmap's frame, from /tf.
@@ -471,6 +550,10 @@ class PlannerServer : public runtime::Node {
   tf_buffer::TransformBuffer tf_;
   TfIntake tf_intake_{*this, tf_};
   std::unique_ptr<runtime::ActionServer<ComputePathToPose>> action_;
+  std::unique_ptr<runtime::ActionServer<ComputePathThroughPoses>> through_action_;
+  PolicyConfig policy_config_;
+  std::vector<std::unique_ptr<ReplanningPolicy>> leg_policies_;  // one per leg of a through-poses goal
+  std::size_t max_through_poses_ = 32;
   std::chrono::steady_clock::duration last_planning_{};  // of the last plan()'s policy request
 };
 

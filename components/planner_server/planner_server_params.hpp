@@ -78,6 +78,8 @@ inline planner_core::PolicyConfig declare_policy_params(const runtime::Parameter
 /// The ComputePathToPose action, as Nav2's planner_server serves it.
 struct ActionParams {
   std::string action_name = "compute_path_to_pose";
+  std::string through_poses_action_name = "compute_path_through_poses";
+  std::size_t max_through_poses = 32;          ///< legs of one ComputePathThroughPoses goal, at most
   std::string planner_id = "GridBased";        ///< the one planner_id a goal may name ("" names it too)
   double result_timeout = 900.0;               ///< [s] a finished goal's result is kept this long
   double tolerance = 0.5;                      ///< [m] goal tolerance (NavFn's GridBased.tolerance)
@@ -90,6 +92,13 @@ inline ActionParams declare_action_params(const runtime::ParameterScope& p) {
   ActionParams out;
   out.action_name = p.declare("action_name", out.action_name,
                               describe("nav2_msgs/action/ComputePathToPose served here (bt_navigator's name)"));
+  out.through_poses_action_name =
+      p.declare("through_poses_action_name", out.through_poses_action_name,
+                describe("nav2_msgs/action/ComputePathThroughPoses served here (bt_navigator's name)"));
+  out.max_through_poses = static_cast<std::size_t>(p.declare<std::int64_t>(
+      "max_through_poses", static_cast<std::int64_t>(out.max_through_poses),
+      describe("poses one ComputePathThroughPoses goal may give (each leg keeps its own planner state)")
+          .range(1.0, 1024.0)));
   out.planner_id =
       p.declare("planner_id", out.planner_id, describe("the planner_id goals name (Nav2's planner_plugins entry)"));
   out.result_timeout =

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <alphanav_msgs/msg/PlannerStats.h>
+#include <nav2_msgs/action/ComputePathThroughPoses.h>
 #include <nav2_msgs/action/ComputePathToPose.h>
 #include <nav2_msgs/msg/Costmap.h>
 #include <nav2_msgs/msg/CostmapUpdate.h>
@@ -125,6 +126,41 @@ runtime::NodeOptions server_options(double costmap_timeout = 5.0) {
 
 double optimum(const planner_core::Costmap& m, planner_core::Cell s, planner_core::Cell g) {
   return planner_core::cost_to_goal(m, {}, g)[m.index(s)];
+}
+
+// An action's client as rclcpp_action's uses the wire: send_goal, then
+// get_result (answered when the goal ends). Goal ids are 1, 2, … in order.
+template <class A>
+struct ActionCaller {
+  std::shared_ptr<runtime::Client<typename A::SendGoal>> send;
+  std::shared_ptr<runtime::Client<typename A::GetResult>> result;
+  std::uint8_t next_id = 1;
+  ActionCaller(runtime::Node& node, const std::string& action)
+      : send(node.create_client<typename A::SendGoal>(action + "/_action/send_goal")),
+        result(node.create_client<typename A::GetResult>(action + "/_action/get_result")) {
+    REQUIRE(send->wait_for_service(60s));
+    REQUIRE(result->wait_for_service(60s));
+  }
+  typename A::GetResult::Response run(const typename A::Goal& goal) {
+    typename A::SendGoal::Request req;
+    runtime::GoalId id{};
+    id[15] = next_id++;
+    req.goal_id(runtime::to_uuid(id));
+    req.goal(goal);
+    REQUIRE(send->call(req, 60000ms).accepted());
+    typename A::GetResult::Request rr;
+    rr.goal_id(req.goal_id());
+    return result->call(rr, 60000ms);
+  }
+};
+
+geometry_msgs::msg::PoseStamped map_pose(double x, double y) {
+  geometry_msgs::msg::PoseStamped p;
+  p.header().frame_id("map");
+  p.pose().position().x(x);
+  p.pose().position().y(y);
+  p.pose().orientation().w(1.0);
+  return p;
 }
 
 }  // namespace
@@ -335,31 +371,17 @@ TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and N
   o.parameters["tolerance"] = {0.0, "test"};
   auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
   server->start();
-  auto send = h.node.create_client<Action::SendGoal>("/ps_test/compute_path_to_pose/_action/send_goal");
-  auto result = h.node.create_client<Action::GetResult>("/ps_test/compute_path_to_pose/_action/get_result");
-  REQUIRE(send->wait_for_service(60s));
-  REQUIRE(result->wait_for_service(60s));
+  ActionCaller<Action> action(h.node, "/ps_test/compute_path_to_pose");
   h.server_has_costmap();
   h.stats_flowing();
-  std::uint8_t next_id = 1;
-  // A goal from (sx, sy) to (gx, gy); its result and the stats of its plan.
+  // A goal from (sx, sy) to (gx, gy).
   auto run = [&](double sx, double sy, double gx, double gy, const std::string& planner_id, bool use_start) {
-    Action::SendGoal::Request req;
-    runtime::GoalId id{};
-    id[15] = next_id++;
-    req.goal_id(runtime::to_uuid(id));
-    req.goal().planner_id(planner_id);
-    req.goal().use_start(use_start);
-    req.goal().start().header().frame_id("map");
-    req.goal().start().pose().position().x(sx);
-    req.goal().start().pose().position().y(sy);
-    req.goal().goal().header().frame_id("map");
-    req.goal().goal().pose().position().x(gx);
-    req.goal().goal().pose().position().y(gy);
-    REQUIRE(send->call(req, 60000ms).accepted());
-    Action::GetResult::Request rr;
-    rr.goal_id(req.goal_id());
-    return result->call(rr, 60000ms);
+    Action::Goal g;
+    g.planner_id(planner_id);
+    g.use_start(use_start);
+    g.start(map_pose(sx, sy));
+    g.goal(map_pose(gx, gy));
+    return action.run(g);
   };
   auto ok = run(0.0, 0.0, 4.0, 2.0, "GridBased", true);
   CHECK(ok.status() == 4);
@@ -458,5 +480,66 @@ TEST_CASE("planner_server: costmap_raw and its update windows plan as the one fu
   h.plan(0.0, 0.0, 4.0, 2.0);
   CHECK(h.stats_of(4).reason() == "reuse");
   CHECK(h.stats_of(4).path_cost() == Approx(s.path_cost()).epsilon(1e-12));
+  server->stop();
+}
+
+TEST_CASE("planner_server: ComputePathThroughPoses plans leg by leg, and a goal sent again reuses each leg") {
+  using Action = nav2_msgs::action::ComputePathThroughPoses;
+  Harness h;
+  auto costmap = open_costmap();
+  for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
+  h.publish(costmap);
+  runtime::NodeOptions o = server_options();
+  o.parameters["tolerance"] = {0.0, "test"};
+  o.parameters["max_through_poses"] = {std::int64_t{3}, "test"};
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
+  server->start();
+  ActionCaller<Action> action(h.node, "/ps_test/compute_path_through_poses");
+  h.server_has_costmap();
+  h.stats_flowing();
+  const auto pose = map_pose;
+  auto run = [&](const std::vector<geometry_msgs::msg::PoseStamped>& goals, const std::string& planner_id = "") {
+    Action::Goal g;
+    g.planner_id(planner_id);
+    g.use_start(true);
+    g.start(pose(0.0, 0.0));
+    g.goals(goals);
+    return action.run(g);
+  };
+  const std::vector<geometry_msgs::msg::PoseStamped> via{pose(1.0, 2.0), pose(4.0, 2.0), pose(4.0, 0.0)};
+  const auto ok = run(via);
+  REQUIRE(ok.status() == 4);
+  CHECK(ok.result().error_code() == 0);
+  const auto& poses = ok.result().path().poses();
+  REQUIRE(poses.size() > 3);
+  CHECK(poses.front().pose().position().x() == Approx(0.0));
+  CHECK(poses.back().pose().position().x() == Approx(4.0));
+  CHECK(poses.back().pose().position().y() == Approx(0.0));
+  // Through each pose, each once (the legs joined without repeating their ends).
+  for (const auto& v : via) {
+    int hits = 0;
+    for (const auto& q : poses)
+      hits += std::hypot(q.pose().position().x() - v.pose().position().x(),
+                         q.pose().position().y() - v.pose().position().y()) < 1e-9;
+    CHECK(hits == 1);
+  }
+  // One request per leg, each optimal: from (0, 0), then from each pose to the next.
+  const planner_core::Cell cells[] = {{20, 20}, {40, 60}, {100, 60}, {100, 20}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto s = h.stats_of(k + 1);
+    CHECK(s.reason() == "initial");
+    CHECK(s.path_cost() == Approx(optimum(costmap, cells[k], cells[k + 1])).epsilon(1e-9));
+  }
+  // The same goal again (bt_navigator replanning): every leg is its policy's reuse.
+  REQUIRE(run(via).status() == 4);
+  for (std::size_t k = 4; k <= 6; ++k) CHECK(h.stats_of(k).reason() == "reuse");
+  const auto none = run({});
+  CHECK(none.status() == 6);
+  CHECK(none.result().error_code() == 309);  // NO_VIAPOINTS_GIVEN
+  CHECK(run(via, "AStar").result().error_code() == 301);
+  CHECK(run({pose(1, 1), pose(2, 1), pose(3, 1), pose(4, 1)}).result().error_code() == 300);  // over max_through_poses
+  const auto wall = run({pose(1.0, 2.0), pose(2.0, 0.0)});  // the second pose is in the wall
+  CHECK(wall.result().error_code() == 306);
+  CHECK_THAT(wall.result().error_msg(), Catch::StartsWith("pose 1: "));
   server->stop();
 }
