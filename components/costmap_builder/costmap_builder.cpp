@@ -1,7 +1,10 @@
 // costmap_builder: turns depth images into the costmap the planner uses.
 // Layers: static (the latched `map`, optional), obstacles from depth, Nav2's
 // inflation. Publishes `costmap` (nav_msgs/OccupancyGrid, latched, Nav2's
-// value conversion, frame `global_frame`) at `publish_frequency`.
+// value conversion, frame `global_frame`) and `costmap_raw` (nav2_msgs/Costmap,
+// the raw costs) at `publish_frequency`; with always_send_full_costmap false,
+// between whole maps the changed window on `costmap_updates` and
+// `costmap_raw_updates`, as Nav2's Costmap2DPublisher.
 //
 // Inputs: depth as realsense-ros publishes it (16UC1 mm or 32FC1 m) with its
 // camera_info; the robot pose from /tf (map → odom → base_link) or an
@@ -9,6 +12,9 @@
 // Parameters: costmap_builder_params.hpp. Frames that
 // cannot be used are dropped with one rate-limited log line each and counted.
 #include <alphanav_msgs/msg/CostmapStats.h>
+#include <map_msgs/msg/OccupancyGridUpdate.h>
+#include <nav2_msgs/msg/Costmap.h>
+#include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/CameraInfo.h>
@@ -22,7 +28,9 @@
 #include <optional>
 
 #include "alphanav/costmap_2d/costmap_layers.hpp"
+#include "alphanav/planner_core/snapshot_history.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/ros_conversions/message_checks.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
@@ -59,6 +67,14 @@ class CostmapBuilder : public runtime::Node {
           p.map_topic, runtime::QoS::latched(), [this](const nav_msgs::msg::OccupancyGrid& m) { on_map(m); });
     }
     costmap_pub_ = create_publisher<nav_msgs::msg::OccupancyGrid>(p.costmap_topic, runtime::QoS::latched());
+    raw_pub_ = create_publisher<nav2_msgs::msg::Costmap>(p.costmap_topic + "_raw", runtime::QoS::latched());
+    always_full_ = p.always_send_full_costmap;
+    if (!always_full_) {
+      updates_pub_ =
+          create_publisher<map_msgs::msg::OccupancyGridUpdate>(p.costmap_topic + "_updates", runtime::QoS::latched());
+      raw_updates_pub_ =
+          create_publisher<nav2_msgs::msg::CostmapUpdate>(p.costmap_topic + "_raw_updates", runtime::QoS::latched());
+    }
     stats_pub_ =
         create_publisher<alphanav_msgs::msg::CostmapStats>(p.costmap_topic + "/stats", runtime::QoS::default_profile());
     info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
@@ -108,6 +124,7 @@ class CostmapBuilder : public runtime::Node {
       logger().info("static map " + std::to_string(map.width) + " x " + std::to_string(map.height) + " at " +
                     std::to_string(map.resolution) + " m/cell");
       changed_ = true;
+      full_due_ = true;  // a new static map: its geometry may have changed
     } catch (const ros_conversions::ConversionError& e) {
       logger().error(std::string("ignoring the map: ") + e.what());
     }
@@ -220,7 +237,10 @@ class CostmapBuilder : public runtime::Node {
     update_ms_max_ = std::max(update_ms_max_, ms);
     ++frames_used_;
     last_frame_ = runtime::node_clock::now_s();
-    if (!box.empty()) changed_ = true;
+    if (!box.empty()) {
+      changed_ = true;
+      pending_ = planner_core::box_union(pending_, box);
+    }
   }
 
   void publish() {
@@ -231,18 +251,42 @@ class CostmapBuilder : public runtime::Node {
                      "no usable depth frame for " + std::to_string(depth_timeout_) + " s: costmap not refreshed");
       return;
     }
+    const auto stamp = ros_conversions::now();
+    std::shared_ptr<const Costmap> snap;
     if (changed_ || !published_once_) {
-      auto snap = layers_->snapshot();
-      {
-        std::lock_guard<std::mutex> lock(snapshot_mutex_);
-        snapshot_ = snap;
-      }
-      message_ = ros_conversions::to_occupancy_grid(*snap, global_frame_, ros_conversions::now());
-      changed_ = false;
+      snap = layers_->snapshot();
+      std::lock_guard<std::mutex> lock(snapshot_mutex_);
+      snapshot_ = snap;
     } else {
-      message_.header().stamp(ros_conversions::now());  // unchanged costs, fresh stamp: not stale
+      std::lock_guard<std::mutex> lock(snapshot_mutex_);
+      snap = snapshot_;
     }
-    costmap_pub_->publish(message_);
+    // A reader that joined since the last publish needs the whole map (an
+    // update patches what it never got).
+    const std::size_t readers = costmap_pub_->matched_count() + raw_pub_->matched_count();
+    const bool full = always_full_ || !published_once_ || full_due_ || readers > full_readers_ ||
+                      (pending_.empty() && last_window_.empty());
+    full_readers_ = readers;
+    if (full) {
+      if (changed_ || !published_once_ || grid_stale_)
+        message_ = ros_conversions::to_occupancy_grid(*snap, global_frame_, stamp);
+      grid_stale_ = false;
+      message_.header().stamp(stamp);  // unchanged costs, fresh stamp: not stale
+      costmap_pub_->publish(message_);
+      raw_pub_->publish(ros_conversions::to_costmap_raw(*snap, global_frame_, stamp));
+      full_due_ = false;
+      last_window_ = {};
+    } else {
+      // The window that changed, or (nothing changed) the last one again,
+      // fresh-stamped: its readers' costmap does not go stale.
+      if (!pending_.empty()) last_window_ = pending_;
+      updates_pub_->publish(ros_conversions::to_occupancy_grid_update(*snap, last_window_, global_frame_, stamp));
+      raw_updates_pub_->publish(ros_conversions::to_costmap_update(*snap, last_window_, global_frame_, stamp));
+      message_.header().stamp(stamp);         // the header the stats carry
+      grid_stale_ = grid_stale_ || changed_;  // the next whole map is made anew
+    }
+    pending_ = {};
+    changed_ = false;
     published_once_ = true;
     alphanav_msgs::msg::CostmapStats st;
     st.header() = message_.header();
@@ -282,6 +326,13 @@ class CostmapBuilder : public runtime::Node {
   std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_sub_, tf_static_sub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::Odometry>> odom_sub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::OccupancyGrid>> costmap_pub_;
+  std::shared_ptr<runtime::Publisher<nav2_msgs::msg::Costmap>> raw_pub_;
+  std::shared_ptr<runtime::Publisher<map_msgs::msg::OccupancyGridUpdate>> updates_pub_;
+  std::shared_ptr<runtime::Publisher<nav2_msgs::msg::CostmapUpdate>> raw_updates_pub_;
+  bool always_full_ = true, full_due_ = false, grid_stale_ = false;
+  planner_core::CellBox pending_;      // changed since the last publish
+  planner_core::CellBox last_window_;  // the last update's window (empty after a whole map)
+  std::size_t full_readers_ = 0;       // readers of the whole map at the last publish
   std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::CostmapStats>> stats_pub_;
   std::unique_ptr<runtime::Timer> publish_timer_;
 };

@@ -106,6 +106,11 @@ struct CostmapBuilderParams {
   double publish_frequency = 1.0;  ///< [Hz]
   double depth_timeout = 0.0;      ///< [s] 0: off
   std::string costmap_topic = "costmap";
+  /// Nav2's always_send_full_costmap: true, every publish is the whole map
+  /// (costmap and costmap_raw); false, whole only when the map is new, its
+  /// geometry changed or a reader of it joined, else the window that changed
+  /// since the last publish on <costmap_topic>_updates and <costmap_topic>_raw_updates.
+  bool always_send_full_costmap = true;
 };
 
 /// Keys that moved when the layers' parameters went under their layer:
@@ -153,7 +158,12 @@ inline CostmapBuilderParams declare_costmap_builder_params(const runtime::Parame
       "depth_timeout", out.depth_timeout,
       describe("no usable depth for this long: stop refreshing the costmap so planners see it stale [s] (0: off)")
           .range(0.0, 1e4));
-  out.costmap_topic = p.declare("costmap_topic", out.costmap_topic, describe("nav_msgs/OccupancyGrid, latched"));
+  out.costmap_topic = p.declare("costmap_topic", out.costmap_topic,
+                                describe("nav_msgs/OccupancyGrid, latched (and nav2_msgs/Costmap on <topic>_raw)"));
+  out.always_send_full_costmap =
+      p.declare("always_send_full_costmap", out.always_send_full_costmap,
+                describe("every publish the whole map; false: the changed window on <topic>_updates and "
+                         "<topic>_raw_updates"));
   out.max_map_cells = static_cast<std::size_t>(p.declare<std::int64_t>(
       "max_map_cells", static_cast<std::int64_t>(out.max_map_cells),
       describe("[cells] refuse a bigger grid (width x height / resolution^2)").range(1.0, 4e9)));

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <geometry_msgs/msg/TransformStamped.h>
+#include <nav2_msgs/msg/Costmap.h>
+#include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/CameraInfo.h>
@@ -14,12 +16,14 @@
 #include <filesystem>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "../sim_world/synthetic_depth.hpp"
 #include "../support/wait_until.hpp"
 #include "alphanav/planner_core/costmap.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/launch.hpp"
@@ -306,4 +310,58 @@ TEST_CASE("every launch file in params/ configures its costmap_builder with decl
     }
   }
   CHECK(checked >= 7);
+}
+
+TEST_CASE("costmap_builder without always_send_full_costmap: a whole costmap_raw, then the changed windows") {
+  auto o = builder_options();
+  o.parameters["always_send_full_costmap"] = {false, "test"};
+  // A reader on the raw pair, as planner_server's costmap_type costmap_raw: the
+  // whole map resets, each update patches its window.
+  runtime::Node reader{{"raw_listener", "/", {}, {}, std::make_shared<runtime::Context>()}};
+  std::mutex m;
+  std::optional<planner_core::Costmap> map;
+  std::size_t fulls = 0, updates = 0, largest_update = 0;
+  auto full_sub = reader.create_subscription<nav2_msgs::msg::Costmap>("/test_cb/costmap_raw", runtime::QoS::latched(),
+                                                                      [&](const nav2_msgs::msg::Costmap& c) {
+                                                                        std::lock_guard<std::mutex> lock(m);
+                                                                        map = ros_conversions::to_costmap(c);
+                                                                        ++fulls;
+                                                                      });
+  auto update_sub = reader.create_subscription<nav2_msgs::msg::CostmapUpdate>(
+      "/test_cb/costmap_raw_updates", runtime::QoS::latched(), [&](const nav2_msgs::msg::CostmapUpdate& u) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!map) return;
+        ros_conversions::apply_update(*map, u);
+        ++updates;
+        largest_update = std::max<std::size_t>(largest_update, u.data().size());
+      });
+  reader.start();
+  auto builder = runtime::ComponentRegistry::instance().create("costmap_builder", o);
+  builder->start();
+  Feeder feed;
+  const auto k = testing::d435();
+  const auto cam = testing::camera_pose(0, 0, 0);
+  const auto with_box = testing::render(k, cam, {{{1.0, -0.1, 0.0}, {1.2, 0.1, 0.2}}});
+  auto lethal_at_box = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    if (!map || updates == 0) return false;
+    const auto cell = map->world_to_cell(1.02, 0.0);
+    return cell && map->at(*cell) == planner_core::cost::kLethal;
+  };
+  const bool marked = test::repeat_until(
+      [&] {
+        const auto stamp = ros_conversions::now();
+        feed.send_tf(stamp, 0.0);
+        feed.send_frame(with_box, stamp);
+      },
+      lethal_at_box, 100ms, 60s);
+  CHECK(marked);
+  {
+    std::lock_guard<std::mutex> lock(m);
+    CHECK(fulls >= 1);
+    CHECK(updates >= 1);
+    CHECK(largest_update < map->size());  // windows, not the map again
+  }
+  builder->stop();
+  reader.stop();
 }

@@ -25,6 +25,68 @@ planner_core::CellBox checked_window(const planner_core::Costmap& map, std::int6
 }
 }  // namespace
 
+nav2_msgs::msg::Costmap to_costmap_raw(const planner_core::Costmap& map, const std::string& frame_id,
+                                       const builtin_interfaces::msg::Time& stamp) {
+  nav2_msgs::msg::Costmap m;
+  m.header().frame_id(frame_id);
+  m.header().stamp(stamp);
+  auto& md = m.metadata();
+  md.update_time(stamp);
+  md.resolution(static_cast<float>(map.resolution));
+  md.size_x(static_cast<std::uint32_t>(map.width));
+  md.size_y(static_cast<std::uint32_t>(map.height));
+  md.origin().position().x(map.origin_x);
+  md.origin().position().y(map.origin_y);
+  md.origin().orientation().w(1.0);
+  m.data(map.cells);
+  return m;
+}
+
+namespace {
+template <class T, class Value>
+void window_header(T& u, const planner_core::CellBox& box, const std::string& frame_id,
+                   const builtin_interfaces::msg::Time& stamp, std::vector<Value>& data,
+                   const planner_core::Costmap& map, Value (*convert)(std::uint8_t)) {
+  u.header().frame_id(frame_id);
+  u.header().stamp(stamp);
+  data.clear();
+  data.reserve(static_cast<std::size_t>(box.x1 - box.x0 + 1) * static_cast<std::size_t>(box.y1 - box.y0 + 1));
+  for (int y = box.y0; y <= box.y1; ++y)
+    for (int x = box.x0; x <= box.x1; ++x) data.push_back(convert(map.at({x, y})));
+}
+std::uint8_t raw_cost(std::uint8_t c) {
+  return c;
+}
+std::int8_t occupancy(std::uint8_t c) {
+  return planner_core::cost_to_occupancy(c);
+}
+}  // namespace
+
+nav2_msgs::msg::CostmapUpdate to_costmap_update(const planner_core::Costmap& map, const planner_core::CellBox& box,
+                                                const std::string& frame_id,
+                                                const builtin_interfaces::msg::Time& stamp) {
+  nav2_msgs::msg::CostmapUpdate u;
+  u.x(static_cast<std::uint32_t>(box.x0));
+  u.y(static_cast<std::uint32_t>(box.y0));
+  u.size_x(static_cast<std::uint32_t>(box.x1 - box.x0 + 1));
+  u.size_y(static_cast<std::uint32_t>(box.y1 - box.y0 + 1));
+  window_header(u, box, frame_id, stamp, u.data(), map, &raw_cost);
+  return u;
+}
+
+map_msgs::msg::OccupancyGridUpdate to_occupancy_grid_update(const planner_core::Costmap& map,
+                                                            const planner_core::CellBox& box,
+                                                            const std::string& frame_id,
+                                                            const builtin_interfaces::msg::Time& stamp) {
+  map_msgs::msg::OccupancyGridUpdate u;
+  u.x(box.x0);
+  u.y(box.y0);
+  u.width(static_cast<std::uint32_t>(box.x1 - box.x0 + 1));
+  u.height(static_cast<std::uint32_t>(box.y1 - box.y0 + 1));
+  window_header(u, box, frame_id, stamp, u.data(), map, &occupancy);
+  return u;
+}
+
 planner_core::Costmap to_costmap(const nav2_msgs::msg::Costmap& m) {
   const auto& md = m.metadata();
   planner_core::Costmap c = checked_grid({"Costmap", "metadata", "metadata.size_x/size_y"}, md.size_x(), md.size_y(),

@@ -16,6 +16,19 @@
 
 namespace alphanav::ros_conversions {
 
+/// A costmap as Nav2's costmap_raw (the raw costs).
+nav2_msgs::msg::Costmap to_costmap_raw(const planner_core::Costmap& map, const std::string& frame_id,
+                                       const builtin_interfaces::msg::Time& stamp);
+/// The window `box` [cells] of `map` as the two update messages Nav2
+/// publishes: raw costs, and occupancy values (Nav2's cost → occupancy table).
+nav2_msgs::msg::CostmapUpdate to_costmap_update(const planner_core::Costmap& map, const planner_core::CellBox& box,
+                                                const std::string& frame_id,
+                                                const builtin_interfaces::msg::Time& stamp);
+map_msgs::msg::OccupancyGridUpdate to_occupancy_grid_update(const planner_core::Costmap& map,
+                                                            const planner_core::CellBox& box,
+                                                            const std::string& frame_id,
+                                                            const builtin_interfaces::msg::Time& stamp);
+
 /// costmap_raw as costs, cell for cell. Throws ConversionError (naming the
 /// field) for an empty or inconsistent map, a resolution that is not > 0, a
 /// non-finite or rotated origin.
