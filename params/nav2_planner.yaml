@@ -1,7 +1,8 @@
 # alphanav run params/nav2_planner.yaml
 # The planner as Nav2's planner_server answers bt_navigator: the
 # nav2_msgs/action/ComputePathToPose action on /compute_path_to_pose (and
-# GetPlan on /plan), planner_id GridBased (D* Lite with the diff policy),
+# GetPlan on /plan), planner_plugins GridBased (D* Lite with the diff policy, also
+# GetPlan's) and AStar (A*, the same policy), and ComputePathThroughPoses,
 # goal tolerance 0.5 m as NavFn's, results kept 900 s. A goal with
 # use_start: false starts at base_link's pose in the costmap's frame (/tf).
 #   ros2 action send_goal /compute_path_to_pose nav2_msgs/action/ComputePathToPose \
@@ -19,5 +20,6 @@ components:
       - {publish_frequency: 1.0}
   - type: planner_server
     parameters:
-      - {algorithm: dstar_lite, policy: diff, action_name: compute_path_to_pose, planner_id: GridBased,
+      - {algorithm: dstar_lite, policy: diff, action_name: compute_path_to_pose,
+         planner_plugins: [GridBased, AStar], GridBased: {algorithm: dstar_lite}, AStar: {algorithm: astar},
          tolerance: 0.5, action_server_result_timeout: 900.0, robot_base_frame: base_link}

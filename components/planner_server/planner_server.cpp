@@ -126,16 +126,18 @@ class PlannerServer : public runtime::Node {
  public:
   explicit PlannerServer(runtime::NodeOptions options) : Node(std::move(options)) {
     const PlannerServerParams p = declare_planner_server_params(parameters().scope());
-    PolicyConfig c = p.policy;
-    c.limits.cancel = &stop_requested();  // stopping ends a search in progress instead of waiting for it
+    std::string described;
+    for (const PlannerPlugin& plugin : p.planners) {
+      Planner planner{plugin.id, plugin.policy, nullptr, {}};
+      planner.config.limits.cancel = &stop_requested();  // stopping ends a search in progress
+      planner.policy = std::make_unique<ReplanningPolicy>(planner.config);
+      described += (described.empty() ? "" : ", ") + plugin.id + ": " + algorithm_name(plugin.policy.algorithm);
+      planners_.push_back(std::move(planner));
+    }
     max_cells_ = p.max_map_cells;
     costmap_timeout_ = p.costmap_timeout;
     encoding_ = p.costmap_encoding == "map" ? ros_conversions::OccupancyEncoding::kMap
                                             : ros_conversions::OccupancyEncoding::kNav2Costmap;
-    algorithm_ = algorithm_name(c.algorithm);
-    algorithm_code_ = wire_algorithm(c.algorithm);
-    policy_.emplace(c);
-    policy_config_ = c;
 
     path_pub_ = create_publisher<nav_msgs::msg::Path>(p.path_topic, runtime::QoS::default_profile());
     stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(p.stats_topic, runtime::QoS::default_profile());
@@ -168,7 +170,6 @@ class PlannerServer : public runtime::Node {
     service_ = create_service<nav_msgs::srv::GetPlan>(
         p.service_name,
         [this](const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) { serve(req, res); });
-    planner_id_ = p.action.planner_id;
     tolerance_ = p.action.tolerance;
     base_frame_ = p.action.robot_base_frame;
     transform_tolerance_ = p.action.transform_tolerance;
@@ -186,9 +187,9 @@ class PlannerServer : public runtime::Node {
          [this](const runtime::GoalId& id, const ComputePathThroughPoses::Goal& g) { execute_through(id, g); },
          [this](const runtime::GoalId& id) { return runtime::is_active(through_action_->state(id)); }},
         p.action.result_timeout);
-    logger().info("serving " + service_->name() + " and " + action_->name() + " (" + algorithm_ + ", policy " +
-                  (c.always_plan ? "always" : "diff") + ") on costmaps from " + costmap_topic_ +
-                  (p.costmap_type == "occupancy_grid" ? "" : " and its updates"));
+    logger().info("serving " + service_->name() + ", " + action_->name() + " and " + through_action_->name() + " (" +
+                  described + "; policy " + (p.policy.always_plan ? "always" : "diff") + ") on costmaps from " +
+                  costmap_topic_ + (p.costmap_type == "occupancy_grid" ? "" : " and its updates"));
   }
 
  private:
@@ -306,7 +307,7 @@ class PlannerServer : public runtime::Node {
   }
 
   void serve(const nav_msgs::srv::GetPlan::Request& req, nav_msgs::srv::GetPlan::Response& res) {
-    plan(*policy_, req.start(), req.goal(), req.tolerance(), res.plan());
+    plan(*planners_.front().policy, req.start(), req.goal(), req.tolerance(), res.plan());  // the first planner
   }
 
   // One planning request, GetPlan's or the action's: `path` is the answer
@@ -322,7 +323,8 @@ class PlannerServer : public runtime::Node {
     stats.header().stamp(ros_conversions::now());
     stats.header().frame_id(frame_);
     stats.request_id(++requests_);
-    ros_conversions::set_algorithm(stats, algorithm_code_);
+    const std::uint8_t algorithm_code = wire_algorithm(policy.config().algorithm);
+    ros_conversions::set_algorithm(stats, algorithm_code);
     path.header().frame_id(frame_);
     path.header().stamp(stats.header().stamp());
     Cell start, goal;
@@ -343,10 +345,10 @@ class PlannerServer : public runtime::Node {
       stats.search_us(r.stats.search_us);
       stats.extract_us(r.stats.extract_us);
       if (r.stats.reason == Reason::kReplan)
-        ros_conversions::set_repair(stats, r.stats.fallback                                 ? codes::REPAIR_NEW_PLAN
-                                           : r.stats.guided                                 ? codes::REPAIR_GUIDED
-                                           : algorithm_code_ == codes::ALGORITHM_DSTAR_LITE ? codes::REPAIR_DSTAR_LITE
-                                                                                            : codes::REPAIR_SEARCH);
+        ros_conversions::set_repair(stats, r.stats.fallback                                ? codes::REPAIR_NEW_PLAN
+                                           : r.stats.guided                                ? codes::REPAIR_GUIDED
+                                           : algorithm_code == codes::ALGORITHM_DSTAR_LITE ? codes::REPAIR_DSTAR_LITE
+                                                                                           : codes::REPAIR_SEARCH);
       if (r.stats.reason == Reason::kError) {
         fail(stats,
              {ros_conversions::wire_error(r.stats.error), error_code_name(r.stats.error), r.stats.error_message});
@@ -362,30 +364,52 @@ class PlannerServer : public runtime::Node {
     return stats;
   }
 
+  struct Planner {
+    std::string id;
+    PolicyConfig config;
+    std::unique_ptr<ReplanningPolicy> policy;             // GetPlan's (the first planner's) and ComputePathToPose's
+    std::vector<std::unique_ptr<ReplanningPolicy>> legs;  // ComputePathThroughPoses': one per leg
+  };
+
+  // The planner a goal's planner_id names: as Nav2, an empty one names the
+  // only planner there is; nullptr, with `why`, when none.
+  Planner* find_planner(const std::string& id, std::string& why) {
+    std::string ids;
+    for (Planner& p : planners_) {
+      if (p.id == id || (id.empty() && planners_.size() == 1)) return &p;
+      ids += (ids.empty() ? "" : ", ") + p.id;
+    }
+    why = id.empty()
+              ? "planner_id is empty and " + std::to_string(planners_.size()) + " planners are configured (" + ids + ")"
+              : "planner_id '" + id + "' is not configured (planner_plugins: " + ids + ")";
+    return nullptr;
+  }
+
   // What both actions do first with a goal: ends it CANCELED if a cancel
   // came before its plan, ABORTED for a planner_id not configured or a start
-  // that /tf cannot give; else true, with `start` set. `code0` is the
+  // that /tf cannot give; else the planner, with `start` set. `code0` is the
   // action's UNKNOWN code (200 or 300: the others are offsets from it).
   template <class A>
-  bool begin_goal(runtime::ActionServer<A>& server, const runtime::GoalId& id, const typename A::Goal& g,
-                  std::uint16_t code0, geometry_msgs::msg::PoseStamped& start) {
+  Planner* begin_goal(runtime::ActionServer<A>& server, const runtime::GoalId& id, const typename A::Goal& g,
+                      std::uint16_t code0, geometry_msgs::msg::PoseStamped& start) {
     if (server.state(id) == runtime::GoalState::kCanceling) {
       server.canceled(id, {});
-      return false;
+      return nullptr;
     }
-    if (!g.planner_id().empty() && g.planner_id() != planner_id_) {
-      abort_goal(server, id, code0 + 1,
-                 "planner_id '" + g.planner_id() + "' is not configured (planner_id: '" + planner_id_ + "')");
-      return false;
+    std::string why;
+    Planner* planner = find_planner(g.planner_id(), why);
+    if (planner == nullptr) {
+      abort_goal(server, id, code0 + 1, why);
+      return nullptr;
     }
     start = g.start();
-    if (g.use_start()) return true;
+    if (g.use_start()) return planner;
     try {
       start = robot_pose();
-      return true;
+      return planner;
     } catch (const tf_buffer::TransformError& e) {
       abort_goal(server, id, code0 + 2, std::string("no robot pose for the start: ") + e.what());
-      return false;
+      return nullptr;
     }
   }
 
@@ -412,9 +436,10 @@ class PlannerServer : public runtime::Node {
 
   void execute(const runtime::GoalId& id, const ComputePathToPose::Goal& g) {
     geometry_msgs::msg::PoseStamped start;
-    if (!begin_goal(*action_, id, g, nav2_codes::UNKNOWN, start)) return;
+    Planner* planner = begin_goal(*action_, id, g, nav2_codes::UNKNOWN, start);
+    if (planner == nullptr) return;
     ComputePathToPose::Result result;
-    const alphanav_msgs::msg::PlannerStats stats = plan(*policy_, start, g.goal(), tolerance_, result.path());
+    const alphanav_msgs::msg::PlannerStats stats = plan(*planner->policy, start, g.goal(), tolerance_, result.path());
     if (stats.reason_code() == codes::REASON_ERROR)
       return abort_goal(*action_, id, nav2_error(stats.error_code()), stats.error_message(), /*logged=*/true);
     result.planning_time(to_duration(last_planning_));  // the planner's own time, as Nav2's planning_time
@@ -427,7 +452,8 @@ class PlannerServer : public runtime::Node {
   // reuses each leg's D* Lite field as a repeated ComputePathToPose would.
   void execute_through(const runtime::GoalId& id, const ComputePathThroughPoses::Goal& g) {
     geometry_msgs::msg::PoseStamped start;
-    if (!begin_goal(*through_action_, id, g, through_codes::UNKNOWN, start)) return;
+    Planner* planner = begin_goal(*through_action_, id, g, through_codes::UNKNOWN, start);
+    if (planner == nullptr) return;
     if (g.goals().empty())
       return abort_goal(*through_action_, id, through_codes::NO_VIAPOINTS_GIVEN, "no poses to plan through");
     if (g.goals().size() > max_through_poses_)
@@ -435,14 +461,14 @@ class PlannerServer : public runtime::Node {
                         std::to_string(g.goals().size()) + " poses, more than max_through_poses " +
                             std::to_string(max_through_poses_));
     ComputePathThroughPoses::Result result;
-    while (leg_policies_.size() < g.goals().size())
-      leg_policies_.push_back(std::make_unique<ReplanningPolicy>(policy_config_));
+    while (planner->legs.size() < g.goals().size())
+      planner->legs.push_back(std::make_unique<ReplanningPolicy>(planner->config));
     std::chrono::steady_clock::duration planning{};
     auto& poses = result.path().poses();
     for (std::size_t k = 0; k < g.goals().size(); ++k) {
       nav_msgs::msg::Path leg;
       const auto stats =
-          plan(*leg_policies_[k], k == 0 ? start : g.goals()[k - 1], g.goals()[k], tolerance_, leg, false);
+          plan(*planner->legs[k], k == 0 ? start : g.goals()[k - 1], g.goals()[k], tolerance_, leg, false);
       planning += last_planning_;
       if (stats.reason_code() == codes::REASON_ERROR)
         return abort_goal(*through_action_, id, nav2_error(stats.error_code()) + 100,
@@ -520,9 +546,7 @@ class PlannerServer : public runtime::Node {
     return len;
   }
 
-  std::optional<ReplanningPolicy> policy_;
-  std::string algorithm_;
-  std::uint8_t algorithm_code_ = codes::ALGORITHM_UNKNOWN;
+  std::vector<Planner> planners_;  // planner_plugins, in order
   std::size_t max_cells_ = 0;
   double costmap_timeout_ = 5.0;
   ros_conversions::OccupancyEncoding encoding_ = ros_conversions::OccupancyEncoding::kNav2Costmap;
@@ -543,7 +567,6 @@ class PlannerServer : public runtime::Node {
   std::string costmap_topic_;  // the full costmap's (resolved)
   double full_stamp_ = 0;      // [s] of the last full costmap: an older update is out of order
   std::shared_ptr<runtime::Service<nav_msgs::srv::GetPlan>> service_;
-  std::string planner_id_;
   double tolerance_ = 0.5;
   std::string base_frame_;
   double transform_tolerance_ = 0.5;
@@ -551,8 +574,6 @@ class PlannerServer : public runtime::Node {
   TfIntake tf_intake_{*this, tf_};
   std::unique_ptr<runtime::ActionServer<ComputePathToPose>> action_;
   std::unique_ptr<runtime::ActionServer<ComputePathThroughPoses>> through_action_;
-  PolicyConfig policy_config_;
-  std::vector<std::unique_ptr<ReplanningPolicy>> leg_policies_;  // one per leg of a through-poses goal
   std::size_t max_through_poses_ = 32;
   std::chrono::steady_clock::duration last_planning_{};  // of the last plan()'s policy request
 };

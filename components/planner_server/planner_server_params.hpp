@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "alphanav/planner_core/replanning_policy.hpp"
 #include "alphanav/runtime/parameters.hpp"
@@ -80,7 +81,6 @@ struct ActionParams {
   std::string action_name = "compute_path_to_pose";
   std::string through_poses_action_name = "compute_path_through_poses";
   std::size_t max_through_poses = 32;          ///< legs of one ComputePathThroughPoses goal, at most
-  std::string planner_id = "GridBased";        ///< the one planner_id a goal may name ("" names it too)
   double result_timeout = 900.0;               ///< [s] a finished goal's result is kept this long
   double tolerance = 0.5;                      ///< [m] goal tolerance (NavFn's GridBased.tolerance)
   std::string robot_base_frame = "base_link";  ///< the start when a goal's use_start is false
@@ -99,8 +99,6 @@ inline ActionParams declare_action_params(const runtime::ParameterScope& p) {
       "max_through_poses", static_cast<std::int64_t>(out.max_through_poses),
       describe("poses one ComputePathThroughPoses goal may give (each leg keeps its own planner state)")
           .range(1.0, 1024.0)));
-  out.planner_id =
-      p.declare("planner_id", out.planner_id, describe("the planner_id goals name (Nav2's planner_plugins entry)"));
   out.result_timeout =
       p.declare("action_server_result_timeout", out.result_timeout,
                 describe("[s] how long a finished goal's result is kept for get_result").range(0.0, 1e7));
@@ -110,6 +108,35 @@ inline ActionParams declare_action_params(const runtime::ParameterScope& p) {
   out.transform_tolerance =
       p.declare("transform_tolerance", out.transform_tolerance,
                 describe("[s] max age of the costmap frame -> robot_base_frame transform").range(0.0, 1e3));
+  return out;
+}
+
+/// Nav2's planner_plugins: the planner_ids a goal may name, in order, each
+/// with `<id>.algorithm` (default: the top-level `algorithm`) and the
+/// top-level policy otherwise. The first also answers GetPlan.
+struct PlannerPlugin {
+  std::string id;
+  planner_core::PolicyConfig policy;
+};
+
+inline std::vector<PlannerPlugin> declare_planner_plugins(const runtime::ParameterScope& p,
+                                                          const planner_core::PolicyConfig& base) {
+  using runtime::describe;
+  const auto ids = p.declare<std::vector<std::string>>(
+      "planner_plugins", {"GridBased"}, describe("the planner_ids goals may name; each has <id>.algorithm"));
+  if (ids.empty()) throw p.invalid("planner_plugins", "at least one planner is needed");
+  std::vector<PlannerPlugin> out;
+  for (const std::string& id : ids) {
+    if (id.empty() || id.find_first_of(". /") != std::string::npos)
+      throw p.invalid("planner_plugins", "'" + id + "' is not a planner_id (no '.', '/' or spaces, not empty)");
+    for (const auto& o : out)
+      if (o.id == id) throw p.invalid("planner_plugins", "'" + id + "' is listed twice");
+    PlannerPlugin plugin{id, base};
+    plugin.policy.algorithm = planner_core::parse_algorithm(p.scope(id).declare<std::string>(
+        "algorithm", planner_core::algorithm_name(base.algorithm),
+        describe("planner of this planner_id").choices({"dstar_lite", "astar", "dijkstra"})));
+    out.push_back(std::move(plugin));
+  }
   return out;
 }
 
@@ -129,6 +156,7 @@ struct PlannerServerParams {
   std::string path_topic = "plan";
   std::string stats_topic = "planner/stats";
   ActionParams action;
+  std::vector<PlannerPlugin> planners;  ///< from planner_plugins: at least one
 };
 
 inline PlannerServerParams declare_planner_server_params(const runtime::ParameterScope& p) {
@@ -151,6 +179,7 @@ inline PlannerServerParams declare_planner_server_params(const runtime::Paramete
   out.path_topic = p.declare("path_topic", out.path_topic, describe("nav_msgs/Path, every answer"));
   out.stats_topic = p.declare("stats_topic", out.stats_topic, describe("alphanav_msgs/PlannerStats, one per request"));
   out.action = declare_action_params(p);
+  out.planners = declare_planner_plugins(p, out.policy);
   return out;
 }
 

@@ -193,6 +193,7 @@ int main(int argc, char** argv) {
   g.start(pose(-1.5, 0.0));
   g.goal(pose(1.5, 1.0));
   g.use_start(true);
+  g.planner_id("GridBased");  // nav2_planner.yaml has two: an empty planner_id names neither
   nav2::ComputePathToPose_Result r;
   int s = run_goal(1, g, r);
   check(s == 4 && r.error_code() == 0 && r.path().poses().size() > 10, "a goal SUCCEEDED with a path");
@@ -218,6 +219,12 @@ int main(int argc, char** argv) {
   g.planner_id("NoSuchPlanner");
   s = run_goal(2, g, r);
   check(s == 6 && r.error_code() == 201, "an unknown planner_id is ABORTED with INVALID_PLANNER (201)");
+  g.planner_id("");
+  s = run_goal(7, g, r);
+  check(s == 6 && r.error_code() == 201, "an empty planner_id with two planners: INVALID_PLANNER (201)");
+  g.planner_id("AStar");
+  s = run_goal(8, g, r);
+  check(s == 4 && r.path().poses().size() > 10, "planner_id AStar (the second planner) SUCCEEDED with a path");
   g.planner_id("GridBased");
   g.goal(pose(50.0, 0.0));
   s = run_goal(3, g, r);

@@ -543,3 +543,45 @@ TEST_CASE("planner_server: ComputePathThroughPoses plans leg by leg, and a goal 
   CHECK_THAT(wall.result().error_msg(), Catch::StartsWith("pose 1: "));
   server->stop();
 }
+
+TEST_CASE("planner_server: planner_plugins name the planners goals choose, each with its algorithm") {
+  auto with = [](std::vector<std::string> ids) {
+    runtime::NodeOptions o = server_options();
+    o.parameters["planner_plugins"] = {std::move(ids), "test"};
+    return o;
+  };
+  auto& registry = runtime::ComponentRegistry::instance();
+  CHECK_THROWS_WITH(registry.create("planner_server", with({"A", "A"})),
+                    Catch::Contains("planner_plugins") && Catch::Contains("'A' is listed twice"));
+  CHECK_THROWS_WITH(registry.create("planner_server", with({})), Catch::Contains("at least one planner"));
+  CHECK_THROWS_WITH(registry.create("planner_server", with({"a.b"})), Catch::Contains("'a.b' is not a planner_id"));
+  auto bad_algorithm = with({"Fast"});
+  bad_algorithm.parameters["Fast.algorithm"] = {std::string("rrt"), "test"};
+  CHECK_THROWS_WITH(registry.create("planner_server", bad_algorithm), Catch::Contains("Fast.algorithm"));
+
+  using Action = nav2_msgs::action::ComputePathToPose;
+  Harness h;
+  h.publish(open_costmap());
+  auto o = with({"GridBased", "Fast"});
+  o.parameters["Fast.algorithm"] = {std::string("astar"), "test"};
+  auto server = registry.create("planner_server", o);
+  server->start();
+  ActionCaller<Action> action(h.node, "/ps_test/compute_path_to_pose");
+  h.server_has_costmap();
+  h.stats_flowing();
+  Action::Goal g;
+  g.use_start(true);
+  g.start(map_pose(0.0, 0.0));
+  g.goal(map_pose(4.0, 2.0));
+  g.planner_id("Fast");
+  CHECK(action.run(g).status() == 4);
+  CHECK(h.stats_of(1).algorithm() == "astar");
+  g.planner_id("GridBased");
+  CHECK(action.run(g).status() == 4);
+  CHECK(h.stats_of(2).algorithm() == "dstar_lite");
+  g.planner_id("");  // two planners: an empty planner_id names neither (Nav2)
+  const auto empty = action.run(g);
+  CHECK(empty.result().error_code() == 201);
+  CHECK_THAT(empty.result().error_msg(), Catch::Contains("GridBased, Fast"));
+  server->stop();
+}
