@@ -3,7 +3,7 @@
 # nav2_msgs/action/ComputePathToPose action on /compute_path_to_pose (and
 # GetPlan on /plan), planner_plugins GridBased (D* Lite with the diff policy, also
 # GetPlan's) and AStar (A*, the same policy), and ComputePathThroughPoses,
-# goal tolerance 0.5 m as NavFn's, results kept 900 s. A goal with
+# goal tolerance 0.5 m as NavFn's, results kept 10 s (Nav2 Jazzy's). A goal with
 # use_start: false starts at base_link's pose in the costmap's frame (/tf).
 #   ros2 action send_goal /compute_path_to_pose nav2_msgs/action/ComputePathToPose \
 #     "{goal: {header: {frame_id: map}, pose: {position: {x: 1.5, y: 1.0}}},
@@ -22,4 +22,4 @@ components:
     parameters:
       - {algorithm: dstar_lite, policy: diff, action_name: compute_path_to_pose,
          planner_plugins: [GridBased, AStar], GridBased: {algorithm: dstar_lite}, AStar: {algorithm: astar},
-         tolerance: 0.5, action_server_result_timeout: 900.0, robot_base_frame: base_link}
+         tolerance: 0.5, action_server_result_timeout: 10.0, robot_base_frame: base_link}

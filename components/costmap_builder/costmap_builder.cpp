@@ -263,7 +263,8 @@ class CostmapBuilder : public runtime::Node {
     }
     // A reader that joined since the last publish needs the whole map (an
     // update patches what it never got).
-    const std::size_t readers = costmap_pub_->matched_count() + raw_pub_->matched_count();
+    // Counted as DDS' total matches: one reader replacing another between two publishes counts too.
+    const std::size_t readers = costmap_pub_->matched_total() + raw_pub_->matched_total();
     const bool full = always_full_ || !published_once_ || full_due_ || readers > full_readers_ ||
                       (pending_.empty() && last_window_.empty());
     full_readers_ = readers;
@@ -332,7 +333,7 @@ class CostmapBuilder : public runtime::Node {
   bool always_full_ = true, full_due_ = false, grid_stale_ = false;
   planner_core::CellBox pending_;      // changed since the last publish
   planner_core::CellBox last_window_;  // the last update's window (empty after a whole map)
-  std::size_t full_readers_ = 0;       // readers of the whole map at the last publish
+  std::size_t full_readers_ = 0;       // readers of the whole map ever matched, at the last publish
   std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::CostmapStats>> stats_pub_;
   std::unique_ptr<runtime::Timer> publish_timer_;
 };

@@ -142,13 +142,13 @@ class PlannerServer : public runtime::Node {
     path_pub_ = create_publisher<nav_msgs::msg::Path>(p.path_topic, runtime::QoS::default_profile());
     stats_pub_ = create_publisher<alphanav_msgs::msg::PlannerStats>(p.stats_topic, runtime::QoS::default_profile());
     // Nav2's QoS for both the full map and its updates: reliable, transient local, keep last 1.
-    const std::string updates_topic = p.costmap_topic + "_updates";
+    // The updates' topic follows the full map's resolved (remapped) name, as RViz takes it.
     if (p.costmap_type == "costmap_raw") {
       raw_sub_ = create_subscription<nav2_msgs::msg::Costmap>(
           p.costmap_topic, runtime::QoS::latched(),
           [this](const nav2_msgs::msg::Costmap& m, const runtime::MessageInfo& i) { on_costmap_raw(m, i); });
       raw_updates_sub_ = create_subscription<nav2_msgs::msg::CostmapUpdate>(
-          updates_topic, runtime::QoS::latched(),
+          raw_sub_->topic() + "_updates", runtime::QoS::latched(),
           [this](const nav2_msgs::msg::CostmapUpdate& u, const runtime::MessageInfo& i) {
             on_update(raw_updates_sub_->topic(), u.header(), i,
                       [&](Costmap& map) { return ros_conversions::apply_update(map, u); });
@@ -161,7 +161,7 @@ class PlannerServer : public runtime::Node {
       costmap_topic_ = costmap_sub_->topic();
       if (p.costmap_type == "occupancy_grid_updates")
         grid_updates_sub_ = create_subscription<map_msgs::msg::OccupancyGridUpdate>(
-            updates_topic, runtime::QoS::latched(),
+            costmap_sub_->topic() + "_updates", runtime::QoS::latched(),
             [this](const map_msgs::msg::OccupancyGridUpdate& u, const runtime::MessageInfo& i) {
               on_update(grid_updates_sub_->topic(), u.header(), i,
                         [&](Costmap& map) { return ros_conversions::apply_update(map, u, encoding_); });
@@ -204,10 +204,14 @@ class PlannerServer : public runtime::Node {
             [&] { return ros_conversions::to_costmap(m); });
   }
 
+  // A full costmap refused: the last good one stays, and no update patches
+  // it until a full one is used again (the publisher's updates are for the
+  // map it refused).
   void reject_costmap(const std::string& topic, const runtime::MessageInfo& info, std::uint8_t code,
                       const std::string& cause, const std::string& message) {
     warn_dropped(topic, info, message);
     costmap_error_ = RequestError{code, cause, message};
+    updates_refused_ = message;
   }
 
   // A whole costmap: `convert` makes it (throwing ConversionError).
@@ -233,6 +237,7 @@ class PlannerServer : public runtime::Node {
       stamp_ = ros_conversions::to_seconds(header.stamp());
       full_stamp_ = stamp_;
       costmap_error_.reset();
+      updates_refused_.reset();
     } catch (const ros_conversions::ConversionError& e) {
       reject_costmap(topic, info, kNoCostmap, "bad_costmap", std::string("unusable costmap: ") + e.what());
     }
@@ -248,13 +253,17 @@ class PlannerServer : public runtime::Node {
                  Apply&& apply) {
     const double stamp = ros_conversions::to_seconds(header.stamp());
     if (!costmap_) return warn_dropped(topic, info, "an update before any full costmap on " + costmap_topic_);
+    if (updates_refused_)
+      return warn_dropped(topic, info,
+                          "an update of the full costmap that was refused (" + *updates_refused_ +
+                              "): updates wait for a full costmap that is used");
     if (header.frame_id() != frame_)
       return warn_dropped(topic, info,
                           "an update in frame '" + header.frame_id() + "', the costmap is in '" + frame_ + "'");
-    if (stamp < full_stamp_)
+    if (stamp <= full_stamp_)  // a publisher sends the whole map or an update in one cycle, never both
       return warn_dropped(topic, info,
                           "an update stamped " + std::to_string(stamp) +
-                              " s, before the full costmap it would patch (" + std::to_string(full_stamp_) +
+                              " s, not after the full costmap it would patch (" + std::to_string(full_stamp_) +
                               " s): out of order");
     try {
       const CellBox box = apply(*costmap_);
@@ -564,8 +573,9 @@ class PlannerServer : public runtime::Node {
   std::shared_ptr<runtime::Subscription<map_msgs::msg::OccupancyGridUpdate>> grid_updates_sub_;
   std::shared_ptr<runtime::Subscription<nav2_msgs::msg::Costmap>> raw_sub_;
   std::shared_ptr<runtime::Subscription<nav2_msgs::msg::CostmapUpdate>> raw_updates_sub_;
-  std::string costmap_topic_;  // the full costmap's (resolved)
-  double full_stamp_ = 0;      // [s] of the last full costmap: an older update is out of order
+  std::string costmap_topic_;                   // the full costmap's (resolved)
+  double full_stamp_ = 0;                       // [s] of the last full costmap: an older update is out of order
+  std::optional<std::string> updates_refused_;  // why the last full costmap was refused (updates wait)
   std::shared_ptr<runtime::Service<nav_msgs::srv::GetPlan>> service_;
   double tolerance_ = 0.5;
   std::string base_frame_;

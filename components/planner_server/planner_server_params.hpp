@@ -80,8 +80,12 @@ inline planner_core::PolicyConfig declare_policy_params(const runtime::Parameter
 struct ActionParams {
   std::string action_name = "compute_path_to_pose";
   std::string through_poses_action_name = "compute_path_through_poses";
-  std::size_t max_through_poses = 32;          ///< legs of one ComputePathThroughPoses goal, at most
-  double result_timeout = 900.0;               ///< [s] a finished goal's result is kept this long
+  std::size_t max_through_poses = 32;  ///< legs of one ComputePathThroughPoses goal, at most
+  /// [s] a finished goal's result is kept this long: Nav2 Jazzy's planner_server
+  /// default (Humble's rcl default is 900 s, counted from acceptance). bt_navigator
+  /// asks for the result as soon as a goal is accepted; a long timeout only holds
+  /// every replanned goal's path (one a second) and lengthens each status array.
+  double result_timeout = 10.0;
   double tolerance = 0.5;                      ///< [m] goal tolerance (NavFn's GridBased.tolerance)
   std::string robot_base_frame = "base_link";  ///< the start when a goal's use_start is false
   double transform_tolerance = 0.5;            ///< [s] max age of that transform

@@ -143,13 +143,21 @@ void Field::reset(const Costmap& map, Cell start, Cell goal) {
   // Nothing of an earlier search that failed half-way is carried over.
   raise_stack_.clear();
   invalidated_.clear();
-  if (nodes_.size() != map.size()) {
+  if (nodes_.size() != map.size() || pos_.size() != map.size() || mark_.size() != map.size()) {
     open_.clear();
+    open_.rebind({nullptr});
     // Zero pages (zeroed_array.hpp): stamp 0 is no search's, position 0 none.
-    nodes_.reset(map.size());
-    pos_.reset(map.size());
+    try {
+      nodes_.reset(map.size());
+      pos_.reset(map.size());
+      mark_.reset(map.size());
+    } catch (...) {
+      nodes_.reset(0);  // nothing half-made: the next plan() allocates all three again
+      pos_.reset(0);
+      mark_.reset(0);
+      throw;
+    }
     open_.rebind({pos_.data()});
-    mark_.reset(map.size());
     search_id_ = 0;
     mark_id_ = 0;
   }

@@ -411,10 +411,13 @@ TEST_CASE("planner_server: costmap_raw and its update windows plan as the one fu
       h.node.create_publisher<nav2_msgs::msg::CostmapUpdate>("/ps_test/costmap_raw_updates", runtime::QoS::latched());
   planner_core::Costmap costmap = open_costmap();
   const auto stamp = ros_conversions::now();
-  auto full = [&](const planner_core::Costmap& c) {
+  // The whole map, stamped `stamp` + `later` s; `broken`: its data one cell short.
+  auto full = [&](const planner_core::Costmap& c, int later = 0, bool broken = false) {
     nav2_msgs::msg::Costmap m;
     m.header().frame_id("map");
-    m.header().stamp(stamp);
+    auto t = stamp;
+    t.sec(t.sec() + later);
+    m.header().stamp(t);
     m.metadata().size_x(static_cast<std::uint32_t>(c.width));
     m.metadata().size_y(static_cast<std::uint32_t>(c.height));
     m.metadata().resolution(static_cast<float>(c.resolution));
@@ -422,16 +425,17 @@ TEST_CASE("planner_server: costmap_raw and its update windows plan as the one fu
     m.metadata().origin().position().y(c.origin_y);
     m.metadata().origin().orientation().w(1.0);
     m.data(c.cells);
+    if (broken) m.data().pop_back();
     raw_pub->publish(m);
     if (raw_pub->matched_count() > 0) REQUIRE(raw_pub->wait_for_all_acked(30000ms));
   };
-  // A window of `c` [cells], stamped `age` s before the full map's stamp when age > 0.
+  // A window of `c` [cells], stamped 1 s after the first full map's stamp, or `age` s before it when age > 0.
   auto update = [&](const planner_core::Costmap& c, std::uint32_t x, std::uint32_t y, std::uint32_t w, std::uint32_t hh,
                     int age = 0) {
     nav2_msgs::msg::CostmapUpdate u;
     u.header().frame_id("map");
     auto t = stamp;
-    t.sec(t.sec() - age);
+    t.sec(age > 0 ? t.sec() - age : t.sec() + 1);
     u.header().stamp(t);
     u.x(x);
     u.y(y);
@@ -475,11 +479,28 @@ TEST_CASE("planner_server: costmap_raw and its update windows plan as the one fu
   update(cleared, 60, 0, 1, 60, /*age=*/10);
   h.plan(0.0, 0.0, 4.0, 2.0);
   CHECK(h.stats_of(3).reason() == "reuse");
-  // The whole map in one message, equal to what the updates made: nothing differs.
-  full(costmap);
+  // A full map refused (its data short): the publisher's updates are for that map, so none patches the last good one.
+  full(cleared, /*later=*/2, /*broken=*/true);
+  auto t3 = stamp;
+  t3.sec(t3.sec() + 3);
+  {
+    nav2_msgs::msg::CostmapUpdate u;
+    u.header().frame_id("map");
+    u.header().stamp(t3);
+    u.x(60);
+    u.size_x(1);
+    u.size_y(60);
+    u.data().assign(60, 0);  // the wall gone
+    updates_pub->publish(u);
+    REQUIRE(updates_pub->wait_for_all_acked(30000ms));
+  }
   h.plan(0.0, 0.0, 4.0, 2.0);
-  CHECK(h.stats_of(4).reason() == "reuse");
-  CHECK(h.stats_of(4).path_cost() == Approx(s.path_cost()).epsilon(1e-12));
+  CHECK(h.stats_of(4).reason() == "reuse");  // the wall stands: the update was not used
+  // The whole map in one message, equal to what the updates made: nothing differs.
+  full(costmap, /*later=*/4);
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(5).reason() == "reuse");
+  CHECK(h.stats_of(5).path_cost() == Approx(s.path_cost()).epsilon(1e-12));
   server->stop();
 }
 

@@ -32,6 +32,7 @@ nav2_msgs::msg::Costmap to_costmap_raw(const planner_core::Costmap& map, const s
   m.header().stamp(stamp);
   auto& md = m.metadata();
   md.update_time(stamp);
+  md.layer("master");  // as Nav2 names the combined costmap
   md.resolution(static_cast<float>(map.resolution));
   md.size_x(static_cast<std::uint32_t>(map.width));
   md.size_y(static_cast<std::uint32_t>(map.height));

@@ -40,6 +40,12 @@ std::size_t PublisherBase::matched_count() const {
   return static_cast<std::size_t>(status.current_count);
 }
 
+std::size_t PublisherBase::matched_total() const {
+  dds::PublicationMatchedStatus status;
+  writer_->get_publication_matched_status(status);
+  return static_cast<std::size_t>(status.total_count);
+}
+
 bool PublisherBase::wait_for_matched(std::size_t n, std::chrono::milliseconds timeout) const {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (matched_count() < n) {

@@ -60,10 +60,17 @@ class GridSearchState {
   void prepare(std::size_t cells, Cost infinity, bool record_touched = false) {
     record_touched_ = record_touched;
     touched_.clear();
-    if (nodes_.size() != cells) {
+    if (nodes_.size() != cells || pos_.size() != cells) {
       open_.clear();
-      nodes_.reset(cells);
-      pos_.reset(cells);
+      open_.rebind({nullptr});
+      try {
+        nodes_.reset(cells);
+        pos_.reset(cells);
+      } catch (...) {
+        nodes_.reset(0);  // nothing half-made: the next prepare() allocates both again
+        pos_.reset(0);
+        throw;
+      }
       open_.rebind({pos_.data()});
       search_id_ = 0;
     }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <new>
 #include <type_traits>
+#include <utility>
 
 namespace alphanav::planner_core {
 
@@ -21,8 +22,15 @@ class ZeroedArray {
 
  public:
   ZeroedArray() = default;
+  ZeroedArray(ZeroedArray&& o) noexcept : data_(std::move(o.data_)), size_(std::exchange(o.size_, 0)) {}
+  ZeroedArray& operator=(ZeroedArray&& o) noexcept {
+    data_ = std::move(o.data_);
+    size_ = std::exchange(o.size_, 0);
+    return *this;
+  }
   /// Drops the contents and holds `n` elements of zero bytes (none when n = 0).
-  /// Throws std::bad_alloc when the memory is not there.
+  /// Throws std::bad_alloc when the memory is not there, holding none then
+  /// (size() 0: a caller that sizes by size() allocates again next time).
   void reset(std::size_t n) {
     data_.reset();
     size_ = 0;

@@ -22,10 +22,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "alphanav/runtime/action_goals.hpp"
@@ -170,7 +173,10 @@ class ActionServer {
       unknown.status(static_cast<std::int8_t>(GoalState::kUnknown));
       respond(unknown);
     } else if (!is_active(s)) {
-      respond(results_.at(id));
+      const auto it = results_.find(id);
+      if (it == results_.end())  // finish() stores one for every goal it ends: a bug if missing
+        throw std::logic_error("action " + name_ + ": goal " + goal_id_text(id) + " ended without a result");
+      respond(it->second);
     } else {
       waiting_[id].push_back(std::move(respond));
     }

@@ -30,6 +30,9 @@ class PublisherBase {
   const std::string& topic() const { return topic_; }
   Gid gid() const { return gid_; }
   std::size_t matched_count() const;
+  /// Readers ever matched (DDS' total_count): grows when one joins, even if
+  /// another left since.
+  std::size_t matched_total() const;
   /// Waits until at least `n` readers matched; false on timeout.
   bool wait_for_matched(std::size_t n, std::chrono::milliseconds timeout) const;
   /// Waits until every matched reliable reader acknowledged every sample written

@@ -205,9 +205,14 @@ class DeferredService : public TypedService<S> {
  public:
   using Request = typename S::Request;
   using Response = typename S::Response;
+  /// Move-only: one request, one reply.
   class Responder {
    public:
     Responder() = default;
+    Responder(Responder&&) noexcept = default;
+    Responder& operator=(Responder&&) noexcept = default;
+    Responder(const Responder&) = delete;
+    Responder& operator=(const Responder&) = delete;
     /// Sends `response` (on the node's strand); a second call sends nothing.
     void operator()(const Response& response) {
       if (auto s = service_.lock()) s->send_reply(std::make_shared<Response>(response), to_);
