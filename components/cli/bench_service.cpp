@@ -127,9 +127,6 @@ int bench_service(const Args& args) {
     const auto start = free_cell(true), goal = free_cell(false);
     const auto first = client.plan(pose(start), pose(goal), 0.2f, 10s);
     const auto& route = first.path.poses();
-    auto planning_us = [](const components::PlannerClient::Result& r) {
-      return r.stats.diff_us() + r.stats.update_us() + r.stats.search_us() + r.stats.extract_us();
-    };
     for (const bool paced : {true, false}) {
       const int n = paced ? paced_requests : requests;
       namespace codes = ros_conversions::stats_codes;
@@ -143,7 +140,7 @@ int bench_service(const Args& args) {
         robot.pose().position().y(p.y());
         auto t0 = BenchClock::now();
         const auto r = client.plan(robot, pose(goal), 0.2f, 10s);
-        reuse.add(micros(t0, BenchClock::now()), r, planning_us(r));
+        reuse.add(micros(t0, BenchClock::now()), r, ros_conversions::planning_us(r.stats));
         if (paced) std::this_thread::sleep_for(500ms);
       }
       for (int i = 0; i < std::min(n, 40); ++i) {
@@ -159,7 +156,7 @@ int bench_service(const Args& args) {
         std::this_thread::sleep_for(paced ? 500ms : 30ms);  // let it reach the server first
         auto t0 = BenchClock::now();
         const auto r = client.plan(pose(start), pose(goal), 0.2f, 10s);
-        replan.add(micros(t0, BenchClock::now()), r, planning_us(r));
+        replan.add(micros(t0, BenchClock::now()), r, ros_conversions::planning_us(r.stats));
       }
       series.push_back(reuse);
       series.push_back(replan);

@@ -30,7 +30,6 @@
 #include <nav_msgs/srv/GetPlan.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -128,9 +127,9 @@ class PlannerServer : public runtime::Node {
     const PlannerServerParams p = declare_planner_server_params(parameters().scope());
     std::string described;
     for (const PlannerPlugin& plugin : p.planners) {
-      Planner planner{plugin.id, plugin.policy, nullptr, {}};
-      planner.config.limits.cancel = &stop_requested();  // stopping ends a search in progress
-      planner.policy = std::make_unique<ReplanningPolicy>(planner.config);
+      PolicyConfig config = plugin.policy;
+      config.limits.cancel = &stop_requested();  // stopping ends a search in progress
+      Planner planner{plugin.id, std::make_unique<ReplanningPolicy>(config), {}};
       described += (described.empty() ? "" : ", ") + plugin.id + ": " + algorithm_name(plugin.policy.algorithm);
       planners_.push_back(std::move(planner));
     }
@@ -328,7 +327,6 @@ class PlannerServer : public runtime::Node {
                                         const geometry_msgs::msg::PoseStamped& goal_pose, double tolerance,
                                         nav_msgs::msg::Path& path, bool publish_path = true) {
     alphanav_msgs::msg::PlannerStats stats;
-    last_planning_ = {};
     stats.header().stamp(ros_conversions::now());
     stats.header().frame_id(frame_);
     stats.request_id(++requests_);
@@ -341,9 +339,7 @@ class PlannerServer : public runtime::Node {
       fail(stats, *error);
     } else {
       const SnapshotChange change = snapshots_.since(policy.exact_revision());
-      const auto t0 = std::chrono::steady_clock::now();
       const PolicyResult r = policy.request(*costmap_, start, goal, tolerance, &change);
-      last_planning_ = std::chrono::steady_clock::now() - t0;
       ros_conversions::set_reason(stats, wire_reason(r.stats.reason));
       stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
       stats.compared_cells(static_cast<std::uint32_t>(r.stats.compared_cells));
@@ -375,7 +371,6 @@ class PlannerServer : public runtime::Node {
 
   struct Planner {
     std::string id;
-    PolicyConfig config;
     std::unique_ptr<ReplanningPolicy> policy;             // GetPlan's (the first planner's) and ComputePathToPose's
     std::vector<std::unique_ptr<ReplanningPolicy>> legs;  // ComputePathThroughPoses': one per leg
   };
@@ -435,8 +430,9 @@ class PlannerServer : public runtime::Node {
     server.abort(id, result);
   }
 
-  static builtin_interfaces::msg::Duration to_duration(std::chrono::steady_clock::duration d) {
-    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(d).count();
+  // Nav2's planning_time: the planner's own time (ros_conversions::planning_us) [µs].
+  static builtin_interfaces::msg::Duration to_duration(double us) {
+    const auto ns = static_cast<std::int64_t>(std::llround(us * 1e3));
     builtin_interfaces::msg::Duration out;
     out.sec(static_cast<std::int32_t>(ns / 1000000000));
     out.nanosec(static_cast<std::uint32_t>(ns % 1000000000));
@@ -451,7 +447,7 @@ class PlannerServer : public runtime::Node {
     const alphanav_msgs::msg::PlannerStats stats = plan(*planner->policy, start, g.goal(), tolerance_, result.path());
     if (stats.reason_code() == codes::REASON_ERROR)
       return abort_goal(*action_, id, nav2_error(stats.error_code()), stats.error_message(), /*logged=*/true);
-    result.planning_time(to_duration(last_planning_));  // the planner's own time, as Nav2's planning_time
+    result.planning_time(to_duration(ros_conversions::planning_us(stats)));
     action_->succeed(id, result);
   }
 
@@ -471,14 +467,14 @@ class PlannerServer : public runtime::Node {
                             std::to_string(max_through_poses_));
     ComputePathThroughPoses::Result result;
     while (planner->legs.size() < g.goals().size())
-      planner->legs.push_back(std::make_unique<ReplanningPolicy>(planner->config));
-    std::chrono::steady_clock::duration planning{};
+      planner->legs.push_back(std::make_unique<ReplanningPolicy>(planner->policy->config()));
+    double planning_us = 0;  // [µs] the legs' planning times
     auto& poses = result.path().poses();
     for (std::size_t k = 0; k < g.goals().size(); ++k) {
       nav_msgs::msg::Path leg;
       const auto stats =
           plan(*planner->legs[k], k == 0 ? start : g.goals()[k - 1], g.goals()[k], tolerance_, leg, false);
-      planning += last_planning_;
+      planning_us += ros_conversions::planning_us(stats);
       if (stats.reason_code() == codes::REASON_ERROR)
         return abort_goal(*through_action_, id, nav2_error(stats.error_code()) + 100,
                           "pose " + std::to_string(k) + ": " + stats.error_message(), /*logged=*/true);
@@ -486,7 +482,7 @@ class PlannerServer : public runtime::Node {
       // Each leg after the first begins where the last ended: that pose once.
       poses.insert(poses.end(), leg.poses().begin() + (k == 0 ? 0 : 1), leg.poses().end());
     }
-    result.planning_time(to_duration(planning));
+    result.planning_time(to_duration(planning_us));
     path_pub_->publish(result.path());
     through_action_->succeed(id, result);
   }
@@ -585,7 +581,6 @@ class PlannerServer : public runtime::Node {
   std::unique_ptr<runtime::ActionServer<ComputePathToPose>> action_;
   std::unique_ptr<runtime::ActionServer<ComputePathThroughPoses>> through_action_;
   std::size_t max_through_poses_ = 32;
-  std::chrono::steady_clock::duration last_planning_{};  // of the last plan()'s policy request
 };
 
 }  // namespace alphanav::components

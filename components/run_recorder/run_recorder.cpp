@@ -161,10 +161,6 @@ class RunRecorder : public runtime::Node {
     return result_ ? result_->duration_s() : ros_conversions::to_seconds(ros_conversions::now()) - start_;
   }
 
-  static double total_us(const alphanav_msgs::msg::PlannerStats& s) {
-    return s.diff_us() + s.update_us() + s.search_us() + s.extract_us();
-  }
-
   sim_world::MapAccuracy accuracy() const {
     if (!costmap_) return {};
     const auto seen = ros_conversions::to_costmap(*costmap_, ros_conversions::OccupancyEncoding::kNav2Costmap);
@@ -192,7 +188,7 @@ class RunRecorder : public runtime::Node {
       ++count[reason];
       // A repair that expanded nothing: D* Lite proved the change irrelevant to the path.
       no_search += s.reason_code() == codes::REASON_REPLAN && s.expanded() == 0;
-      const double us = total_us(s);
+      const double us = ros_conversions::planning_us(s);
       total += us;
       max = std::max(max, us);
       auto& t = time_by_reason[reason];
@@ -266,7 +262,7 @@ class RunRecorder : public runtime::Node {
       j.field("updated", static_cast<std::size_t>(s.updated()));
       j.field("diff_us", s.diff_us()).field("update_us", s.update_us());
       j.field("search_us", s.search_us()).field("extract_us", s.extract_us());
-      j.field("total_us", total_us(s));
+      j.field("total_us", ros_conversions::planning_us(s));
       j.field("path_cost", s.path_cost()).field("path_length_m", s.path_length());
       if (s.error_code() != codes::ERROR_NONE) {
         j.field("error", s.error_message());

@@ -2,7 +2,7 @@
 // put one on the wire, with raw Fast DDS and none of alphanav's runtime: three
 // request/reply pairs (rq/<action>/_action/send_goalRequest …), each request
 // carrying related_sample_identity.writer_guid = its reply reader's GUID and
-// each reply matched on {that GUID, the request's sequence number}; a
+// each reply matched on {that GUID, the request's sequence number} (rmw_style_service.hpp); a
 // transient-local status reader and a feedback reader, as rclcpp_action's
 // client has. It runs a fixed script against `alphanav run
 // params/nav2_planner.yaml` and exits 0 when every step got what Nav2 expects,
@@ -10,15 +10,7 @@
 // Usage: rmw_style_action_client ACTION (e.g. /compute_path_to_pose)
 #include <action_msgs/msg/GoalStatusArrayPubSubTypes.h>
 #include <action_msgs/srv/CancelGoalPubSubTypes.h>
-#include <fastdds/rtps/common/WriteParams.h>
 #include <nav2_msgs/action/ComputePathToPosePubSubTypes.h>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -26,11 +18,9 @@
 #include <string>
 #include <thread>
 
-#include "alphanav/runtime/discovery.hpp"
+#include "rmw_style_service.hpp"
 
 using namespace eprosima::fastdds::dds;
-using eprosima::fastrtps::rtps::SampleIdentity;
-using eprosima::fastrtps::rtps::WriteParams;
 namespace nav2 = nav2_msgs::action;
 using Clock = std::chrono::steady_clock;
 
@@ -41,63 +31,6 @@ void check(bool ok, const std::string& what) {
   std::printf("%s: %s\n", ok ? "ok" : "FAIL", what.c_str());
   if (!ok) ++failures;
 }
-
-DomainParticipant* participant = nullptr;
-Publisher* publisher = nullptr;
-Subscriber* subscriber = nullptr;
-
-template <class Req, class Rep>
-struct ServicePair {
-  DataWriter* writer = nullptr;
-  DataReader* reader = nullptr;
-  ServicePair(const std::string& name, TopicDataType* req_type, TopicDataType* rep_type) {
-    TypeSupport rq(req_type), rr(rep_type);
-    rq.register_type(participant);
-    rr.register_type(participant);
-    // rmw_qos_profile_services_default on both.
-    DataWriterQos wq = publisher->get_default_datawriter_qos();
-    wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
-    wq.history().kind = KEEP_LAST_HISTORY_QOS;
-    wq.history().depth = 10;
-    DataReaderQos q = subscriber->get_default_datareader_qos();
-    q.reliability().kind = RELIABLE_RELIABILITY_QOS;
-    q.history().kind = KEEP_LAST_HISTORY_QOS;
-    q.history().depth = 10;
-    writer = publisher->create_datawriter(
-        participant->create_topic("rq" + name + "Request", rq.get_type_name(), TOPIC_QOS_DEFAULT), wq);
-    reader = subscriber->create_datareader(
-        participant->create_topic("rr" + name + "Reply", rr.get_type_name(), TOPIC_QOS_DEFAULT), q);
-  }
-  bool matched() const {
-    PublicationMatchedStatus pm;
-    SubscriptionMatchedStatus sm;
-    writer->get_publication_matched_status(pm);
-    reader->get_subscription_matched_status(sm);
-    return pm.current_count > 0 && sm.current_count > 0;
-  }
-  // One call: false when no correlated reply came within the deadline.
-  bool call(const Req& req, Rep& rep, std::chrono::seconds deadline = std::chrono::seconds(60)) {
-    WriteParams params;
-    params.related_sample_identity().writer_guid(reader->guid());  // rmw_fastrtps: "reply to this reader"
-    if (!writer->write(const_cast<Req*>(&req), params)) return false;
-    const SampleIdentity sent = params.sample_identity();
-    const auto end = Clock::now() + deadline;
-    while (Clock::now() < end) {
-      SampleInfo info;
-      Rep r;
-      while (reader->take_next_sample(&r, &info) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
-        const auto& rel = info.related_sample_identity;
-        if (rel.writer_guid() == reader->guid() && rel.sequence_number() == sent.sequence_number()) {
-          rep = r;
-          return true;
-        }
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
-};
 
 unique_identifier_msgs::msg::UUID uuid(std::uint8_t n) {
   unique_identifier_msgs::msg::UUID u;
@@ -125,22 +58,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string action = std::string(argv[1]) + "/_action/";
-  auto* factory = DomainParticipantFactory::get_instance();
-  DomainParticipantQos pqos = factory->get_default_participant_qos();
-  const auto discovery = alphanav::runtime::discovery_options_from_env();
-  alphanav::runtime::apply_discovery(discovery, pqos);
-  participant = factory->create_participant(discovery.domain_id, pqos);
-  publisher = participant->create_publisher(PUBLISHER_QOS_DEFAULT);
-  subscriber = participant->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  rmw_style::Participant dds;
+  DomainParticipant* participant = dds.dds;
+  Subscriber* subscriber = dds.subscriber;
 
-  ServicePair<nav2::ComputePathToPose_SendGoal_Request, nav2::ComputePathToPose_SendGoal_Response> send_goal(
-      action + "send_goal", new nav2::ComputePathToPose_SendGoal_RequestPubSubType(),
+  rmw_style::Service<nav2::ComputePathToPose_SendGoal_Request, nav2::ComputePathToPose_SendGoal_Response> send_goal(
+      dds, action + "send_goal", new nav2::ComputePathToPose_SendGoal_RequestPubSubType(),
       new nav2::ComputePathToPose_SendGoal_ResponsePubSubType());
-  ServicePair<nav2::ComputePathToPose_GetResult_Request, nav2::ComputePathToPose_GetResult_Response> get_result(
-      action + "get_result", new nav2::ComputePathToPose_GetResult_RequestPubSubType(),
+  rmw_style::Service<nav2::ComputePathToPose_GetResult_Request, nav2::ComputePathToPose_GetResult_Response> get_result(
+      dds, action + "get_result", new nav2::ComputePathToPose_GetResult_RequestPubSubType(),
       new nav2::ComputePathToPose_GetResult_ResponsePubSubType());
-  ServicePair<action_msgs::srv::CancelGoal_Request, action_msgs::srv::CancelGoal_Response> cancel(
-      action + "cancel_goal", new action_msgs::srv::CancelGoal_RequestPubSubType(),
+  rmw_style::Service<action_msgs::srv::CancelGoal_Request, action_msgs::srv::CancelGoal_Response> cancel(
+      dds, action + "cancel_goal", new action_msgs::srv::CancelGoal_RequestPubSubType(),
       new action_msgs::srv::CancelGoal_ResponsePubSubType());
   TypeSupport status_type(new action_msgs::msg::GoalStatusArrayPubSubType());
   TypeSupport feedback_type(new nav2::ComputePathToPose_FeedbackMessagePubSubType());
@@ -259,8 +188,6 @@ int main(int argc, char** argv) {
   nav2::ComputePathToPose_SendGoal_Response drep;
   check(send_goal.call(dup, drep) && !drep.accepted(), "a goal id already held is not accepted");
 
-  participant->delete_contained_entities();
-  factory->delete_participant(participant);
   std::printf("rmw_style_action_client: %d failure(s)\n", failures);
   return failures == 0 ? 0 : 1;
 }

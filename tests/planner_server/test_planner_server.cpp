@@ -33,6 +33,16 @@ planner_core::Costmap open_costmap() {
   return planner_core::Costmap(120, 80, 0.05, -1.0, -1.0);
 }
 
+// A pose at (x, y) [m], facing +x.
+geometry_msgs::msg::PoseStamped map_pose(double x, double y, const std::string& frame = "map") {
+  geometry_msgs::msg::PoseStamped p;
+  p.header().frame_id(frame);
+  p.pose().position().x(x);
+  p.pose().position().y(y);
+  p.pose().orientation().w(1.0);
+  return p;
+}
+
 struct Harness {
   std::shared_ptr<runtime::Context> peer = std::make_shared<runtime::Context>();
   runtime::Node node{{"test_client", "/", {}, {}, peer}};
@@ -71,14 +81,8 @@ struct Harness {
   GetPlan::Response plan(double sx, double sy, double gx, double gy, float tolerance = 0.0f,
                          const std::string& frame = "map") {
     GetPlan::Request r;
-    r.start().header().frame_id(frame);
-    r.start().pose().position().x(sx);
-    r.start().pose().position().y(sy);
-    r.start().pose().orientation().w(1.0);
-    r.goal().header().frame_id(frame);
-    r.goal().pose().position().x(gx);
-    r.goal().pose().position().y(gy);
-    r.goal().pose().orientation().w(1.0);
+    r.start(map_pose(sx, sy, frame));
+    r.goal(map_pose(gx, gy, frame));
     r.tolerance(tolerance);
     return client->call(r, 60000ms);  // a deadline for a loaded machine (six queued Dijkstra searches)
   }
@@ -153,15 +157,6 @@ struct ActionCaller {
     return result->call(rr, 60000ms);
   }
 };
-
-geometry_msgs::msg::PoseStamped map_pose(double x, double y) {
-  geometry_msgs::msg::PoseStamped p;
-  p.header().frame_id("map");
-  p.pose().position().x(x);
-  p.pose().position().y(y);
-  p.pose().orientation().w(1.0);
-  return p;
-}
 
 }  // namespace
 
@@ -518,7 +513,7 @@ TEST_CASE("planner_server: ComputePathThroughPoses plans leg by leg, and a goal 
   ActionCaller<Action> action(h.node, "/ps_test/compute_path_through_poses");
   h.server_has_costmap();
   h.stats_flowing();
-  const auto pose = map_pose;
+  const auto pose = [](double x, double y) { return map_pose(x, y); };
   auto run = [&](const std::vector<geometry_msgs::msg::PoseStamped>& goals, const std::string& planner_id = "") {
     Action::Goal g;
     g.planner_id(planner_id);

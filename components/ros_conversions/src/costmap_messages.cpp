@@ -45,7 +45,7 @@ nav2_msgs::msg::Costmap to_costmap_raw(const planner_core::Costmap& map, const s
 
 namespace {
 template <class T, class Value>
-void window_header(T& u, const planner_core::CellBox& box, const std::string& frame_id,
+void fill_window(T& u, const planner_core::CellBox& box, const std::string& frame_id,
                    const builtin_interfaces::msg::Time& stamp, std::vector<Value>& data,
                    const planner_core::Costmap& map, Value (*convert)(std::uint8_t)) {
   u.header().frame_id(frame_id);
@@ -71,7 +71,7 @@ nav2_msgs::msg::CostmapUpdate to_costmap_update(const planner_core::Costmap& map
   u.y(static_cast<std::uint32_t>(box.y0));
   u.size_x(static_cast<std::uint32_t>(box.x1 - box.x0 + 1));
   u.size_y(static_cast<std::uint32_t>(box.y1 - box.y0 + 1));
-  window_header(u, box, frame_id, stamp, u.data(), map, &raw_cost);
+  fill_window(u, box, frame_id, stamp, u.data(), map, &raw_cost);
   return u;
 }
 
@@ -84,7 +84,7 @@ map_msgs::msg::OccupancyGridUpdate to_occupancy_grid_update(const planner_core::
   u.y(box.y0);
   u.width(static_cast<std::uint32_t>(box.x1 - box.x0 + 1));
   u.height(static_cast<std::uint32_t>(box.y1 - box.y0 + 1));
-  window_header(u, box, frame_id, stamp, u.data(), map, &occupancy);
+  fill_window(u, box, frame_id, stamp, u.data(), map, &occupancy);
   return u;
 }
 

@@ -30,6 +30,12 @@ std::uint8_t wire_error(planner_core::ErrorCode e);
 /// "stale_costmap", "bad_request", "map_too_large"; "unknown" for any other value.
 const char* error_text(std::uint8_t error_code);
 
+/// [µs] the planner's own time for the request: its diff, update, search and
+/// extraction phases (what PlannerStats times), the wire's transfer not included.
+inline double planning_us(const alphanav_msgs::msg::PlannerStats& s) {
+  return s.diff_us() + s.update_us() + s.search_us() + s.extract_us();
+}
+
 /// Each sets the code and its text field.
 void set_reason(alphanav_msgs::msg::PlannerStats& s, std::uint8_t reason_code);
 void set_algorithm(alphanav_msgs::msg::PlannerStats& s, std::uint8_t algorithm_code);

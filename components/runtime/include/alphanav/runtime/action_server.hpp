@@ -113,7 +113,6 @@ class ActionServer {
 
   const std::string& name() const { return name_; }
   GoalState state(const GoalId& id) const { return goals_.state(id); }
-  const ActionGoals& goals() const { return goals_; }
 
   void succeed(const GoalId& id, const Result& r) { finish(id, GoalEvent::kSucceed, r); }
   void abort(const GoalId& id, const Result& r) { finish(id, GoalEvent::kAbort, r); }
@@ -124,8 +123,6 @@ class ActionServer {
     m.feedback(f);
     feedback_->publish(m);
   }
-  /// Readers of the status topic matched (tests: a client is there).
-  std::size_t status_readers() const { return status_->matched_count(); }
 
  private:
   void on_send_goal(const typename A::SendGoal::Request& req, typename A::SendGoal::Response& res) {
@@ -144,8 +141,7 @@ class ActionServer {
     owner_.strand->post([this, alive = std::weak_ptr<int>(alive_), id, goal] {
       if (alive.expired()) return;
       publish_status();
-      if (goals_.state(id) == GoalState::kExecuting || goals_.state(id) == GoalState::kCanceling)
-        callbacks_.execute(id, goal);
+      if (is_active(goals_.state(id))) callbacks_.execute(id, goal);  // not ended (aborted, say) meanwhile
     });
   }
 
