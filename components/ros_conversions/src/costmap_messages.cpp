@@ -46,8 +46,8 @@ nav2_msgs::msg::Costmap to_costmap_raw(const planner_core::Costmap& map, const s
 namespace {
 template <class T, class Value>
 void fill_window(T& u, const planner_core::CellBox& box, const std::string& frame_id,
-                   const builtin_interfaces::msg::Time& stamp, std::vector<Value>& data,
-                   const planner_core::Costmap& map, Value (*convert)(std::uint8_t)) {
+                 const builtin_interfaces::msg::Time& stamp, std::vector<Value>& data, const planner_core::Costmap& map,
+                 Value (*convert)(std::uint8_t)) {
   u.header().frame_id(frame_id);
   u.header().stamp(stamp);
   data.clear();
