@@ -342,6 +342,10 @@ TEST_CASE("costmap_builder without always_send_full_costmap: a whole costmap_raw
   const auto k = testing::d435();
   const auto cam = testing::camera_pose(0, 0, 0);
   const auto with_box = testing::render(k, cam, {{{1.0, -0.1, 0.0}, {1.2, 0.1, 0.2}}});
+  // Frames that keep the map changing (the box, then a second one beside it instead): a reader
+  // that joins late gets a whole map, and only a change makes the next publish an update again.
+  const auto other_box = testing::render(k, cam, {{{1.0, 0.4, 0.0}, {1.2, 0.6, 0.2}}});
+  int sent = 0;
   auto lethal_at_box = [&] {
     std::lock_guard<std::mutex> lock(m);
     if (!map || updates == 0) return false;
@@ -352,7 +356,7 @@ TEST_CASE("costmap_builder without always_send_full_costmap: a whole costmap_raw
       [&] {
         const auto stamp = ros_conversions::now();
         feed.send_tf(stamp, 0.0);
-        feed.send_frame(with_box, stamp);
+        feed.send_frame((sent++ / 5) % 2 == 0 ? with_box : other_box, stamp);
       },
       lethal_at_box, 100ms, 60s);
   CHECK(marked);
