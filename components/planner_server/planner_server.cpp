@@ -6,10 +6,13 @@
 // alphanav_msgs/PlannerStats per request on `planner/stats`.
 //
 // The action as Nav2's planner_server answers it: accepted at once, planned
-// on the strand after the reply, each goal to its end in the order they came
-// (a plan is one strand task; Nav2 too lets a goal that arrives mid-plan wait
-// for the plan to end); a cancel that comes before a goal's plan starts ends
-// it CANCELED; errors ABORT with Nav2's error_code and error_msg.
+// on the strand after the reply; a cancel ends the goal CANCELED, and a newer
+// goal of the same action preempts it (ABORTED, UNKNOWN, "preempted"; Nav2's
+// SimpleActionServer keeps the newest waiting goal), both before its plan or
+// during it: the plan's cancel check, asked once per 1024 expansions, serves
+// the send_goal and cancel_goal requests that arrived meanwhile and stops the
+// search (Jazzy's planners take a cancel_checker too). Errors ABORT with
+// Nav2's error_code and error_msg.
 //
 // GetPlan has no error field: an error returns an empty path, the stats
 // message carries the typed error, and the log says it once per cause.
@@ -125,10 +128,11 @@ class PlannerServer : public runtime::Node {
  public:
   explicit PlannerServer(runtime::NodeOptions options) : Node(std::move(options)) {
     const PlannerServerParams p = declare_planner_server_params(parameters().scope());
+    stop_check_ = [this] { return stop_requested().load(); };
     std::string described;
     for (const PlannerPlugin& plugin : p.planners) {
       PolicyConfig config = plugin.policy;
-      config.limits.cancel = &stop_requested();  // stopping ends a search in progress
+      config.limits.cancel = &stop_check_;  // stopping ends a search in progress
       Planner planner{plugin.id, std::make_unique<ReplanningPolicy>(config), {}};
       described += (described.empty() ? "" : ", ") + plugin.id + ": " + algorithm_name(plugin.policy.algorithm);
       planners_.push_back(std::move(planner));
@@ -322,10 +326,11 @@ class PlannerServer : public runtime::Node {
   // (empty on an error), and the stats published say how it went.
   // `policy`: GetPlan's and ComputePathToPose's one, or a leg's of a
   // ComputePathThroughPoses goal; `publish_path` false for a leg (the whole
-  // path is published once).
+  // path is published once); `cancel` an action goal's (else stop_check_).
   alphanav_msgs::msg::PlannerStats plan(ReplanningPolicy& policy, const geometry_msgs::msg::PoseStamped& start_pose,
                                         const geometry_msgs::msg::PoseStamped& goal_pose, double tolerance,
-                                        nav_msgs::msg::Path& path, bool publish_path = true) {
+                                        nav_msgs::msg::Path& path, bool publish_path = true,
+                                        const CancelCheck* cancel = nullptr) {
     alphanav_msgs::msg::PlannerStats stats;
     stats.header().stamp(ros_conversions::now());
     stats.header().frame_id(frame_);
@@ -339,7 +344,7 @@ class PlannerServer : public runtime::Node {
       fail(stats, *error);
     } else {
       const SnapshotChange change = snapshots_.since(policy.exact_revision());
-      const PolicyResult r = policy.request(*costmap_, start, goal, tolerance, &change);
+      const PolicyResult r = policy.request(*costmap_, start, goal, tolerance, &change, cancel);
       ros_conversions::set_reason(stats, wire_reason(r.stats.reason));
       stats.changed_cells(static_cast<std::uint32_t>(r.stats.changed_cells));
       stats.compared_cells(static_cast<std::uint32_t>(r.stats.compared_cells));
@@ -389,17 +394,15 @@ class PlannerServer : public runtime::Node {
     return nullptr;
   }
 
-  // What both actions do first with a goal: ends it CANCELED if a cancel
-  // came before its plan, ABORTED for a planner_id not configured or a start
-  // that /tf cannot give; else the planner, with `start` set. `code0` is the
-  // action's UNKNOWN code (200 or 300: the others are offsets from it).
+  // What both actions do first with a goal: ends it if a cancel or a newer
+  // goal came before its plan (served by their own strand tasks, before this
+  // one), ABORTED for a planner_id not configured or a start that /tf cannot
+  // give; else the planner, with `start` set. `code0` is the action's UNKNOWN
+  // code (200 or 300: the others are offsets from it).
   template <class A>
   Planner* begin_goal(runtime::ActionServer<A>& server, const runtime::GoalId& id, const typename A::Goal& g,
                       std::uint16_t code0, geometry_msgs::msg::PoseStamped& start) {
-    if (server.state(id) == runtime::GoalState::kCanceling) {
-      server.canceled(id, {});
-      return nullptr;
-    }
+    if (end_if_stopped(server, id, code0)) return nullptr;
     std::string why;
     Planner* planner = find_planner(g.planner_id(), why);
     if (planner == nullptr) {
@@ -415,6 +418,35 @@ class PlannerServer : public runtime::Node {
       abort_goal(server, id, code0 + 2, std::string("no robot pose for the start: ") + e.what());
       return nullptr;
     }
+  }
+
+  // A plan's cancel check: serves the send_goal and cancel_goal requests
+  // that arrived while the strand was busy with it; true when the goal must
+  // stop (canceled, preempted, or the node stopping).
+  template <class A>
+  bool must_stop(runtime::ActionServer<A>& server, const runtime::GoalId& id) {
+    server.serve_arrived();
+    return is_stopped(server, id);
+  }
+  template <class A>
+  bool is_stopped(const runtime::ActionServer<A>& server, const runtime::GoalId& id) const {
+    return stop_requested() || server.state(id) == runtime::GoalState::kCanceling || server.newer_goal_than(id);
+  }
+
+  // Ends the goal if it is stopped (before its plan, between legs, or after
+  // a plan its cancel check stopped): CANCELED for a cancel, else ABORTED,
+  // preempted or the node stopping. True when it ended it.
+  template <class A>
+  bool end_if_stopped(runtime::ActionServer<A>& server, const runtime::GoalId& id, std::uint16_t code0) {
+    if (!is_stopped(server, id)) return false;
+    if (server.state(id) == runtime::GoalState::kCanceling) {
+      server.canceled(id, {});
+    } else if (server.newer_goal_than(id)) {
+      abort_goal(server, id, code0, "preempted by a newer goal", /*logged=*/true);  // routine: not a warning
+    } else {
+      abort_goal(server, id, code0, "planner_server is stopping");
+    }
+    return true;
   }
 
   // ABORTED with Nav2's error_code and error_msg (and no path). plan() logs
@@ -444,7 +476,10 @@ class PlannerServer : public runtime::Node {
     Planner* planner = begin_goal(*action_, id, g, nav2_codes::UNKNOWN, start);
     if (planner == nullptr) return;
     ComputePathToPose::Result result;
-    const alphanav_msgs::msg::PlannerStats stats = plan(*planner->policy, start, g.goal(), tolerance_, result.path());
+    const CancelCheck cancel = [&] { return must_stop(*action_, id); };
+    const alphanav_msgs::msg::PlannerStats stats =
+        plan(*planner->policy, start, g.goal(), tolerance_, result.path(), true, &cancel);
+    if (stats.error_code() == codes::ERROR_CANCELLED && end_if_stopped(*action_, id, nav2_codes::UNKNOWN)) return;
     if (stats.reason_code() == codes::REASON_ERROR)
       return abort_goal(*action_, id, nav2_error(stats.error_code()), stats.error_message(), /*logged=*/true);
     result.planning_time(to_duration(ros_conversions::planning_us(stats)));
@@ -470,11 +505,15 @@ class PlannerServer : public runtime::Node {
       planner->legs.push_back(std::make_unique<ReplanningPolicy>(planner->policy->config()));
     double planning_us = 0;  // [µs] the legs' planning times
     auto& poses = result.path().poses();
+    const CancelCheck cancel = [&] { return must_stop(*through_action_, id); };
     for (std::size_t k = 0; k < g.goals().size(); ++k) {
+      if (k > 0 && end_if_stopped(*through_action_, id, through_codes::UNKNOWN)) return;
       nav_msgs::msg::Path leg;
       const auto stats =
-          plan(*planner->legs[k], k == 0 ? start : g.goals()[k - 1], g.goals()[k], tolerance_, leg, false);
+          plan(*planner->legs[k], k == 0 ? start : g.goals()[k - 1], g.goals()[k], tolerance_, leg, false, &cancel);
       planning_us += ros_conversions::planning_us(stats);
+      if (stats.error_code() == codes::ERROR_CANCELLED && end_if_stopped(*through_action_, id, through_codes::UNKNOWN))
+        return;
       if (stats.reason_code() == codes::REASON_ERROR)
         return abort_goal(*through_action_, id, nav2_error(stats.error_code()) + 100,
                           "pose " + std::to_string(k) + ": " + stats.error_message(), /*logged=*/true);
@@ -551,6 +590,7 @@ class PlannerServer : public runtime::Node {
     return len;
   }
 
+  CancelCheck stop_check_;         // the searches' cancel check outside a goal: the node stopping
   std::vector<Planner> planners_;  // planner_plugins, in order
   std::size_t max_cells_ = 0;
   double costmap_timeout_ = 5.0;

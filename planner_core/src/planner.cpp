@@ -24,6 +24,8 @@ const char* error_code_name(ErrorCode code) {
       return "timeout";
     case ErrorCode::kInvalidMap:
       return "invalid_map";
+    case ErrorCode::kCancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -161,7 +163,7 @@ void SearchBudget::over_time() const {
 }
 
 void SearchBudget::cancelled() const {
-  throw Timeout("search cancelled: the planner is stopping");
+  throw Cancelled("search cancelled");
 }
 
 }  // namespace alphanav::planner_core

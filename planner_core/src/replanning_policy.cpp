@@ -276,7 +276,7 @@ void ReplanningPolicy::finish(PolicyResult& result, double resolution) {
 }
 
 PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason,
-                                                 PolicyStats stats) {
+                                                 PolicyStats stats, const SearchLimits& limits) {
   PolicyResult result;
   auto t0 = Clock::now();
   if (&map != &used_) used_ = map;
@@ -284,13 +284,13 @@ PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start,
   t0 = Clock::now();
   if (incremental_) {
     // plan() searches and extracts; time the extraction on its own.
-    incremental_->plan(used_, start, goal, config_.limits);
+    incremental_->plan(used_, start, goal, limits);
     const auto t1 = Clock::now();
     stats.search_us += std::chrono::duration<double, std::micro>(t1 - t0).count();
     result.path = incremental_->path();
     stats.extract_us += us_since(t1);
   } else {
-    result.path = from_scratch_->plan(used_, start, goal, config_.limits);
+    result.path = from_scratch_->plan(used_, start, goal, limits);
     stats.search_us += us_since(t0);
   }
   stats.reason = reason;
@@ -306,7 +306,7 @@ PolicyResult ReplanningPolicy::plan_from_scratch(const Costmap& map, Cell start,
 }
 
 PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vector<CellChange>& changes,
-                                      PolicyStats stats) {
+                                      PolicyStats stats, const SearchLimits& call_limits) {
   PolicyResult result;
   if (incremental_) {
     auto t0 = Clock::now();
@@ -316,9 +316,9 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     const double mult = incremental_->next_repair_guided() ? config_.guided_budget : config_.repair_budget;
     const auto budget =
         static_cast<std::size_t>(mult * static_cast<double>(std::max<std::size_t>(scratch_expansions_, 1000)));
-    // This repair's limits: the configured ones, the expansions capped by the
+    // This repair's limits: the request's, the expansions capped by the
     // budget. Given to this call only, so no error can leave them behind.
-    SearchLimits limits = config_.limits;
+    SearchLimits limits = call_limits;
     const bool budgeted = mult > 0 && (limits.max_expansions == 0 || budget < limits.max_expansions);
     if (budgeted) limits.max_expansions = budget;
     try {
@@ -332,7 +332,7 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
       stats.updated = incremental_->stats().updated;
       stats.search_us = us_since(t0);
       const Cell goal = goal_;
-      return plan_from_scratch(used_, start, goal, reason, stats);
+      return plan_from_scratch(used_, start, goal, reason, stats, call_limits);
     }
     stats.search_us = us_since(t0);
     stats.guided = incremental_->last_repair_guided();
@@ -344,7 +344,7 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
     for (const auto& c : changes) used_.cells[c.index] = c.cost;
     stats.update_us = us_since(t0);
     t0 = Clock::now();
-    result.path = from_scratch_->plan(used_, start, goal_, config_.limits);
+    result.path = from_scratch_->plan(used_, start, goal_, call_limits);
     stats.search_us = us_since(t0);
   }
   stats.reason = reason;
@@ -359,8 +359,10 @@ PolicyResult ReplanningPolicy::replan(Cell start, Reason reason, const std::vect
 }
 
 PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal_in, double goal_tolerance,
-                                       const SnapshotChange* change) {
+                                       const SnapshotChange* change, const CancelCheck* cancel) {
   PolicyStats stats;
+  SearchLimits limits = config_.limits;
+  if (cancel != nullptr) limits.cancel = cancel;
   try {
     if (!map.contains(start))
       throw StartOutsideMap("start cell (" + std::to_string(start.x) + ", " + std::to_string(start.y) +
@@ -369,12 +371,12 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     if (!map.contains(goal_in))
       throw GoalOutsideMap("goal cell (" + std::to_string(goal_in.x) + ", " + std::to_string(goal_in.y) +
                            ") is outside the " + std::to_string(map.width) + "x" + std::to_string(map.height) + " map");
-    const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution, config_.limits);
+    const Cell goal = resolve_goal(map, config_.model, goal_in, goal_tolerance / map.resolution, limits);
 
     const std::optional<std::uint64_t> revision =
         change != nullptr ? std::optional<std::uint64_t>(change->revision) : std::nullopt;
     if (config_.always_plan || !has_previous_ || goal != goal_ || !map.same_geometry(used_)) {
-      auto result = plan_from_scratch(map, start, goal, Reason::kInitial, stats);
+      auto result = plan_from_scratch(map, start, goal, Reason::kInitial, stats, limits);
       exact_revision_ = revision;
       unfed_ = {};
       return result;
@@ -401,7 +403,7 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
       // unfed box (the noise the fringe's catch-up left out), which the next
       // diff reads again. Otherwise it is no snapshot at all.
       const bool caught_up = config_.catch_up_below_threshold || config_.diff_threshold == 0;
-      auto result = replan(start, Reason::kReplan, changes_, stats);
+      auto result = replan(start, Reason::kReplan, changes_, stats, limits);
       exact_revision_ = caught_up ? revision : std::nullopt;
       return result;
     }
@@ -422,7 +424,7 @@ PolicyResult ReplanningPolicy::request(const Costmap& map, Cell start, Cell goal
     while (i < previous_.cells.size() && dist(i) > tol_cells) ++i;
     if (i == previous_.cells.size()) {
       stats.extract_us = us_since(t1);
-      return replan(start, Reason::kDeviation, {}, stats);
+      return replan(start, Reason::kDeviation, {}, stats, limits);
     }
     while (i + 1 < previous_.cells.size() && dist(i + 1) <= dist(i)) ++i;
     PolicyResult result;

@@ -1,4 +1,3 @@
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
@@ -122,22 +121,29 @@ TEST_CASE("the goal tolerance scan finds what a scan of the whole square finds")
   }
 }
 
-TEST_CASE("a set cancel flag stops the goal scan and every search") {
-  std::atomic<bool> cancel{true};
+TEST_CASE("a cancel check that says stop ends the goal scan and every search") {
+  bool stop = true;
+  int asked = 0;
+  const CancelCheck cancel = [&] {
+    ++asked;
+    return stop;
+  };
   SearchLimits limits;
   limits.cancel = &cancel;
   Costmap walls(300, 300, 0.05);
   for (auto& c : walls.cells) c = cost::kLethal;
-  CHECK_THROWS_AS(resolve_goal(walls, {}, {150, 150}, 1e9, limits), Timeout);
+  CHECK_THROWS_AS(resolve_goal(walls, {}, {150, 150}, 1e9, limits), Cancelled);
   // A wall closes the goal off: each search expands a whole side (thousands of
   // cells, past the first clock check at 1024) before it could say NoPath.
   Costmap split(300, 300, 0.05);
   for (int y = 0; y < 300; ++y) split.at({150, y}) = cost::kLethal;
   AStarPlanner astar;
   DStarLite dstar;
-  CHECK_THROWS_WITH(astar.plan(split, {0, 0}, {299, 299}, limits), Catch::Contains("cancelled"));
+  CHECK_THROWS_AS(astar.plan(split, {0, 0}, {299, 299}, limits), Cancelled);
   CHECK_THROWS_WITH(dstar.plan(split, {0, 0}, {299, 299}, limits), Catch::Contains("cancelled"));
-  cancel = false;
+  stop = false;
+  asked = 0;
   CHECK_THROWS_AS(astar.plan(split, {0, 0}, {299, 299}, limits), NoPath);
+  CHECK(asked > 1);  // at the start and again once per 1024 of the side's 45 000 expansions
   CHECK_THROWS_AS(dstar.plan(split, {0, 0}, {299, 299}, limits), NoPath);
 }

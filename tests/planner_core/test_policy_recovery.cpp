@@ -109,6 +109,21 @@ TEST_CASE("the policy recovers after a timeout") {
   check_recovers(policy, walled_map(), {96, 0}, goal);
 }
 
+TEMPLATE_TEST_CASE_SIG("a request's cancel check stops its search, and the policy recovers", "", ((Algorithm A), A),
+                       Algorithm::kDStarLite, Algorithm::kAStar) {
+  ReplanningPolicy policy(config(A));
+  Costmap m = walled_map();
+  REQUIRE(policy.request(m, {0, 0}, {40, 0}).stats.error == ErrorCode::kNone);
+  for (int y = 0; y < 99; ++y) m.at({20, y}) = cost::kLethal;  // a repair that must search
+  const CancelCheck cancel = [] { return true; };
+  const PolicyResult stopped = policy.request(m, {0, 0}, {40, 0}, 0.0, nullptr, &cancel);
+  REQUIRE(stopped.stats.reason == Reason::kError);
+  CHECK(stopped.stats.error == ErrorCode::kCancelled);
+  CHECK(stopped.path.cells.empty());
+  // The check is this request's alone: the next ones plan as a fresh policy's.
+  check_recovers(policy, walled_map(), {96, 0}, {99, 0});
+}
+
 TEMPLATE_TEST_CASE_SIG("the policy recovers after the goal became occupied", "", ((Algorithm A), A),
                        Algorithm::kDStarLite, Algorithm::kAStar) {
   ReplanningPolicy policy(config(A));

@@ -188,6 +188,65 @@ int main(int argc, char** argv) {
   nav2::ComputePathToPose_SendGoal_Response drep;
   check(send_goal.call(dup, drep) && !drep.accepted(), "a goal id already held is not accepted");
 
+  // Two goals sent at once, as bt_navigator's next tick does while a plan
+  // may still run: the newer is planned; the older either ended first
+  // (SUCCEEDED) or was preempted (ABORTED, UNKNOWN 200, "preempted"), never
+  // left running. Which one depends on timing here, so either is accepted;
+  // test_planner_server orders them on the server's strand and checks each.
+  g.use_start(true);
+  g.goal(pose(1.5, 1.0));
+  {
+    nav2::ComputePathToPose_SendGoal_Request older, newer;
+    older.goal_id(uuid(10));
+    older.goal(g);
+    newer.goal_id(uuid(11));
+    newer.goal(g);
+    const auto s_older = send_goal.send(older), s_newer = send_goal.send(newer);
+    nav2::ComputePathToPose_SendGoal_Response a, b;
+    check(s_older && s_newer && send_goal.wait_reply(*s_older, a) && send_goal.wait_reply(*s_newer, b) &&
+              a.accepted() && b.accepted(),
+          "two goals sent at once are both accepted");
+    nav2::ComputePathToPose_GetResult_Request rr;
+    nav2::ComputePathToPose_GetResult_Response ra, rb;
+    rr.goal_id(uuid(10));
+    const bool got_a = get_result.call(rr, ra);
+    rr.goal_id(uuid(11));
+    const bool got_b = get_result.call(rr, rb);
+    check(got_b && rb.status() == 4 && !rb.result().path().poses().empty(), "the newer goal SUCCEEDED");
+    const bool preempted = ra.status() == 6 && ra.result().error_code() == 200 &&
+                           ra.result().error_msg().find("preempted") != std::string::npos;
+    check(got_a && (ra.status() == 4 || preempted),
+          std::string("the older goal ") +
+              (preempted ? "was preempted (ABORTED, 200)" : "SUCCEEDED before the newer came"));
+  }
+  // A cancel sent right after its goal: CANCELED when it came before the
+  // goal's plan ended (return code 0, the goal in goals_canceling); else the
+  // goal SUCCEEDED and the cancel says ERROR_GOAL_TERMINATED (3).
+  {
+    nav2::ComputePathToPose_SendGoal_Request req;
+    req.goal_id(uuid(12));
+    req.goal(g);
+    action_msgs::srv::CancelGoal_Request creq;
+    creq.goal_info().goal_id(uuid(12));
+    const auto s_goal = send_goal.send(req);
+    nav2::ComputePathToPose_SendGoal_Response rep;
+    const bool accepted = s_goal && send_goal.wait_reply(*s_goal, rep) && rep.accepted();
+    action_msgs::srv::CancelGoal_Response crep2;
+    const bool canceled_reply = cancel.call(creq, crep2);
+    nav2::ComputePathToPose_GetResult_Request rr;
+    rr.goal_id(uuid(12));
+    nav2::ComputePathToPose_GetResult_Response res;
+    const bool got = get_result.call(rr, res);
+    const bool canceled = crep2.return_code() == 0 && crep2.goals_canceling().size() == 1 &&
+                          crep2.goals_canceling()[0].goal_id().uuid() == uuid(12).uuid() && res.status() == 5;
+    const bool finished_first = crep2.return_code() == 3 && res.status() == 4;
+    check(accepted && canceled_reply && got && (canceled || finished_first),
+          std::string("a goal canceled right after it was sent: ") + (canceled ? "CANCELED"
+                                                                      : finished_first
+                                                                          ? "it had SUCCEEDED (ERROR_GOAL_TERMINATED)"
+                                                                          : "inconsistent"));
+  }
+
   std::printf("rmw_style_action_client: %d failure(s)\n", failures);
   return failures == 0 ? 0 : 1;
 }

@@ -16,6 +16,9 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -89,31 +92,43 @@ class Service {
   }
   /// One call: false when no correlated reply came within `deadline`.
   bool call(const Req& req, Rep& rep, std::chrono::seconds deadline = std::chrono::seconds(60)) {
-    using namespace eprosima::fastdds::dds;
+    const auto sent = send(req);
+    return sent && wait_reply(*sent, rep, deadline);
+  }
+  /// Sends a request without waiting: its sequence number, nullopt when DDS refused it.
+  std::optional<eprosima::fastrtps::rtps::SequenceNumber_t> send(const Req& req) {
     eprosima::fastrtps::rtps::WriteParams params;
     params.related_sample_identity().writer_guid(reader_->guid());  // rmw_fastrtps: "reply to this reader"
-    if (!writer_->write(const_cast<Req*>(&req), params)) return false;
-    const auto sent = params.sample_identity();
+    if (!writer_->write(const_cast<Req*>(&req), params)) return std::nullopt;
+    return params.sample_identity().sequence_number();
+  }
+  /// The reply to request `seq`; replies to the others that come meanwhile are kept for their own wait.
+  bool wait_reply(const eprosima::fastrtps::rtps::SequenceNumber_t& seq, Rep& rep,
+                  std::chrono::seconds deadline = std::chrono::seconds(60)) {
+    using namespace eprosima::fastdds::dds;
     const auto end = std::chrono::steady_clock::now() + deadline;
-    while (std::chrono::steady_clock::now() < end) {
+    while (true) {
       SampleInfo info;
       Rep r;
       while (reader_->take_next_sample(&r, &info) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
         const auto& rel = info.related_sample_identity;
-        if (rel.writer_guid() == reader_->guid() && rel.sequence_number() == sent.sequence_number()) {
-          rep = r;
-          return true;
-        }
+        if (info.valid_data && rel.writer_guid() == reader_->guid())
+          early_.emplace(rel.sequence_number().to64long(), r);
       }
+      if (auto it = early_.find(seq.to64long()); it != early_.end()) {
+        rep = it->second;
+        early_.erase(it);
+        return true;
+      }
+      if (std::chrono::steady_clock::now() >= end) return false;
       reader_->wait_for_unread_message(Duration_t(0, 50000000));
     }
-    return false;
   }
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::map<std::uint64_t, Rep> early_;  // replies taken while waiting for another, by sequence number
 };
 
 }  // namespace rmw_style

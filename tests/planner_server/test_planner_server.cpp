@@ -2,6 +2,7 @@
 // own participants (as separate processes are), against the real component.
 #include <catch2/catch.hpp>
 
+#include <action_msgs/srv/CancelGoal.h>
 #include <alphanav_msgs/msg/PlannerStats.h>
 #include <nav2_msgs/action/ComputePathThroughPoses.h>
 #include <nav2_msgs/action/ComputePathToPose.h>
@@ -12,6 +13,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <future>
 #include <mutex>
 #include <thread>
 
@@ -132,18 +134,60 @@ double optimum(const planner_core::Costmap& m, planner_core::Cell s, planner_cor
   return planner_core::cost_to_goal(m, {}, g)[m.index(s)];
 }
 
+// Holds a node's strand (a task that waits) until released, so requests sent
+// meanwhile queue in a known order behind it. Released at the latest when it
+// goes, so a failed check cannot leave the server unable to stop.
+class StrandGate {
+ public:
+  explicit StrandGate(runtime::Node& node) {
+    node.post([open = open_.get_future().share()] { open.wait(); });
+  }
+  ~StrandGate() { release(); }
+  void release() {
+    if (!released_) open_.set_value();
+    released_ = true;
+  }
+
+ private:
+  std::promise<void> open_;
+  bool released_ = false;
+};
+
 // An action's client as rclcpp_action's uses the wire: send_goal, then
 // get_result (answered when the goal ends). Goal ids are 1, 2, … in order.
 template <class A>
 struct ActionCaller {
   std::shared_ptr<runtime::Client<typename A::SendGoal>> send;
   std::shared_ptr<runtime::Client<typename A::GetResult>> result;
+  std::shared_ptr<runtime::Client<action_msgs::srv::CancelGoal>> cancel_client;
   std::uint8_t next_id = 1;
   ActionCaller(runtime::Node& node, const std::string& action)
       : send(node.create_client<typename A::SendGoal>(action + "/_action/send_goal")),
-        result(node.create_client<typename A::GetResult>(action + "/_action/get_result")) {
+        result(node.create_client<typename A::GetResult>(action + "/_action/get_result")),
+        cancel_client(node.create_client<action_msgs::srv::CancelGoal>(action + "/_action/cancel_goal")) {
     REQUIRE(send->wait_for_service(60s));
     REQUIRE(result->wait_for_service(60s));
+    REQUIRE(cancel_client->wait_for_service(60s));
+  }
+  std::future<typename A::SendGoal::Response> send_async(const runtime::GoalId& id, const typename A::Goal& goal) {
+    typename A::SendGoal::Request req;
+    req.goal_id(runtime::to_uuid(id));
+    req.goal(goal);
+    auto reply = send->async_send_request(req, 60s);
+    REQUIRE(send->wait_for_requests_acked(60000ms));  // the server's handling is queued on its strand
+    return reply;
+  }
+  std::future<action_msgs::srv::CancelGoal::Response> cancel_async(const runtime::GoalId& id) {
+    action_msgs::srv::CancelGoal::Request req;
+    req.goal_info().goal_id(runtime::to_uuid(id));
+    auto reply = cancel_client->async_send_request(req, 60s);
+    REQUIRE(cancel_client->wait_for_requests_acked(60000ms));
+    return reply;
+  }
+  typename A::GetResult::Response result_of(const runtime::GoalId& id) {
+    typename A::GetResult::Request rr;
+    rr.goal_id(runtime::to_uuid(id));
+    return result->call(rr, 60000ms);
   }
   typename A::GetResult::Response run(const typename A::Goal& goal) {
     typename A::SendGoal::Request req;
@@ -396,6 +440,95 @@ TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and N
   CHECK(run(-40.0, 0.0, 4.0, 2.0, "", true).result().error_code() == 203);
   CHECK(run(0.0, 0.0, 2.0, 0.0, "", true).result().error_code() == 206);   // in the wall
   CHECK(run(0.0, 0.0, 4.0, 2.0, "", false).result().error_code() == 202);  // no /tf here
+  server->stop();
+}
+
+TEST_CASE("planner_server: a cancel or a newer goal ends a ComputePathToPose goal before its plan or during it") {
+  using Action = nav2_msgs::action::ComputePathToPose;
+  namespace codes = alphanav_msgs::msg::PlannerStats_Constants;
+  Harness h;
+  // 20 m x 20 m with a wall open at the top only: a plan of tens of thousands
+  // of expansions, so its cancel check (once per 1024) runs many times.
+  planner_core::Costmap costmap(400, 400, 0.05, -1.0, -1.0);
+  for (int y = 0; y < 380; ++y) costmap.at({200, y}) = planner_core::cost::kLethal;
+  h.publish(costmap);
+  runtime::NodeOptions o = server_options();
+  o.parameters["tolerance"] = {0.0, "test"};
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
+  server->start();
+  ActionCaller<Action> action(h.node, "/ps_test/compute_path_to_pose");
+  h.server_has_costmap();
+  h.stats_flowing();
+  Action::Goal far;  // round the wall: (0, 0) → (18, 0)
+  far.use_start(true);
+  far.start(map_pose(0.0, 0.0));
+  far.goal(map_pose(18.0, 0.0));
+  runtime::GoalId a{}, b{}, c{}, d{}, e{};
+  a[15] = 101, b[15] = 102, c[15] = 103, d[15] = 104, e[15] = 105;
+  std::size_t plans = 0;  // the server's plans so far (their stats are numbered)
+  // In the first two sections the goal's plan is queued behind its
+  // acceptance and before the cancel or newer goal is sent: only the plan's
+  // cancel check can serve those, and its stats show the search it stopped.
+
+  SECTION("a cancel that arrives during the plan stops the search: CANCELED") {
+    StrandGate before_accept(*server);
+    auto accepted = action.send_async(a, far);
+    StrandGate before_plan(*server);  // queued behind the goal's acceptance, before its plan
+    before_accept.release();
+    REQUIRE(accepted.get().accepted());
+    auto canceling = action.cancel_async(a);  // queued behind the plan: only its cancel check serves it
+    before_plan.release();
+    CHECK(action.result_of(a).status() == 5);  // CANCELED
+    const auto stopped = h.stats_of(++plans);
+    CHECK(stopped.error_code() == codes::ERROR_CANCELLED);
+    const auto reply = canceling.get();
+    CHECK(reply.return_code() == 0);
+    REQUIRE(reply.goals_canceling().size() == 1);
+    CHECK(runtime::to_goal_id(reply.goals_canceling()[0].goal_id()) == a);
+  }
+  SECTION("a newer goal that arrives during the plan preempts it: ABORTED, then the newer one planned") {
+    StrandGate before_accept(*server);
+    auto accepted = action.send_async(a, far);
+    StrandGate before_plan(*server);
+    before_accept.release();
+    REQUIRE(accepted.get().accepted());
+    auto newer = action.send_async(b, far);
+    before_plan.release();
+    const auto preempted = action.result_of(a);
+    CHECK(preempted.status() == 6);  // ABORTED
+    CHECK(preempted.result().error_code() == 200);
+    CHECK_THAT(preempted.result().error_msg(), Catch::Contains("preempted"));
+    CHECK(h.stats_of(++plans).error_code() == codes::ERROR_CANCELLED);
+    CHECK(newer.get().accepted());
+    const auto planned = action.result_of(b);
+    CHECK(planned.status() == 4);
+    CHECK(h.stats_of(++plans).path_cost() == Approx(optimum(costmap, {20, 20}, {380, 20})).epsilon(1e-9));
+  }
+  SECTION("before the goal runs: a cancel ends it CANCELED, a newer goal preempts it") {
+    {
+      StrandGate gate(*server);
+      auto accepted = action.send_async(c, far);
+      auto canceling = action.cancel_async(c);
+      gate.release();
+      CHECK(accepted.get().accepted());
+      CHECK(canceling.get().return_code() == 0);
+      CHECK(action.result_of(c).status() == 5);
+    }
+    {
+      StrandGate gate(*server);
+      auto first = action.send_async(d, far);
+      auto second = action.send_async(e, far);
+      gate.release();
+      CHECK(first.get().accepted());
+      CHECK(second.get().accepted());
+      const auto preempted = action.result_of(d);
+      CHECK(preempted.status() == 6);
+      CHECK_THAT(preempted.result().error_msg(), Catch::Contains("preempted"));
+      const auto planned = action.result_of(e);
+      CHECK(planned.status() == 4);
+      CHECK(planned.result().path().poses().size() > 2);
+    }
+  }
   server->stop();
 }
 

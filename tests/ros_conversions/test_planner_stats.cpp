@@ -45,6 +45,7 @@ TEST_CASE("PlannerStats codes: planner_core's error codes are the wire's 0-7, wi
       {ErrorCode::kNoPath, codes::ERROR_NO_PATH},
       {ErrorCode::kTimeout, codes::ERROR_TIMEOUT},
       {ErrorCode::kInvalidMap, codes::ERROR_INVALID_MAP},
+      {ErrorCode::kCancelled, codes::ERROR_CANCELLED},
   };
   for (const auto& [core, wire] : pairs) {
     CHECK(static_cast<int>(core) == static_cast<int>(wire));

@@ -63,6 +63,7 @@ static_assert(static_cast<std::uint8_t>(ErrorCode::kGoalOccupied) == c::ERROR_GO
 static_assert(static_cast<std::uint8_t>(ErrorCode::kNoPath) == c::ERROR_NO_PATH);
 static_assert(static_cast<std::uint8_t>(ErrorCode::kTimeout) == c::ERROR_TIMEOUT);
 static_assert(static_cast<std::uint8_t>(ErrorCode::kInvalidMap) == c::ERROR_INVALID_MAP);
+static_assert(static_cast<std::uint8_t>(ErrorCode::kCancelled) == c::ERROR_CANCELLED);
 
 // A switch, so a new core code without a wire constant is a -Wswitch warning.
 std::uint8_t wire_error(ErrorCode e) {
@@ -75,6 +76,7 @@ std::uint8_t wire_error(ErrorCode e) {
     case ErrorCode::kNoPath:
     case ErrorCode::kTimeout:
     case ErrorCode::kInvalidMap:
+    case ErrorCode::kCancelled:
       return static_cast<std::uint8_t>(e);  // equal by the static_asserts above
   }
   return c::ERROR_INVALID_MAP;  // not reached: every enumerator is listed
@@ -90,6 +92,7 @@ const char* error_text(std::uint8_t error_code) {
     case c::ERROR_NO_PATH:
     case c::ERROR_TIMEOUT:
     case c::ERROR_INVALID_MAP:
+    case c::ERROR_CANCELLED:
       return planner_core::error_code_name(static_cast<ErrorCode>(error_code));  // the core's own names
     case c::ERROR_NO_COSTMAP:
       return "no_costmap";

@@ -156,6 +156,14 @@ void ServiceBase::schedule() {
   });
 }
 
+void ServiceBase::serve_arrived() {
+  // From the reader, not by the listener's flag: a request the client saw
+  // acknowledged is in the reader, though its listener may not have run yet.
+  // The listener's queued task then finds the reader empty and ends.
+  while (serve_one()) {
+  }
+}
+
 bool ServiceBase::serve_one() {
   dds::SampleInfo info;
   do {
@@ -330,6 +338,14 @@ void ClientBase::shutdown() {
 std::size_t ClientBase::pending_requests() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return calls_.size();
+}
+
+bool ClientBase::wait_for_requests_acked(std::chrono::milliseconds timeout) const {
+  if (!endpoints_) return false;
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+  const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(ns / 1000000000),
+                                            static_cast<std::uint32_t>(ns % 1000000000));
+  return endpoints_->writer()->wait_for_acknowledgments(wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
 bool ClientBase::cancel(RequestId id) {

@@ -2,6 +2,7 @@
 // each to an error code and a message naming what was wrong.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,7 @@ enum class ErrorCode : std::uint8_t {
   kNoPath = 5,
   kTimeout = 6,
   kInvalidMap = 7,
+  kCancelled = 8,
 };
 
 /// "start_outside_map", "no_path", ...
@@ -42,6 +44,7 @@ ALPHANAV_PLANNER_ERROR(GoalOccupied, kGoalOccupied);
 ALPHANAV_PLANNER_ERROR(NoPath, kNoPath);
 ALPHANAV_PLANNER_ERROR(Timeout, kTimeout);
 ALPHANAV_PLANNER_ERROR(InvalidMap, kInvalidMap);
+ALPHANAV_PLANNER_ERROR(Cancelled, kCancelled);  // SearchLimits::cancel said stop
 #undef ALPHANAV_PLANNER_ERROR
 
 }  // namespace alphanav::planner_core

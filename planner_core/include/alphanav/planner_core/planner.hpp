@@ -2,9 +2,9 @@
 // path's cost is the optimum of the CostModel on the map it was given.
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,12 +26,17 @@ struct SearchStats {
   std::size_t updated = 0;   ///< vertex (key/value) updates
 };
 
+/// Whether to stop a search now (SearchLimits::cancel).
+using CancelCheck = std::function<bool()>;
+
 struct SearchLimits {
   std::size_t max_expansions = 0;  ///< 0: no cap
   double max_seconds = 0.0;        ///< [s] 0: no deadline
-  /// When set and true, the search stops (Timeout) at its next clock check:
-  /// how a node that is stopping ends a long search instead of waiting for it.
-  const std::atomic<bool>* cancel = nullptr;
+  /// When set, asked at each clock check (the search's start, then once per
+  /// 1024 expansions); true stops the search with Cancelled: how a node that
+  /// is stopping, or a goal canceled mid-plan, ends a search instead of
+  /// waiting for it. The caller owns it for the search's duration.
+  const CancelCheck* cancel = nullptr;
 };
 
 /// One search's limits while it runs, the deadline fixed at construction.
@@ -47,9 +52,9 @@ class SearchBudget {
     if (limits_.max_expansions != 0 && expanded > limits_.max_expansions) over_expansions();
     if ((expanded & 1023) == 0) check_time();
   }
-  /// Throws Timeout past the deadline or once cancelled (reads the clock).
+  /// Throws Cancelled once the cancel check says so, Timeout past the deadline (reads the clock).
   void check_time() const {
-    if (limits_.cancel != nullptr && limits_.cancel->load(std::memory_order_relaxed)) cancelled();
+    if (limits_.cancel != nullptr && (*limits_.cancel)()) cancelled();
     if (limits_.max_seconds > 0.0 && std::chrono::steady_clock::now() > deadline_) over_time();
   }
 

@@ -110,8 +110,12 @@ class ReplanningPolicy {
   /// the snapshot outside the window, and the diff reads only the window;
   /// otherwise it reads the whole map. A wrong window is a wrong answer: it
   /// must hold every cell that differs.
+  ///
+  /// `cancel` (optional) is asked by this request's searches instead of
+  /// config.limits.cancel (an action's goal canceled mid-plan); a search it
+  /// stops is error kCancelled, and the next request starts over.
   PolicyResult request(const Costmap& map, Cell start, Cell goal, double goal_tolerance = 0.0,
-                       const SnapshotChange* change = nullptr);
+                       const SnapshotChange* change = nullptr, const CancelCheck* cancel = nullptr);
   /// Forgets the previous request (next one plans from scratch).
   void reset();
   /// The revision of the snapshot the used costs equal byte for byte, but
@@ -125,8 +129,11 @@ class ReplanningPolicy {
   const Costmap& used() const { return used_; }
 
  private:
-  PolicyResult plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason, PolicyStats stats);
-  PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats);
+  // `limits`: this request's (the configured ones with its cancel check).
+  PolicyResult plan_from_scratch(const Costmap& map, Cell start, Cell goal, Reason reason, PolicyStats stats,
+                                 const SearchLimits& limits);
+  PolicyResult replan(Cell start, Reason reason, const std::vector<CellChange>& changes, PolicyStats stats,
+                      const SearchLimits& limits);
   /// The number of cells in `box` differing by more than `threshold` from the
   /// used costs; `out` gets those cells, or, with `catch_up` and any such
   /// cell, every cell that differs in their fringe (catch_up_radius; a

@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -113,6 +114,23 @@ class ActionServer {
 
   const std::string& name() const { return name_; }
   GoalState state(const GoalId& id) const { return goals_.state(id); }
+
+  /// Serves the send_goal and cancel_goal requests that arrived while the
+  /// strand was busy, from inside a long execute (a plan's cancel check): a
+  /// cancel then shows in state(), a newer goal in newer_goal_than(). Their
+  /// executions are posted, as always, to run after the current task.
+  void serve_arrived() {
+    cancel_goal_->serve_arrived();
+    send_goal_->serve_arrived();
+  }
+  /// Whether a goal accepted after `id` is still active: `id` is preempted
+  /// (Nav2's SimpleActionServer keeps the newest waiting goal only).
+  bool newer_goal_than(const GoalId& id) const {
+    const auto& all = goals_.goals();  // oldest accepted first
+    auto it = std::find_if(all.begin(), all.end(), [&](const ActionGoals::Goal& g) { return g.id == id; });
+    if (it == all.end()) return false;
+    return std::any_of(std::next(it), all.end(), [](const ActionGoals::Goal& g) { return is_active(g.state); });
+  }
 
   void succeed(const GoalId& id, const Result& r) { finish(id, GoalEvent::kSucceed, r); }
   void abort(const GoalId& id, const Result& r) { finish(id, GoalEvent::kAbort, r); }

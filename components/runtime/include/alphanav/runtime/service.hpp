@@ -103,6 +103,10 @@ class ServiceBase : public std::enable_shared_from_this<ServiceBase>,
   std::chrono::milliseconds reply_match_timeout() const {
     return std::chrono::milliseconds(reply_match_timeout_ms_.load());
   }
+  /// Serves the requests that have arrived and wait for their strand task,
+  /// now, from the strand task running (an action's long execute reads the
+  /// cancels sent meanwhile). When none arrived: one take from an empty reader.
+  void serve_arrived();
   /// A reply to a request answered later (on the node's strand): sent as
   /// handle_request()'s are, held while the client's reply reader has not matched.
   void send_reply(std::shared_ptr<void> response, const eprosima::fastrtps::rtps::SampleIdentity& reply_to);
@@ -286,6 +290,10 @@ class ClientBase : public std::enable_shared_from_this<ClientBase>,
   bool cancel(RequestId id);
   /// Asynchronous calls not yet ended (or whose callback is queued).
   std::size_t pending_requests() const;
+  /// True once every request sent so far has been acknowledged by the matched
+  /// servers' request readers, within `timeout` [wall]: the server's handling
+  /// of them is then queued on its strand (tests order requests by it).
+  bool wait_for_requests_acked(std::chrono::milliseconds timeout) const;
   /// The node stopped: asynchronous calls are dropped without their callbacks,
   /// blocking calls end with kShutdown, and new calls are refused. Node::stop()
   /// calls it.
