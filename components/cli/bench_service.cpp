@@ -10,18 +10,33 @@
 // ComputePathToPose's send_goal, then get_result (answered when the goal
 // ends), its planning time the result's planning_time; a goal that did not
 // succeed counts as other_reason.
+//
+// The unchanged series (unchanged_full_max, unchanged_window_max) are the
+// request bt_navigator makes most, the costmap unchanged, with a costmap
+// arriving before each as a costmap publisher sends one per cycle: whole
+// (OccupancyGrid on `costmap`, compared with the last as it arrives) or as
+// Nav2's update window (nav2_msgs/CostmapUpdate on costmap_raw_updates, to a
+// second planner_server in the child reading costmap_raw: only the window is
+// read). Beside the planning time, server_cpu_us: the CPU time [µs] all the
+// child's threads spent per request (arrival, DDS and request), from
+// /proc/<pid>/task/*/schedstat.
 #include <nav2_msgs/action/ComputePathToPose.h>
+#include <nav2_msgs/msg/Costmap.h>
+#include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
 #include "alphanav/json/json_writer.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/container.hpp"
 #include "alphanav/runtime/node.hpp"
@@ -37,24 +52,46 @@ using namespace std::chrono_literals;
 
 namespace {
 
-int run_server_child(const std::string& ns) {
+// Two planner_servers: in `ns` on the OccupancyGrid `costmap`, in `raw_ns` on
+// costmap_raw and its update windows.
+int run_server_child(const std::string& ns, const std::string& raw_ns) {
   runtime::reset_shutdown();
   runtime::Container container;
-  runtime::ComponentSpec spec;
-  spec.type = "planner_server";
-  spec.name = "planner_server";
-  spec.ns = ns;
-  spec.source = "bench service";
-  runtime::ParamsFileEntry params;
-  params.node_pattern = ns + "/planner_server";
-  params.params["costmap_timeout"] = {0.0, "bench service"};
-  params.params["tolerance"] = {0.2, "bench service"};  // as the GetPlan requests ask
-  spec.parameters.push_back(params);
-  container.add(spec);
+  for (const std::string& n : {ns, raw_ns}) {
+    runtime::ComponentSpec spec;
+    spec.type = "planner_server";
+    spec.name = "planner_server";
+    spec.ns = n;
+    spec.source = "bench service";
+    runtime::ParamsFileEntry params;
+    params.node_pattern = n + "/planner_server";
+    params.params["costmap_timeout"] = {0.0, "bench service"};
+    params.params["tolerance"] = {0.2, "bench service"};  // as the GetPlan requests ask
+    if (n == raw_ns) {
+      params.params["costmap_topic"] = {std::string("costmap_raw"), "bench service"};
+      params.params["costmap_type"] = {std::string("costmap_raw"), "bench service"};
+    }
+    spec.parameters.push_back(params);
+    container.add(spec);
+  }
   container.start();
   runtime::wait_for_shutdown();
   container.shutdown();
   return 0;
+}
+
+// [ns] The CPU time the threads of process `pid` have run so far (its
+// threads live as long as the bench; one that ended would drop out).
+std::uint64_t process_cpu_ns(pid_t pid) {
+  std::uint64_t total = 0;
+  std::error_code ec;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    std::ifstream in(task.path() / "schedstat");
+    std::uint64_t ns = 0;
+    if (in >> ns) total += ns;
+  }
+  if (ec) throw std::runtime_error("cannot read /proc/" + std::to_string(pid) + "/task: " + ec.message());
+  return total;
 }
 
 struct Series {
@@ -62,6 +99,7 @@ struct Series {
   std::uint8_t reason;  // the reason code every request of the series should get
   std::vector<double> rtt, planning;
   std::size_t other_reason = 0;  // requests answered otherwise (or without stats)
+  double server_cpu_us = -1;     // [µs] the child's CPU time per request (< 0: not measured)
 
   void add(double rtt_us, const components::PlannerClient::Result& r, double planning_us) {
     rtt.push_back(rtt_us);
@@ -82,13 +120,14 @@ int bench_service(const Args& args) {
   if (requests < 1 || paced_requests < 1) throw UsageError("--requests and --paced must be >= 1");
   const planner_core::Costmap base = inflated_map(map_path, inflation_from(o));
   const std::string ns = "/bench_service_" + std::to_string(::getpid());
+  const std::string raw_ns = ns + "_raw";
 
   const pid_t child = ::fork();
   if (child < 0) throw std::runtime_error("fork failed");
   if (child == 0) {
     // Only the child's own SIGTERM handler: leave through the container's shutdown.
     runtime::SignalWatcher signals;
-    std::_Exit(run_server_child(ns));
+    std::_Exit(run_server_child(ns, raw_ns));
   }
 
   int rc = 0;
@@ -101,9 +140,15 @@ int bench_service(const Args& args) {
     auto grid = [&](const planner_core::Costmap& c) {
       return ros_conversions::to_occupancy_grid(c, "map", ros_conversions::now());
     };
-    pub->publish(grid(base));
-    if (!client.wait_for_service(20s)) throw std::runtime_error("the planner_server child did not come up");
-    std::this_thread::sleep_for(500ms);
+    // Published, then acknowledged by the server's reader: it has the costmap
+    // before the first request (no guessed delay).
+    auto publish_acked = [](auto& publisher, const auto& message) {
+      publisher->publish(message);
+      if (!publisher->wait_for_all_acked(20000ms)) throw std::runtime_error("the planner_server child took no costmap");
+    };
+    if (!client.wait_for_service(20s) || !pub->wait_for_matched(1, 20000ms))
+      throw std::runtime_error("the planner_server child did not come up");
+    publish_acked(pub, grid(base));
     // A start and goal far apart on free cells: the first and last free cells on the middle row... found by scan.
     auto free_cell = [&](bool from_left) {
       for (int k = 0; k < base.width; ++k) {
@@ -127,6 +172,14 @@ int bench_service(const Args& args) {
     const auto start = free_cell(true), goal = free_cell(false);
     const auto first = client.plan(pose(start), pose(goal), 0.2f, 10s);
     const auto& route = first.path.poses();
+    // The robot advancing along the route: at its i % 20th pose.
+    auto robot_at = [&](int i) {
+      const auto& p = route[std::min(route.size() - 1, static_cast<std::size_t>(i % 20))].pose().position();
+      geometry_msgs::msg::PoseStamped robot = pose(start);
+      robot.pose().position().x(p.x());
+      robot.pose().position().y(p.y());
+      return robot;
+    };
     for (const bool paced : {true, false}) {
       const int n = paced ? paced_requests : requests;
       namespace codes = ros_conversions::stats_codes;
@@ -134,12 +187,8 @@ int bench_service(const Args& args) {
       Series replan{std::string("replan_") + (paced ? "2hz" : "max"), codes::REASON_REPLAN, {}, {}};
       planner_core::Costmap changed = base;
       for (int i = 0; i < n; ++i) {
-        const auto& p = route[std::min(route.size() - 1, static_cast<std::size_t>(i % 20))].pose().position();
-        geometry_msgs::msg::PoseStamped robot = pose(start);
-        robot.pose().position().x(p.x());
-        robot.pose().position().y(p.y());
         auto t0 = BenchClock::now();
-        const auto r = client.plan(robot, pose(goal), 0.2f, 10s);
+        const auto r = client.plan(robot_at(i), pose(goal), 0.2f, 10s);
         reuse.add(micros(t0, BenchClock::now()), r, ros_conversions::planning_us(r.stats));
         if (paced) std::this_thread::sleep_for(500ms);
       }
@@ -152,8 +201,8 @@ int bench_service(const Args& args) {
             const planner_core::Cell k{c.x + dx, c.y + dy};
             if (base.contains(k)) changed.at(k) = (i % 2 == 0) ? 200 : base.at(k);
           }
-        pub->publish(grid(changed));
-        std::this_thread::sleep_for(paced ? 500ms : 30ms);  // let it reach the server first
+        publish_acked(pub, grid(changed));
+        if (paced) std::this_thread::sleep_for(500ms);
         auto t0 = BenchClock::now();
         const auto r = client.plan(pose(start), pose(goal), 0.2f, 10s);
         replan.add(micros(t0, BenchClock::now()), r, ros_conversions::planning_us(r.stats));
@@ -189,6 +238,47 @@ int bench_service(const Args& args) {
       action.other_reason += res.status() != 4;
     }
     series.push_back(action);
+
+    // The unchanged request after a whole costmap (the same costs, stamped anew) ...
+    namespace codes = ros_conversions::stats_codes;
+    Series full{"unchanged_full_max", codes::REASON_REUSE, {}, {}};
+    std::uint64_t cpu0 = process_cpu_ns(child);
+    for (int i = 0; i < requests; ++i) {
+      publish_acked(pub, grid(base));
+      auto t0 = BenchClock::now();
+      const auto r = client.plan(robot_at(i), pose(goal), 0.2f, 10s);
+      full.add(micros(t0, BenchClock::now()), r, ros_conversions::planning_us(r.stats));
+    }
+    full.server_cpu_us = static_cast<double>(process_cpu_ns(child) - cpu0) * 1e-3 / requests;
+    series.push_back(full);
+    // ... and after an update window of the same costs, as a costmap
+    // publisher sends when nothing changed (20 x 20 cells on the route).
+    runtime::Node raw_node({"bench_client", raw_ns, {}, {}, nullptr});
+    auto raw_pub = raw_node.create_publisher<nav2_msgs::msg::Costmap>("costmap_raw", runtime::QoS::latched());
+    auto update_pub =
+        raw_node.create_publisher<nav2_msgs::msg::CostmapUpdate>("costmap_raw_updates", runtime::QoS::latched());
+    components::PlannerClient raw_client(raw_node, "plan", "planner/stats");
+    raw_node.start();
+    if (!raw_client.wait_for_service(20s) || !raw_pub->wait_for_matched(1, 20000ms) ||
+        !update_pub->wait_for_matched(1, 20000ms))
+      throw std::runtime_error("the child's costmap_raw planner_server did not come up");
+    publish_acked(raw_pub, ros_conversions::to_costmap_raw(base, "map", ros_conversions::now()));
+    raw_client.plan(pose(start), pose(goal), 0.2f, 10s);  // the initial plan
+    const auto& mid = route[route.size() / 2].pose().position();
+    const auto c = *base.world_to_cell(mid.x(), mid.y());
+    const planner_core::CellBox window{std::max(c.x - 10, 0), std::max(c.y - 10, 0), std::min(c.x + 9, base.width - 1),
+                                       std::min(c.y + 9, base.height - 1)};
+    Series windows{"unchanged_window_max", codes::REASON_REUSE, {}, {}};
+    cpu0 = process_cpu_ns(child);
+    for (int i = 0; i < requests; ++i) {
+      publish_acked(update_pub, ros_conversions::to_costmap_update(base, window, "map", ros_conversions::now()));
+      auto t0 = BenchClock::now();
+      const auto r = raw_client.plan(robot_at(i), pose(goal), 0.2f, 10s);
+      windows.add(micros(t0, BenchClock::now()), r, ros_conversions::planning_us(r.stats));
+    }
+    windows.server_cpu_us = static_cast<double>(process_cpu_ns(child) - cpu0) * 1e-3 / requests;
+    series.push_back(windows);
+    raw_node.stop();
     node.stop();
   } catch (const std::exception& e) {
     std::cerr << "alphanav bench service: " << e.what() << "\n";
@@ -212,19 +302,22 @@ int bench_service(const Args& args) {
           .field("planning_p50_us", quantile(s.planning, 0.5))
           .field("dds_p50_us", quantile(dds, 0.5))
           .field("dds_p95_us", quantile(dds, 0.95))
-          .field("other_reason", s.other_reason)
-          .end_object();
+          .field("other_reason", s.other_reason);
+      if (s.server_cpu_us >= 0) j.field("server_cpu_us", s.server_cpu_us);
+      j.end_object();
     }
     j.end_array().end_object();
     std::cout << "\n";
   } else {
-    std::printf("%-12s %6s %12s %12s %14s %12s %13s\n", "case", "n", "rtt p50 [us]", "rtt p95 [us]", "planning p50",
-                "dds p50", "other reason");
+    std::printf("%-20s %6s %12s %12s %14s %12s %13s %15s\n", "case", "n", "rtt p50 [us]", "rtt p95 [us]",
+                "planning p50", "dds p50", "other reason", "server cpu [us]");
     for (const auto& s : series) {
       std::vector<double> dds;
       for (std::size_t i = 0; i < s.rtt.size(); ++i) dds.push_back(s.rtt[i] - s.planning[i]);
-      std::printf("%-12s %6zu %12.1f %12.1f %14.1f %12.1f %13zu\n", s.name.c_str(), s.rtt.size(), quantile(s.rtt, 0.5),
+      std::printf("%-20s %6zu %12.1f %12.1f %14.1f %12.1f %13zu", s.name.c_str(), s.rtt.size(), quantile(s.rtt, 0.5),
                   quantile(s.rtt, 0.95), quantile(s.planning, 0.5), quantile(dds, 0.5), s.other_reason);
+      if (s.server_cpu_us >= 0) std::printf(" %15.1f", s.server_cpu_us);
+      std::printf("\n");
     }
   }
   return rc;

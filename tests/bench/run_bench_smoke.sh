@@ -45,6 +45,8 @@ check "costmap bench" "$alphanav" bench costmap --shared "$shared" --iterations 
 has "costmap json" '"cases":[{"name":"synthetic_640x480","width":640,"height":480,"p50_us":'
 check "service bench" "$alphanav" bench service --map "$n/tb3_sandbox.yaml" --requests 10 --paced 2 --json
 has "service json" '"name":"reuse_max","count":10,"rtt_p50_us":'
+has "service unchanged windows" '"name":"unchanged_window_max","count":10,"rtt_p50_us":'
+has "service server cpu" '"server_cpu_us":'
 check "plan metres" "$alphanav" plan --map "$n/tb3_sandbox.yaml" --start=-1.5,-0.5 --goal 1.5,0.5 --json
 has "plan json" '"path":[['
 
