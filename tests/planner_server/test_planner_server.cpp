@@ -12,14 +12,20 @@
 #include <nav_msgs/srv/GetPlan.h>
 
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
+#include <filesystem>
 #include <future>
 #include <mutex>
 #include <thread>
 
 #include "../support/wait_until.hpp"
+#include "alphanav/costmap_2d/inflation.hpp"
+#include "alphanav/map_io/map_io.hpp"
+#include "alphanav/map_io/scenarios.hpp"
 #include "alphanav/planner_core/astar.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
+#include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/ros_conversions/planner_stats.hpp"
 #include "alphanav/runtime/component.hpp"
 #include "planner_server/planner_client.hpp"
@@ -440,6 +446,54 @@ TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and N
   CHECK(run(-40.0, 0.0, 4.0, 2.0, "", true).result().error_code() == 203);
   CHECK(run(0.0, 0.0, 2.0, 0.0, "", true).result().error_code() == 206);   // in the wall
   CHECK(run(0.0, 0.0, 4.0, 2.0, "", false).result().error_code() == 202);  // no /tf here
+  server->stop();
+}
+
+TEST_CASE("planner_server: ComputePathToPose on tb3_sandbox's costmap_raw meets the shared events' optimal costs") {
+  using Action = nav2_msgs::action::ComputePathToPose;
+  const std::string dir = std::string(ALPHANAV_SHARED_DIR) + "/benchmarks/nav2_maps/";
+  if (!std::filesystem::exists(dir + "scenarios/tb3_sandbox_events.tsv")) {
+    WARN("skipped: shared data " << dir << "scenarios/tb3_sandbox_events.tsv is absent");
+    return;
+  }
+  // Nav2's costmap as the nav2_bringup defaults inflate it, sent raw (no occupancy round trip).
+  const planner_core::Costmap source = map_io::to_costmap(map_io::load_occupancy_map(dir + "tb3_sandbox.yaml"));
+  planner_core::Costmap costmap;
+  costmap_2d::Inflator({0.22, 0.7, 3.0}, source.resolution).inflate(source, costmap);
+  const auto events = map_io::load_replan_events(dir + "scenarios/tb3_sandbox_events.tsv", source.height);
+  Harness h;
+  auto raw_pub = h.node.create_publisher<nav2_msgs::msg::Costmap>("/ps_test/costmap_raw", runtime::QoS::latched());
+  raw_pub->publish(ros_conversions::to_costmap_raw(costmap, "map", ros_conversions::now()));
+  runtime::NodeOptions o = server_options();
+  o.parameters["costmap_type"] = {std::string("costmap_raw"), "test"};
+  o.parameters["costmap_topic"] = {std::string("costmap_raw"), "test"};
+  o.parameters["tolerance"] = {0.0, "test"};
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
+  server->start();
+  REQUIRE(raw_pub->wait_for_matched(1, 30000ms));
+  REQUIRE(raw_pub->wait_for_all_acked(30000ms));
+  ActionCaller<Action> action(h.node, "/ps_test/compute_path_to_pose");
+  h.stats_flowing();
+  auto world = [&](planner_core::Cell c) {
+    double x, y;
+    costmap.cell_to_world(c, x, y);
+    return map_pose(x, y);
+  };
+  std::size_t n = 0;
+  for (const auto& e : events) {
+    if (e.ev != 1) continue;  // each pair's first event: the optimum before any obstacle
+    INFO("pair " << e.id);
+    Action::Goal g;
+    g.use_start(true);
+    g.start(world(e.robot));
+    g.goal(world(e.goal));
+    const auto r = action.run(g);
+    REQUIRE(r.status() == 4);
+    const auto s = h.stats_of(++n);
+    CHECK(std::abs(s.path_cost() - e.opt_cost_before) <= std::max(0.051, 1e-5 * e.opt_cost_before));
+    CHECK(r.result().path().poses().size() > 2);
+  }
+  CHECK(n >= 10);
   server->stop();
 }
 
