@@ -11,9 +11,6 @@ endif()
 
 option(ALPHANAV_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ALPHANAV_TSAN "Build with ThreadSanitizer" OFF)
-set(ALPHANAV_ROS_DISTRO "jazzy" CACHE STRING
-    "ROS 2 distribution whose graph wire format we speak: jazzy (16-byte Gid) or humble (24-byte Gid)")
-set_property(CACHE ALPHANAV_ROS_DISTRO PROPERTY STRINGS jazzy humble)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

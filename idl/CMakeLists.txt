@@ -50,13 +50,6 @@ set(ALPHANAV_IDL_FILES
   alphanav_msgs/msg/NavigationResult.idl
 )
 
-if(ALPHANAV_ROS_DISTRO STREQUAL "jazzy")
-  set(ALPHANAV_GID_SIZE 16)
-elseif(ALPHANAV_ROS_DISTRO STREQUAL "humble")
-  set(ALPHANAV_GID_SIZE 24)
-else()
-  message(FATAL_ERROR "ALPHANAV_ROS_DISTRO must be jazzy or humble, not '${ALPHANAV_ROS_DISTRO}'")
-endif()
 
 # The IDL tree as fastddsgen (and the Cyclone interop test's idlc) read it.
 set(ALPHANAV_IDL_DIR "${CMAKE_CURRENT_BINARY_DIR}/idl" CACHE INTERNAL "")

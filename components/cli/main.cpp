@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "alphanav/runtime/component.hpp"
+#include "alphanav/runtime/ros_distro.hpp"
 #include "commands.hpp"
 #include "options.hpp"
 
@@ -19,12 +20,14 @@ struct CommandHelp {
 
 const CommandHelp kCommands[] = {
     {"run", R"(  run LAUNCH.yaml [--params-file P.yaml]... [--log-level L] [--time-scale S] [--output DIR]
+      [--ros-distro D]
                   compose the launch file's components in this process and run
                   them until SIGINT/SIGTERM (or a component finishes its job);
                   --time-scale runs a simulation S times as fast as real time;
                   --output writes the run's files (run_report.json, run.png) into
                   DIR, created if missing; a run whose files cannot be written
-                  exits non-zero
+                  exits non-zero; --ros-distro humble|jazzy|... the ROS 2 graph
+                  to speak (else the launch file's ros_distro, else ROS_DISTRO)
 )"},
     {"components", R"(  components      list the registered component types
 )"},
@@ -72,13 +75,19 @@ const char* kFooter = R"(  --help          this text (COMMAND --help: that comma
   --version       the version
 
 environment: ROS_DOMAIN_ID, ROS_AUTOMATIC_DISCOVERY_RANGE (LOCALHOST|SUBNET|OFF|
-SYSTEM_DEFAULT), ROS_STATIC_PEERS, FASTRTPS_DEFAULT_PROFILES_FILE, as in ROS 2.
+SYSTEM_DEFAULT), ROS_STATIC_PEERS, FASTRTPS_DEFAULT_PROFILES_FILE, ROS_DISTRO, as in ROS 2.
 )";
 
 void print_usage(std::ostream& out) {
   out << kHeader;
   for (const auto& c : kCommands) out << c.text;
   out << kFooter;
+  // Which graph layout a run would speak now (humble: 24-byte Gids, jazzy and later: 16).
+  try {
+    out << "ROS 2 graph: " << alphanav::runtime::ros_distro_text(alphanav::runtime::ros_distro()) << "\n";
+  } catch (const std::exception& e) {
+    out << "ROS 2 graph: " << e.what() << "\n";
+  }
 }
 
 bool is_help(const std::string& a) {

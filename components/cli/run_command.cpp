@@ -12,6 +12,7 @@
 #include "alphanav/runtime/environment.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
+#include "alphanav/runtime/ros_distro.hpp"
 #include "commands.hpp"
 
 namespace alphanav::cli {
@@ -52,6 +53,7 @@ int run_command(const Args& args) {
   std::vector<runtime::ParamsFileEntry> extra;
   std::optional<double> time_scale;
   std::optional<std::string> output;
+  std::optional<std::string> ros_distro;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
@@ -65,6 +67,9 @@ int run_command(const Args& args) {
       auto parsed = runtime::parse_log_level(level);
       if (!parsed) throw runtime::ConfigError("--log-level '" + level + "': use debug, info, warn, error or fatal");
       runtime::set_log_level(*parsed);
+    } else if (a == "--ros-distro") {
+      ros_distro = value("--ros-distro");
+      runtime::parse_ros_distro(*ros_distro);  // a bad name is an error before anything starts
     } else if (a == "--time-scale") {
       const std::string v = value("--time-scale");
       char* end = nullptr;
@@ -87,6 +92,14 @@ int run_command(const Args& args) {
     throw runtime::ConfigError("usage: alphanav run LAUNCH.yaml [--params-file P.yaml]... [--output DIR]");
   const runtime::LaunchDescription launch = runtime::load_launch_file(launch_path);
   if (output) direct_output_to(*output, launch, extra);
+  // Before any participant exists: the graph's layout is fixed by the first.
+  if (ros_distro) {
+    runtime::set_ros_distro(*ros_distro, "--ros-distro");
+  } else if (!launch.ros_distro.empty()) {
+    runtime::set_ros_distro(launch.ros_distro, launch_path + ": ros_distro");
+  }
+  runtime::log_message(runtime::LogLevel::Info, "alphanav",
+                       "speaking the ROS 2 graph of " + runtime::ros_distro_text(runtime::ros_distro()));
   // Before any node exists: timers take their wall periods from the scale.
   runtime::node_clock::set_time_scale(time_scale.value_or(launch.time_scale));
 

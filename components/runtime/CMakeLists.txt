@@ -29,6 +29,8 @@ add_library(alphanav_runtime STATIC
   src/params_file.cpp
   src/publisher.cpp
   src/qos.cpp
+  src/ros_distro.cpp
+  src/participant_info_type.cpp
   src/service.cpp
   src/strand.cpp
   src/subscription.cpp

@@ -48,6 +48,38 @@ target_link_libraries(cyclone_peer PRIVATE alphanav_cyclone_types)
 add_executable(cyclone_action_status cyclone_action_status.c)
 target_link_libraries(cyclone_action_status PRIVATE alphanav_cyclone_types)
 
+# ros_discovery_info read in each distribution's layout: Jazzy's Gid (16
+# bytes, idl/) and Humble's (24, the same IDL with the array widened).
+set(graph_types rmw_dds_common/msg/Gid rmw_dds_common/msg/NodeEntitiesInfo rmw_dds_common/msg/ParticipantEntitiesInfo)
+foreach(distro jazzy humble)
+  set(idl_dir "${CMAKE_CURRENT_BINARY_DIR}/graph_idl_${distro}")
+  set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/graph_gen_${distro}")
+  set(sources "")
+  foreach(t IN LISTS graph_types)
+    file(READ "${ALPHANAV_IDL_DIR}/${t}.idl" text)
+    if(distro STREQUAL "humble")
+      string(REPLACE "uint8 data[16];" "uint8 data[24];" text "${text}")
+    endif()
+    file(CONFIGURE OUTPUT "${idl_dir}/${t}.idl" CONTENT "${text}" @ONLY)
+  endforeach()
+  foreach(t IN LISTS graph_types)
+    add_custom_command(
+      OUTPUT "${gen_dir}/${t}.c" "${gen_dir}/${t}.h"
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${gen_dir}/rmw_dds_common/msg"
+      COMMAND ${CYCLONE_IDLC} -f case-sensitive -x final -t -I "${idl_dir}" -o "${gen_dir}/rmw_dds_common/msg"
+              "${idl_dir}/${t}.idl"
+      DEPENDS "${idl_dir}/${t}.idl"
+      COMMENT "idlc (Cyclone) ${t}.idl, ${distro} layout")
+    list(APPEND sources "${gen_dir}/${t}.c")
+  endforeach()
+  add_executable(cyclone_graph_reader_${distro} cyclone_graph_reader.c ${sources})
+  target_include_directories(cyclone_graph_reader_${distro} PRIVATE "${gen_dir}")
+  target_link_libraries(cyclone_graph_reader_${distro} PRIVATE CycloneDDS::ddsc)
+endforeach()
+alphanav_script_test(graph_distros_cyclone 180 ${CMAKE_CURRENT_SOURCE_DIR}/run_graph_distros.sh $<TARGET_FILE:alphanav>
+                     ${PROJECT_SOURCE_DIR}/params/talker_listener.yaml $<TARGET_FILE:cyclone_graph_reader_humble>
+                     $<TARGET_FILE:cyclone_graph_reader_jazzy>)
+
 add_executable(alphanav_peer alphanav_peer.cpp)
 target_link_libraries(alphanav_peer PRIVATE alphanav_runtime alphanav_warnings)
 

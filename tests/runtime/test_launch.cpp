@@ -2,6 +2,7 @@
 
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/launch.hpp"
+#include "alphanav/runtime/ros_distro.hpp"
 
 using namespace alphanav::runtime;
 
@@ -57,6 +58,23 @@ TEST_CASE("$(dirname) in inline string parameters is the launch file's folder") 
       "/opt/robot/params/launch.yaml");
   const auto o = overrides_for(d.components[0], {});
   CHECK(std::get<std::string>(o.at("yaml_filename").value) == "/opt/robot/params/worlds/room.yaml");
+}
+
+TEST_CASE("ros_distro: a launch file's choice, the distributions' layouts, and bad names named") {
+  CHECK(parse_launch_yaml("components:\n  - type: talker\n", "l.yaml").ros_distro.empty());
+  CHECK(parse_launch_yaml("ros_distro: humble\ncomponents:\n  - type: talker\n", "l.yaml").ros_distro == "humble");
+  CHECK_THROWS_WITH(parse_launch_yaml("ros_distro: Humble\ncomponents:\n  - type: talker\n", "l.yaml"),
+                    Catch::Contains("l.yaml:1") && Catch::Contains("ros_distro") && Catch::Contains("Humble"));
+  CHECK_THROWS_WITH(parse_launch_yaml("ros_distro: [humble]\ncomponents:\n  - type: talker\n", "l.yaml"),
+                    Catch::Contains("ros_distro"));
+  // Humble and before: 24-byte Gids; Iron, Jazzy and every later one: 16.
+  for (const char* old : {"foxy", "galactic", "humble"}) CHECK(parse_ros_distro(old) == RosDistro::kHumble);
+  for (const char* later : {"iron", "jazzy", "kilted", "rolling", "zesty"})
+    CHECK(parse_ros_distro(later) == RosDistro::kJazzy);
+  CHECK(gid_wire_size(RosDistro::kHumble) == 24);
+  CHECK(gid_wire_size(RosDistro::kJazzy) == 16);
+  CHECK_THROWS_WITH(parse_ros_distro(""), Catch::Contains("empty"));
+  CHECK_THROWS_WITH(parse_ros_distro("jazzy "), Catch::Contains("'jazzy '"));
 }
 
 TEST_CASE("time_scale and use_sim_time: defaults, values and errors naming the key") {

@@ -8,6 +8,7 @@
 #include "alphanav/runtime/discovery.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/logging.hpp"
+#include "alphanav/runtime/ros_distro.hpp"
 
 namespace alphanav::runtime {
 
@@ -15,6 +16,13 @@ void check_environment() {
   if (const char* level = std::getenv("ALPHANAV_LOG_LEVEL"); level != nullptr && !parse_log_level(level))
     throw ConfigError(std::string("ALPHANAV_LOG_LEVEL='") + level + "': use debug, info, warn, error or fatal");
   discovery_options_from_env();  // throws for a bad ROS_DOMAIN_ID
+  if (const char* distro = std::getenv("ROS_DISTRO"); distro != nullptr && *distro != '\0') {
+    try {
+      parse_ros_distro(distro);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string("ROS_DISTRO='") + distro + "': " + e.what());
+    }
+  }
   const char* profiles = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
   if (profiles == nullptr || *profiles == '\0') return;
   const std::string path = profiles;

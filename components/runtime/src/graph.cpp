@@ -12,16 +12,15 @@
 
 #include <cstdio>
 
-#include "alphanav/msgs/type_support.hpp"
 #include "alphanav/runtime/context.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
 #include "alphanav/runtime/qos.hpp"
-#include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
+#include "alphanav/runtime/ros_distro.hpp"
+#include "participant_info_type.hpp"
 
 namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
-using rmw_dds_common::msg::ParticipantEntitiesInfo;
 
 Gid to_gid(const eprosima::fastrtps::rtps::GUID_t& guid) {
   Gid out{};
@@ -41,24 +40,14 @@ std::string gid_text(const Gid& gid) {
 }
 
 namespace {
-Gid from_msg(const rmw_dds_common::msg::Gid& msg) {
-  Gid out{};
-  std::copy(msg.data().begin(), msg.data().begin() + static_cast<std::ptrdiff_t>(out.size()), out.begin());
-  return out;
-}
-
-rmw_dds_common::msg::Gid to_msg(const Gid& gid) {
-  rmw_dds_common::msg::Gid msg;
-  auto& data = msg.data();  // 16 bytes (Jazzy) or 24 (Humble, zero-padded)
-  data.fill(0);
-  std::copy(gid.begin(), gid.end(), data.begin());
-  return msg;
+// The sample's type in the layout of the distribution in use.
+dds::TypeSupport participant_info_type() {
+  return dds::TypeSupport(new ParticipantEntitiesInfoType(gid_wire_size(ros_distro().distro)));
 }
 }  // namespace
 
 GraphPublisher::GraphPublisher(Context& context) : context_(context) {
-  dds::TypeSupport type(new msgs::TypeSupport<ParticipantEntitiesInfo>::type());
-  dds::Topic* topic = context_.acquire_topic("ros_discovery_info", type);
+  dds::Topic* topic = context_.acquire_topic("ros_discovery_info", participant_info_type());
   dds::DataWriterQos qos = context_.publisher()->get_default_datawriter_qos();
   apply_qos(QoS::graph_info(), qos);
   writer_ = context_.publisher()->create_datawriter(topic, qos);
@@ -77,15 +66,12 @@ GraphPublisher::~GraphPublisher() {
 
 void GraphPublisher::publish_locked() {
   ParticipantEntitiesInfo info;
-  info.gid(to_msg(to_gid(context_.participant()->guid())));
-  for (const auto& [key, entities] : nodes_) {
-    rmw_dds_common::msg::NodeEntitiesInfo node;
-    node.node_namespace(key.first);
-    node.node_name(key.second);
-    for (const auto& g : entities.readers) node.reader_gid_seq().push_back(to_msg(g));
-    for (const auto& g : entities.writers) node.writer_gid_seq().push_back(to_msg(g));
-    info.node_entities_info_seq().push_back(std::move(node));
-  }
+  info.gid = to_gid(context_.participant()->guid());
+  for (const auto& [key, entities] : nodes_)
+    info.nodes.push_back({key.first,
+                          key.second,
+                          {entities.readers.begin(), entities.readers.end()},
+                          {entities.writers.begin(), entities.writers.end()}});
   writer_->write(&info);
 }
 
@@ -137,8 +123,7 @@ std::string GraphPublisher::node_of_writer(const Gid& writer) const {
 }
 
 GraphCache::GraphCache(Context& context) : context_(context) {
-  dds::TypeSupport type(new msgs::TypeSupport<ParticipantEntitiesInfo>::type());
-  topic_ = context_.acquire_topic("ros_discovery_info", type);
+  topic_ = context_.acquire_topic("ros_discovery_info", participant_info_type());
   dds::DataReaderQos qos = context_.subscriber()->get_default_datareader_qos();
   // Unkeyed: one history for all participants; deep enough for every late joiner's latched sample.
   apply_qos(QoS::graph_info().keep_last(256), qos);
@@ -162,11 +147,10 @@ void GraphCache::on_data_available(dds::DataReader* reader) {
   while (reader->take_next_sample(&info, &si) == ReturnCode_t::RETCODE_OK) {
     if (!si.valid_data) continue;
     std::map<Gid, std::string> writers;
-    for (const auto& node : info.node_entities_info_seq())
-      for (const auto& w : node.writer_gid_seq())
-        writers[from_msg(w)] = node_fqn(node.node_namespace().c_str(), node.node_name().c_str());
+    for (const auto& node : info.nodes)
+      for (const auto& w : node.writer_gids) writers[w] = node_fqn(node.node_namespace, node.node_name);
     std::lock_guard<std::mutex> lock(mutex_);
-    writers_[from_msg(info.gid())] = std::move(writers);
+    writers_[info.gid] = std::move(writers);
   }
 }
 

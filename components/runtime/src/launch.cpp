@@ -9,6 +9,7 @@
 #include "alphanav/runtime/config_yaml.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
+#include "alphanav/runtime/ros_distro.hpp"
 
 namespace alphanav::runtime {
 namespace fs = std::filesystem;
@@ -107,9 +108,10 @@ LaunchDescription parse_launch_yaml(const std::string& text, const std::string& 
   if (!root.IsMap()) throw ConfigError(path + ": a launch file must be a map with a 'components' list");
   for (const auto& kv : root) {
     const std::string key = config_key(kv.first, path);
-    if (key != "components" && key != "description" && key != "time_scale" && key != "use_sim_time")
+    if (key != "components" && key != "description" && key != "time_scale" && key != "use_sim_time" &&
+        key != "ros_distro")
       throw ConfigError(path + line_of(kv.first) + ": unknown key '" + key +
-                        "' (known: components, description, time_scale, use_sim_time)");
+                        "' (known: components, description, ros_distro, time_scale, use_sim_time)");
   }
   const YAML::Node comps = root["components"];
   if (!comps || !comps.IsSequence() || comps.size() == 0)
@@ -129,6 +131,16 @@ LaunchDescription parse_launch_yaml(const std::string& text, const std::string& 
       throw ConfigError(path + line_of(st) + ": 'use_sim_time' must be true or false (got '" +
                         (st.IsScalar() ? st.Scalar() : std::string("a non-scalar")) + "')");
     out.use_sim_time = v;
+  }
+  if (const YAML::Node rd = root["ros_distro"]) {
+    const std::string where = path + line_of(rd) + ": 'ros_distro'";
+    if (!rd.IsScalar()) throw ConfigError(where + " must be a distribution's name (humble, jazzy)");
+    try {
+      parse_ros_distro(rd.Scalar());
+    } catch (const ConfigError& e) {
+      throw ConfigError(where + ": " + e.what());
+    }
+    out.ros_distro = rd.Scalar();
   }
   std::set<std::string> fqns;
   for (size_t i = 0; i < comps.size(); ++i) {

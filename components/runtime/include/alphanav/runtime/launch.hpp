@@ -3,6 +3,8 @@
 //   time_scale: 1.0               # node time ÷ wall time (simulation only; default 1)
 //   use_sim_time: false           # take node time from /clock (a process without
 //                                 # the simulator, in a split simulated run)
+//   ros_distro: humble            # the ROS 2 graph to speak (ros_distro.hpp; default:
+//                                 # ROS_DISTRO, else jazzy; --ros-distro wins)
 //   components:
 //     - type: talker              # registered name or C++ class (required)
 //       name: talker              # node name (default: the type's name)
@@ -39,6 +41,7 @@ struct LaunchDescription {
   std::string path;
   double time_scale = 1.0;
   bool use_sim_time = false;
+  std::string ros_distro;  ///< "" when the file does not say
   std::vector<ComponentSpec> components;
 };
 

@@ -1,0 +1,87 @@
+/* Reads ros_discovery_info as a ROS 2 node on rmw_cyclonedds does, in the
+ * Gid layout it was compiled for (types from Cyclone's idlc: Jazzy's 16-byte
+ * Gid, or Humble's 24): exit 0 once a participant announces the node named by
+ * argv[1] with a writer, its Gid that participant's GUID (a 24-byte one
+ * zero-padded), within 60 s. */
+#include <dds/dds.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
+
+#define GID_SIZE sizeof(((rmw_dds_common_msg_Gid*)0)->data)
+
+/* Whether `gid` names a participant this reader has discovered. */
+static int known_participant(dds_entity_t pp, const rmw_dds_common_msg_Gid* gid) {
+  for (size_t i = 16; i < GID_SIZE; ++i)
+    if (gid->data[i] != 0) return 0;
+  dds_entity_t rd = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, NULL, NULL);
+  void* samples[32] = {0};
+  dds_sample_info_t infos[32];
+  int found = 0;
+  dds_return_t n = dds_read(rd, samples, infos, 32, 32);
+  for (int i = 0; i < n; ++i) {
+    const dds_builtintopic_participant_t* p = samples[i];
+    if (infos[i].valid_data && memcmp(p->key.v, gid->data, 16) == 0) found = 1;
+  }
+  if (n > 0) dds_return_loan(rd, samples, n);
+  dds_delete(rd);
+  return found;
+}
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    fprintf(stderr, "usage: %s NODE_NAME\n", argv[0]);
+    return 2;
+  }
+  const char* domain_env = getenv("ROS_DOMAIN_ID");
+  const dds_domainid_t domain = domain_env && *domain_env ? (dds_domainid_t)atoi(domain_env) : 0;
+  dds_entity_t pp = dds_create_participant(domain, NULL, NULL);
+  if (pp < 0) {
+    fprintf(stderr, "cyclone_graph_reader: create_participant: %s\n", dds_strretcode(pp));
+    return 2;
+  }
+  /* rmw_dds_common's graph QoS: reliable, transient local, keep last 1. */
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  dds_topic_descriptor_t desc;
+  memcpy(&desc, &rmw_dds_common_msg_ParticipantEntitiesInfo_desc, sizeof desc);
+  const char* type_name = "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_";
+  memcpy((void*)&desc.m_typename, &type_name, sizeof type_name);
+  dds_entity_t topic = dds_create_topic(pp, &desc, "ros_discovery_info", qos, NULL);
+  dds_entity_t reader = topic < 0 ? topic : dds_create_reader(pp, topic, qos, NULL);
+  if (reader < 0) {
+    fprintf(stderr, "cyclone_graph_reader: reader: %s\n", dds_strretcode(reader));
+    return 2;
+  }
+  int found = 0, decoded = 0;
+  for (int tick = 0; tick < 600 && !found; ++tick) {
+    void* s[1] = {NULL};
+    dds_sample_info_t info;
+    while (!found && dds_take(reader, s, &info, 1, 1) > 0) {
+      const rmw_dds_common_msg_ParticipantEntitiesInfo* m = s[0];
+      if (info.valid_data) {
+        ++decoded;
+        for (uint32_t i = 0; i < m->node_entities_info_seq._length; ++i) {
+          const rmw_dds_common_msg_NodeEntitiesInfo* n = &m->node_entities_info_seq._buffer[i];
+          if (strcmp(n->node_name, argv[1]) != 0 || n->writer_gid_seq._length == 0) continue;
+          found = known_participant(pp, &m->gid);
+          printf("cyclone_graph_reader (%zu-byte Gid): node %s%s%s with %u writers, %u readers; participant %s\n",
+                 GID_SIZE, n->node_namespace, strcmp(n->node_namespace, "/") == 0 ? "" : "/", n->node_name,
+                 n->writer_gid_seq._length, n->reader_gid_seq._length, found ? "known" : "NOT KNOWN (yet)");
+        }
+      }
+      dds_return_loan(reader, s, 1);
+      s[0] = NULL;
+    }
+    if (!found) dds_sleepfor(DDS_MSECS(100));
+  }
+  printf("cyclone_graph_reader (%zu-byte Gid): %d sample(s) decoded, node %s %s\n", GID_SIZE, decoded, argv[1],
+         found ? "found" : "NOT found");
+  dds_delete_qos(qos);
+  dds_delete(pp);
+  return found ? 0 : 1;
+}

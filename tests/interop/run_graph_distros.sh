@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# One binary, both distributions' graph: `alphanav run` with ROS_DISTRO=humble,
+# with no ROS_DISTRO (jazzy), and with --ros-distro humble beside
+# ROS_DISTRO=jazzy (the flag wins); each time a Cyclone DDS reader compiled for
+# that distribution's Gid layout must find the talker node in
+# ros_discovery_info, as `ros2 node list` on rmw_cyclonedds would.
+set -u
+alphanav="$1"
+launch="$2"
+reader_humble="$3"
+reader_jazzy="$4"
+export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+export CYCLONEDDS_URI='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>'
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+rc=0
+# case: the distro the reader speaks, ROS_DISTRO ("" = unset), extra arguments
+check() {
+  local want="$1" env_distro="$2"
+  shift 2
+  if [ -n "$env_distro" ]; then
+    ROS_DISTRO="$env_distro" "$alphanav" run "$launch" "$@" >"$log" 2>&1 &
+  else
+    env -u ROS_DISTRO "$alphanav" run "$launch" "$@" >"$log" 2>&1 &
+  fi
+  local pid=$!
+  local reader="$reader_jazzy"
+  [ "$want" = humble ] && reader="$reader_humble"
+  if "$reader" talker; then
+    echo "ok: a $want-layout reader sees the talker (ROS_DISTRO='$env_distro' $*)"
+  else
+    echo "FAIL: a $want-layout reader does not see the talker (ROS_DISTRO='$env_distro' $*)"
+    rc=1
+  fi
+  kill -INT "$pid"
+  wait "$pid"
+  grep -q "speaking the ROS 2 graph of $want" "$log" || { echo "FAIL: the start log does not say $want"; cat "$log"; rc=1; }
+}
+check humble humble
+check jazzy ""
+check humble jazzy --ros-distro humble
+exit $rc
