@@ -45,6 +45,21 @@ set(ALPHANAV_IDL_FILES
   rmw_dds_common/msg/NodeEntitiesInfo.idl
   rmw_dds_common/msg/ParticipantEntitiesInfo.idl
   rcl_interfaces/msg/Log.idl
+  rcl_interfaces/msg/ParameterType.idl
+  rcl_interfaces/msg/ParameterValue.idl
+  rcl_interfaces/msg/Parameter.idl
+  rcl_interfaces/msg/FloatingPointRange.idl
+  rcl_interfaces/msg/IntegerRange.idl
+  rcl_interfaces/msg/ParameterDescriptor.idl
+  rcl_interfaces/msg/SetParametersResult.idl
+  rcl_interfaces/msg/ListParametersResult.idl
+  rcl_interfaces/msg/ParameterEvent.idl
+  rcl_interfaces/srv/ListParameters.idl
+  rcl_interfaces/srv/GetParameters.idl
+  rcl_interfaces/srv/GetParameterTypes.idl
+  rcl_interfaces/srv/DescribeParameters.idl
+  rcl_interfaces/srv/SetParameters.idl
+  rcl_interfaces/srv/SetParametersAtomically.idl
   alphanav_msgs/msg/PlannerStats.idl
   alphanav_msgs/msg/CostmapStats.idl
   alphanav_msgs/msg/NavigationResult.idl

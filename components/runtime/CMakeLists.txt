@@ -30,6 +30,7 @@ add_library(alphanav_runtime STATIC
   src/publisher.cpp
   src/qos.cpp
   src/ros_distro.cpp
+  src/rosout.cpp
   src/participant_info_type.cpp
   src/service.cpp
   src/strand.cpp

@@ -104,10 +104,10 @@ struct CostmapInbox {
 struct WarningLog {
   std::mutex m;
   std::vector<std::string> lines;
-  int sink = runtime::add_log_sink([this](runtime::LogLevel level, const std::string&, const std::string& msg) {
-    if (level < runtime::LogLevel::Warn) return;
+  int sink = runtime::add_log_sink([this](const runtime::LogRecord& r) {
+    if (r.level < runtime::LogLevel::Warn) return;
     std::lock_guard<std::mutex> lock(m);
-    lines.push_back(msg);
+    lines.emplace_back(r.message);
   });
   ~WarningLog() { runtime::remove_log_sink(sink); }
   bool said(const std::string& text) {

@@ -31,7 +31,8 @@ TEST_CASE("PlannerStats codes: each has the text the wire carried, and unknown v
   CHECK(std::string(ros_conversions::error_text(codes::ERROR_STALE_COSTMAP)) == "stale_costmap");
   CHECK(std::string(ros_conversions::error_text(codes::ERROR_BAD_REQUEST)) == "bad_request");
   CHECK(std::string(ros_conversions::error_text(codes::ERROR_MAP_TOO_LARGE)) == "map_too_large");
-  CHECK(std::string(ros_conversions::error_text(8)) == "unknown");
+  CHECK(std::string(ros_conversions::error_text(codes::ERROR_CANCELLED)) == "cancelled");
+  CHECK(std::string(ros_conversions::error_text(9)) == "unknown");
 }
 
 TEST_CASE("PlannerStats codes: planner_core's error codes are the wire's 0-7, with the same names") {

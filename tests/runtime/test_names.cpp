@@ -2,6 +2,7 @@
 
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
+#include "alphanav/runtime/node.hpp"
 
 using namespace alphanav::runtime;
 
@@ -47,4 +48,10 @@ TEST_CASE("DDS names are mangled as rmw_fastrtps does") {
   CHECK(dds_type_name("std_msgs/msg/String") == "std_msgs::msg::dds_::String_");
   CHECK(dds_type_name("nav_msgs/srv/GetPlan_Request") == "nav_msgs::srv::dds_::GetPlan_Request_");
   CHECK(ros_type_name("geometry_msgs::msg::dds_::PoseStamped_") == "geometry_msgs/msg/PoseStamped");
+}
+
+TEST_CASE("a node's logger name is rclcpp's: the namespace dotted, then the name") {
+  CHECK(node_logger_name("/", "talker") == "talker");
+  CHECK(node_logger_name("/nav", "planner_server") == "nav.planner_server");
+  CHECK(node_logger_name("/robot1/nav", "planner_server") == "robot1.nav.planner_server");
 }

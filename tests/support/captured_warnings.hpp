@@ -13,10 +13,10 @@ namespace alphanav::test {
 class CapturedWarnings {
  public:
   CapturedWarnings()
-      : id_(runtime::add_log_sink([this](runtime::LogLevel level, const std::string&, const std::string& message) {
-          if (level != runtime::LogLevel::Warn) return;
+      : id_(runtime::add_log_sink([this](const runtime::LogRecord& r) {
+          if (r.level != runtime::LogLevel::Warn) return;
           std::lock_guard<std::mutex> lock(mutex_);
-          items_.push_back(message);
+          items_.emplace_back(r.message);
         })) {}
   ~CapturedWarnings() { runtime::remove_log_sink(id_); }
   CapturedWarnings(const CapturedWarnings&) = delete;

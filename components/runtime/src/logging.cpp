@@ -89,10 +89,11 @@ void remove_log_sink(int id) {
   sinks().sinks.erase(id);
 }
 
-void log_message(LogLevel level, std::string_view logger, std::string_view message) {
+void log_message(LogLevel level, std::string_view logger, std::string_view message, SourceLocation location) {
   if (level < log_level()) return;
   const auto now = std::chrono::system_clock::now().time_since_epoch();
-  const auto us = std::chrono::duration_cast<std::chrono::microseconds>(now).count();
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
+  const auto us = ns / 1000;
   char stamp[32];
   std::snprintf(stamp, sizeof stamp, "%lld.%06lld", static_cast<long long>(us / 1000000),
                 static_cast<long long>(us % 1000000));
@@ -106,12 +107,14 @@ void log_message(LogLevel level, std::string_view logger, std::string_view messa
   in_sink = true;
   {
     std::lock_guard<std::mutex> lock(sinks().mutex);
-    for (auto& entry : sinks().sinks) entry.second(level, std::string(logger), std::string(message));
+    const LogRecord record{level, logger, message, location, static_cast<std::int64_t>(ns)};
+    for (auto& entry : sinks().sinks) entry.second(record);
   }
   in_sink = false;
 }
 
-void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& key, std::string_view message) {
+void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& key, std::string_view message,
+                       SourceLocation at) {
   const auto now = std::chrono::steady_clock::now();
   unsigned suppressed = 0;
   {
@@ -125,9 +128,9 @@ void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& 
     e = Entry{now, 0, true};
   }
   if (suppressed == 0) {
-    logger.log(level, message);
+    logger.log(level, message, at);
   } else {
-    logger.log(level, std::string(message) + " (" + std::to_string(suppressed) + " similar messages suppressed)");
+    logger.log(level, std::string(message) + " (" + std::to_string(suppressed) + " similar messages suppressed)", at);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "alphanav/runtime/graph.hpp"
 #include "alphanav/runtime/names.hpp"
+#include "rosout.hpp"
 
 namespace alphanav::runtime {
 
@@ -31,6 +32,12 @@ std::string checked_name(const std::string& name) {
   return name;
 }
 }  // namespace
+
+std::string node_logger_name(const std::string& ns, const std::string& name) {
+  std::string out;
+  for (const char c : ns.size() > 1 ? ns.substr(1) : std::string()) out += c == '/' ? '.' : c;
+  return out.empty() ? name : out + "." + name;
+}
 
 void request_shutdown(const std::string& reason, int exit_code) {
   auto& s = shutdown_state();
@@ -69,7 +76,7 @@ Node::Node(NodeOptions options)
     : context_(pick_context(options.context)),
       name_(checked_name(options.name)),
       ns_(normalize_namespace(options.ns)),
-      logger_(name_),
+      logger_(node_logger_name(ns_, name_)),
       params_(node_fqn(ns_, name_), std::move(options.parameters)) {
   for (const auto& r : options.remaps)
     remaps_.push_back({expand_topic_name(r.from, name_, ns_), expand_topic_name(r.to, name_, ns_)});
@@ -79,10 +86,12 @@ Node::Node(NodeOptions options)
     request_shutdown("uncaught exception in node " + logger.name() + ": " + what, 1);
   });
   context_->graph().add_node(ns_, name_);
+  rosout_ = std::make_unique<Rosout>(owner(), logger_.name());
 }
 
 Node::~Node() {
   stop();
+  rosout_.reset();
   context_->graph().remove_node(ns_, name_);
 }
 

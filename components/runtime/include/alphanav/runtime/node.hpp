@@ -67,6 +67,12 @@ class Timer {
   int id_;
 };
 
+class Rosout;
+
+/// A node's logger name as rclcpp makes it: the namespace without its leading
+/// '/', '/' as '.', then the name ("/nav/planner_server" → "nav.planner_server").
+std::string node_logger_name(const std::string& ns, const std::string& name);
+
 class Node {
  public:
   explicit Node(NodeOptions options);
@@ -199,7 +205,8 @@ class Node {
   Logger logger_;
   ParameterStore params_;
   std::shared_ptr<Strand> strand_;
-  std::mutex mutex_;  // guards what follows
+  std::unique_ptr<Rosout> rosout_;  // this node's lines on /rosout
+  std::mutex mutex_;                // guards what follows
   bool started_ = false, stopped_ = false;
   std::atomic<bool> stop_requested_{false};
   ThrottledLog dropped_log_{std::chrono::seconds(10)};

@@ -23,6 +23,7 @@ struct QoS {
   Durability durability = Durability::Volatile;
   History history = History::KeepLast;
   std::size_t depth = 10;
+  double lifespan = 0.0;  ///< [s] how long a written sample stays deliverable (0: forever); writers only
 
   /// rmw_qos_profile_default: reliable, volatile, keep last 10.
   static QoS default_profile() { return {}; }
@@ -41,6 +42,15 @@ struct QoS {
   static QoS clock() { return {Reliability::BestEffort, Durability::Volatile, History::KeepLast, 1}; }
   /// ros_discovery_info: reliable, transient local, keep last 1.
   static QoS graph_info() { return latched(); }
+  /// /rosout as rcl_qos_profile_rosout_default: reliable, transient local,
+  /// keep last 1000, lifespan 10 s (a late reader gets the last 10 s of lines).
+  static QoS rosout() {
+    QoS q{Reliability::Reliable, Durability::TransientLocal, History::KeepLast, 1000};
+    q.lifespan = 10.0;
+    return q;
+  }
+  /// /parameter_events as rmw_qos_profile_parameter_events: reliable, volatile, keep last 1000.
+  static QoS parameter_events() { return {Reliability::Reliable, Durability::Volatile, History::KeepLast, 1000}; }
 
   QoS& keep_last(std::size_t d) {
     history = History::KeepLast;
