@@ -56,11 +56,15 @@ target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${com
 
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp
           runtime/test_service_client.cpp runtime/test_service_server.cpp runtime/test_worker.cpp
+          runtime/test_parameter_services.cpp
   LIBS alphanav_runtime)
 
 # What script tests wait for on the DDS graph (a latched costmap, the robot standing still), with a deadline.
 add_executable(dds_probe support/dds_probe.cpp)
 target_link_libraries(dds_probe PRIVATE alphanav_runtime alphanav_warnings)
+# Sets a node's string parameter as rclcpp's parameter client does (raw Fast DDS).
+add_executable(raw_param_set support/raw_param_set.cpp)
+target_link_libraries(raw_param_set PRIVATE alphanav_runtime alphanav_warnings)
 
 alphanav_script_test(cli 180 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh $<TARGET_FILE:alphanav>)
 alphanav_script_test(cli_motor_calibrate 120 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_motor_calibrate_tests.sh $<TARGET_FILE:alphanav>)

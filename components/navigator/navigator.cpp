@@ -72,6 +72,15 @@ class Navigator : public runtime::Node {
     planner_frequency_ = p.planner_frequency;
     params_ = p.follower;
     follower_ = navigation::PathFollower(params_);
+    // The speed limits change while driving (`ros2 param set /navigator max_linear 0.1`): from the next command on.
+    on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
+      for (const auto& c : changes) {
+        if (c.name == "max_linear") params_.max_linear = std::get<double>(c.value);
+        if (c.name == "max_angular") params_.max_angular = std::get<double>(c.value);
+      }
+      follower_.set_params(params_);
+      return std::string();
+    });
     transform_tolerance_ = p.transform_tolerance;
     plan_timeout_ = p.plan_timeout;
     exit_on_goal_ = p.exit_on_goal;

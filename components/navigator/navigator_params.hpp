@@ -26,9 +26,10 @@ inline navigation::FollowerParams declare_follower_params(const runtime::Paramet
   out.yaw_tolerance =
       p.declare("yaw_goal_tolerance", out.yaw_tolerance,
                 describe("[rad] at the goal, turn in place to its yaw until within this").range(0.01, 7.0));
-  out.max_linear = p.declare("max_linear", out.max_linear, describe("[m/s] forward speed limit").range(0.01, 5.0));
+  out.max_linear =
+      p.declare("max_linear", out.max_linear, describe("[m/s] forward speed limit").range(0.01, 5.0).dynamic());
   out.max_angular =
-      p.declare("max_angular", out.max_angular, describe("[rad/s] turning speed limit").range(0.05, 10.0));
+      p.declare("max_angular", out.max_angular, describe("[rad/s] turning speed limit").range(0.05, 10.0).dynamic());
   out.lookahead = p.declare("lookahead", out.lookahead, describe("[m] pure pursuit lookahead").range(0.05, 5.0));
   out.rotate_threshold =
       p.declare("rotate_threshold", out.rotate_threshold,

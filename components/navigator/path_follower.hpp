@@ -66,6 +66,8 @@ class PurePursuit {
   Velocity2D command(const Pose2D& robot, const Path& path);
   bool rotating() const { return rotating_; }
   void reset() { rotating_ = false; }
+  /// New limits for the next commands; the turn-in-place state stays.
+  void set_params(const FollowerParams& params) { p_ = params; }
 
  private:
   FollowerParams p_;
@@ -86,6 +88,8 @@ class GoalChecker {
   bool xy_reached() const { return xy_reached_; }
   /// A new goal.
   void reset() { xy_reached_ = false; }
+  /// New tolerances and limits; an xy arrival stays remembered.
+  void set_params(const FollowerParams& params) { p_ = params; }
 
  private:
   FollowerParams p_;
@@ -111,6 +115,12 @@ class PathFollower {
   void reset() {
     checker_.reset();
     pursuit_.reset();
+  }
+  /// New parameters (a running node's set_parameters) for the next steps; what
+  /// the follower remembers (turning in place, the goal's xy reached) stays.
+  void set_params(const FollowerParams& params) {
+    pursuit_.set_params(params);
+    checker_.set_params(params);
   }
   /// One control step. `path` is the plan to follow, or nullptr when there is
   /// none or it is stale: then the robot stops unless it is turning to the goal's yaw.

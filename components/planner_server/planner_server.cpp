@@ -137,6 +137,11 @@ class PlannerServer : public runtime::Node {
       described += (described.empty() ? "" : ", ") + plugin.id + ": " + algorithm_name(plugin.policy.algorithm);
       planners_.push_back(std::move(planner));
     }
+    on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
+      for (const auto& c : changes)
+        if (c.name == "diff_threshold") set_diff_threshold(static_cast<int>(std::get<std::int64_t>(c.value)));
+      return std::string();
+    });
     max_cells_ = p.max_map_cells;
     costmap_timeout_ = p.costmap_timeout;
     encoding_ = p.costmap_encoding == "map" ? ros_conversions::OccupancyEncoding::kMap
@@ -524,6 +529,19 @@ class PlannerServer : public runtime::Node {
     result.planning_time(to_duration(planning_us));
     path_pub_->publish(result.path());
     through_action_->succeed(id, result);
+  }
+
+  // A new diff_threshold (set_parameters): every planner's policy anew with
+  // it, so each one's next request plans from scratch on the new rule (a
+  // field kept under the old threshold would answer by another rule).
+  void set_diff_threshold(int threshold) {
+    for (Planner& planner : planners_) {
+      PolicyConfig config = planner.policy->config();
+      config.diff_threshold = threshold;
+      planner.policy = std::make_unique<ReplanningPolicy>(config);
+      planner.legs.clear();
+    }
+    logger().info("diff_threshold is now " + std::to_string(threshold) + ": each planner's next request plans anew");
   }
 
   // The robot's pose in the costmap's frame, from /tf.

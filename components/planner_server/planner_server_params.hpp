@@ -44,7 +44,10 @@ inline planner_core::PolicyConfig declare_policy_params(const runtime::Parameter
           describe("diff: the paper's method; always: plan every request").choices({"diff", "always"})) == "always";
   out.diff_threshold = static_cast<int>(
       p.declare<std::int64_t>("diff_threshold", out.diff_threshold,
-                              describe("[cost units] a cell changed when its cost moved by more").range(0, 253)));
+                              describe("[cost units] a cell changed when its cost moved by more (settable while "
+                                       "running: each planner's next request then plans anew)")
+                                  .range(0, 253)
+                                  .dynamic()));
   out.path_deviation_tolerance =
       p.declare("path_deviation_tolerance", out.path_deviation_tolerance,
                 describe("[m] a robot farther from the path gets a new plan").range(0.0, 100.0));

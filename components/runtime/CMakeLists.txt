@@ -27,6 +27,8 @@ add_library(alphanav_runtime STATIC
   src/node.cpp
   src/parameters.cpp
   src/params_file.cpp
+  src/parameter_messages.cpp
+  src/parameter_services.cpp
   src/publisher.cpp
   src/qos.cpp
   src/ros_distro.cpp

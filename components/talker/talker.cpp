@@ -1,6 +1,8 @@
 // talker: publishes std_msgs/String "Hello World: N" on `chatter`, like the
 // ROS 2 demo_nodes_cpp talker. The first component, and the smallest example
-// of how one is written.
+// of how one is written: its parameters declared in one function, and two
+// of them dynamic (`ros2 param set /talker message Hi` takes effect at the
+// next message, a new period at once).
 #include <std_msgs/msg/String.h>
 
 #include "alphanav/runtime/component.hpp"
@@ -18,8 +20,9 @@ struct TalkerParams {
 // and range, as Nav2's ParameterHandler declares a plugin's parameters.
 TalkerParams declare_talker_params(const runtime::ParameterScope& p) {
   TalkerParams out;
-  out.period = p.declare("period", out.period, runtime::describe("seconds between messages [s]").range(0.001, 3600.0));
-  out.message = p.declare("message", out.message, runtime::describe("text before the counter"));
+  out.period =
+      p.declare("period", out.period, runtime::describe("[s] between messages").range(0.001, 3600.0).dynamic());
+  out.message = p.declare("message", out.message, runtime::describe("text before the counter").dynamic());
   out.max_count =
       p.declare("max_count", out.max_count, runtime::describe("stop after this many (0: never)").at_least(0));
   return out;
@@ -33,6 +36,16 @@ class Talker : public runtime::Node {
       : Node(std::move(options)), params_(declare_talker_params(parameters().scope())) {
     publisher_ = create_publisher<std_msgs::msg::String>("chatter", runtime::QoS::default_profile());
     timer_ = create_timer(std::chrono::duration<double>(params_.period), [this] { tick(); });
+    on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
+      for (const auto& c : changes) {
+        if (c.name == "message") params_.message = std::get<std::string>(c.value);
+        if (c.name == "period") {
+          params_.period = std::get<double>(c.value);
+          timer_ = create_timer(std::chrono::duration<double>(params_.period), [this] { tick(); });
+        }
+      }
+      return std::string();  // both are valid whenever the declared checks pass
+    });
   }
 
  private:

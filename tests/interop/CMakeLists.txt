@@ -13,7 +13,7 @@ set(cyclone_types
   geometry_msgs/msg/Point geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
   nav_msgs/msg/MapMetaData nav_msgs/msg/OccupancyGrid
   unique_identifier_msgs/msg/UUID action_msgs/msg/GoalInfo action_msgs/msg/GoalStatus action_msgs/msg/GoalStatusArray
-  rcl_interfaces/msg/Log
+  rcl_interfaces/msg/Log rcl_interfaces/msg/ParameterValue rcl_interfaces/msg/Parameter rcl_interfaces/msg/ParameterEvent
   # Not exchanged: built so idlc proves it reads the constants module (PlannerStats_Constants) too.
   alphanav_msgs/msg/PlannerStats)
 set(gen "${CMAKE_CURRENT_BINARY_DIR}/cyclone_gen")
@@ -86,6 +86,14 @@ add_executable(cyclone_rosout_reader cyclone_rosout_reader.c)
 target_link_libraries(cyclone_rosout_reader PRIVATE alphanav_cyclone_types)
 alphanav_script_test(rosout_cyclone 120 ${CMAKE_CURRENT_SOURCE_DIR}/run_rosout.sh $<TARGET_FILE:alphanav>
                      ${PROJECT_SOURCE_DIR}/params/talker_listener.yaml $<TARGET_FILE:cyclone_rosout_reader>)
+
+# Parameters: set by a raw Fast DDS client, the change seen by Cyclone on
+# /parameter_events and in the talker's next /rosout line.
+add_executable(cyclone_parameter_events cyclone_parameter_events.c)
+target_link_libraries(cyclone_parameter_events PRIVATE alphanav_cyclone_types)
+alphanav_script_test(parameters_cyclone 150 ${CMAKE_CURRENT_SOURCE_DIR}/run_parameters.sh $<TARGET_FILE:alphanav>
+                     ${PROJECT_SOURCE_DIR}/params/talker_listener.yaml $<TARGET_FILE:raw_param_set>
+                     $<TARGET_FILE:cyclone_parameter_events> $<TARGET_FILE:cyclone_rosout_reader>)
 
 add_executable(alphanav_peer alphanav_peer.cpp)
 target_link_libraries(alphanav_peer PRIVATE alphanav_runtime alphanav_warnings)

@@ -10,6 +10,8 @@
 #include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/srv/GetPlan.h>
+#include <rcl_interfaces/msg/ParameterType.h>
+#include <rcl_interfaces/srv/SetParameters.h>
 
 #include <atomic>
 #include <cmath>
@@ -446,6 +448,41 @@ TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and N
   CHECK(run(-40.0, 0.0, 4.0, 2.0, "", true).result().error_code() == 203);
   CHECK(run(0.0, 0.0, 2.0, 0.0, "", true).result().error_code() == 206);   // in the wall
   CHECK(run(0.0, 0.0, 4.0, 2.0, "", false).result().error_code() == 202);  // no /tf here
+  server->stop();
+}
+
+TEST_CASE("planner_server: diff_threshold set while running, checked and then used by each planner's next plan") {
+  Harness h;
+  h.publish(open_costmap());
+  auto server = runtime::ComponentRegistry::instance().create("planner_server", server_options());
+  server->start();
+  REQUIRE(h.client->wait_for_service(10s));
+  h.server_has_costmap();
+  h.stats_flowing();
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(1).reason() == "initial");
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(2).reason() == "reuse");
+  auto set = h.node.create_client<rcl_interfaces::srv::SetParameters>("/ps_test/planner_server/set_parameters");
+  REQUIRE(set->wait_for_service(60s));
+  auto set_threshold = [&](std::int64_t value) {
+    rcl_interfaces::srv::SetParameters::Request req;
+    rcl_interfaces::msg::Parameter p;
+    p.name("diff_threshold");
+    p.value().type(rcl_interfaces::msg::ParameterType_Constants::PARAMETER_INTEGER);
+    p.value().integer_value(value);
+    req.parameters({p});
+    return set->call(req, 60000ms).results().at(0);
+  };
+  const auto refused = set_threshold(300);
+  CHECK_FALSE(refused.successful());
+  CHECK_THAT(refused.reason(), Catch::Contains("diff_threshold") && Catch::Contains("maximum 253"));
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(3).reason() == "reuse");  // a refused set changes nothing
+  CHECK(set_threshold(10).successful());
+  CHECK(server->parameters().get<std::int64_t>("diff_threshold") == 10);
+  h.plan(0.0, 0.0, 4.0, 2.0);
+  CHECK(h.stats_of(4).reason() == "initial");  // the policy anew, under the new threshold
   server->stop();
 }
 

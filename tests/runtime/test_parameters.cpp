@@ -2,8 +2,10 @@
 #include <type_traits>
 
 #include <cmath>
+#include <limits>
 
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/parameter_messages.hpp"
 #include "alphanav/runtime/parameters.hpp"
 #include "alphanav/runtime/params_file.hpp"
 
@@ -31,8 +33,8 @@ planner:
     names: []
 )",
                                                 "/planner"));
-  CHECK(store.declare<std::string>("algorithm", "dstar_lite", describe("").choices({"dstar_lite", "astar", "dijkstra"})) ==
-        "astar");
+  CHECK(store.declare<std::string>("algorithm", "dstar_lite",
+                                   describe("").choices({"dstar_lite", "astar", "dijkstra"})) == "astar");
   CHECK(store.declare<double>("frequency", 1.0) == 2.0);
   CHECK(store.declare<std::int64_t>("max_cells", 10) == 1000000);
   CHECK(store.declare<bool>("allow_unknown", true) == false);
@@ -53,8 +55,9 @@ planner:
     typo_key: 1
 )",
                                                 "/planner"));
-  CHECK_THROWS_WITH(store.declare<std::string>("algorithm", "dstar_lite", describe("").choices({"dstar_lite", "astar"})),
-                    Catch::Contains("algorithm") && Catch::Contains("bfs") && Catch::Contains("dstar_lite"));
+  CHECK_THROWS_WITH(
+      store.declare<std::string>("algorithm", "dstar_lite", describe("").choices({"dstar_lite", "astar"})),
+      Catch::Contains("algorithm") && Catch::Contains("bfs") && Catch::Contains("dstar_lite"));
   CHECK_THROWS_WITH(store.declare<double>("frequency", 1.0),
                     Catch::Contains("frequency") && Catch::Contains("double") && Catch::Contains("test.yaml"));
   CHECK_THROWS_WITH(store.declare<std::int64_t>("max_cells", 1, describe("").at_least(1.0)),
@@ -232,4 +235,55 @@ motor:
   CHECK_THROWS_WITH(store.renamed("base_frame", "robot_base_frame"),
                     Catch::Contains("'base_frame'") && Catch::Contains("renamed to 'robot_base_frame'") &&
                         Catch::Contains("test.yaml") && Catch::Contains("/motor"));
+}
+
+TEST_CASE("check(): a running node's new value is declared, of the type, dynamic and within the declared range") {
+  ParameterStore store("/n", {});
+  store.declare("speed", 0.2, describe("[m/s]").range(0.0, 1.0).dynamic());
+  store.declare<std::int64_t>("count", 3, describe("n"));
+  store.declare<std::vector<double>>("xyz", {0.0, 0.0, 0.0}, describe("[m]").array_length(3).dynamic());
+  auto ok = store.check("speed", ParameterValue(std::int64_t{1}));  // an integer for a double, as in files
+  REQUIRE(ok.value);
+  CHECK(std::get<double>(*ok.value) == 1.0);
+  CHECK_THAT(store.check("speed", ParameterValue(1.5)).why, Catch::Contains("above the maximum 1"));
+  CHECK_THAT(store.check("speed", ParameterValue(std::string("fast"))).why, Catch::Contains("must be double"));
+  CHECK_THAT(store.check("count", ParameterValue(std::int64_t{4})).why, Catch::Contains("read-only"));
+  CHECK_THAT(store.check("cuont", ParameterValue(std::int64_t{4})).why, Catch::Contains("not declared"));
+  CHECK_THAT(store.check("xyz", ParameterValue(std::vector<double>{1.0})).why, Catch::Contains("needs 3"));
+  CHECK(store.descriptor("speed")->is_dynamic);
+  CHECK(store.descriptor("nope") == nullptr);
+  store.assign("speed", *ok.value, "set_parameters");
+  CHECK(store.get<double>("speed") == 1.0);
+}
+
+TEST_CASE("parameter messages: values both ways, and descriptors with ranges, choices and read_only") {
+  for (const ParameterValue& v :
+       {ParameterValue(true), ParameterValue(std::int64_t{-7}), ParameterValue(2.5), ParameterValue(std::string("s")),
+        ParameterValue(std::vector<bool>{true, false}), ParameterValue(std::vector<std::int64_t>{1, 2}),
+        ParameterValue(std::vector<double>{0.5}), ParameterValue(std::vector<std::string>{"a", "b"})}) {
+    std::string why;
+    const auto back = from_parameter_value_msg(to_parameter_value_msg(v), why);
+    REQUIRE(back);
+    CHECK(*back == v);
+    // PARAMETER_BOOL 1 … PARAMETER_STRING 4, then past BYTE_ARRAY 5 the arrays 6 … 9
+    CHECK(to_parameter_value_msg(v).type() == v.index() + (v.index() < 4 ? 1 : 2));
+  }
+  rcl_interfaces::msg::ParameterValue unset;
+  std::string why;
+  CHECK_FALSE(from_parameter_value_msg(unset, why));
+  CHECK_THAT(why, Catch::Contains("undeclared"));
+  const auto d = to_descriptor_msg("speed", ParameterValue(0.2), describe("[m/s] top speed").range(0.0, 1.0).dynamic());
+  CHECK(d.description() == "[m/s] top speed");
+  CHECK_FALSE(d.read_only());
+  REQUIRE(d.floating_point_range().size() == 1);
+  CHECK(d.floating_point_range()[0].to_value() == 1.0);
+  CHECK(d.integer_range().empty());
+  const auto i = to_descriptor_msg("n", ParameterValue(std::int64_t{3}), describe("n").at_least(1));
+  CHECK(i.read_only());
+  REQUIRE(i.integer_range().size() == 1);
+  CHECK(i.integer_range()[0].from_value() == 1);
+  CHECK(i.integer_range()[0].to_value() == std::numeric_limits<std::int64_t>::max());
+  const auto c = to_descriptor_msg("mode", ParameterValue(std::string("a")), describe("m").choices({"a", "b"}));
+  CHECK(c.additional_constraints() == "one of: a, b");
+  CHECK(c.floating_point_range().empty());
 }

@@ -6,6 +6,7 @@
 
 #include "alphanav/runtime/graph.hpp"
 #include "alphanav/runtime/names.hpp"
+#include "parameter_services.hpp"
 #include "rosout.hpp"
 
 namespace alphanav::runtime {
@@ -87,10 +88,18 @@ Node::Node(NodeOptions options)
   });
   context_->graph().add_node(ns_, name_);
   rosout_ = std::make_unique<Rosout>(owner(), logger_.name());
+  parameter_services_ = std::make_unique<ParameterServices>(owner(), fqn(), params_, on_set_parameters_);
+}
+
+void Node::on_set_parameters(std::function<std::string(const std::vector<ParameterChange>&)> callback) {
+  // Read by the parameter services on the strand: set before start() (a
+  // component's constructor), or from a callback on the strand.
+  on_set_parameters_ = std::move(callback);
 }
 
 Node::~Node() {
   stop();
+  parameter_services_.reset();
   rosout_.reset();
   context_->graph().remove_node(ns_, name_);
 }
@@ -120,6 +129,7 @@ void Node::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_ || stopped_) return;
   started_ = true;
+  parameter_services_->announce_declared();  // the component declared them all by now
   strand_->start();
   for (auto& w : workers_) w->start();
 }

@@ -69,6 +69,66 @@ std::string parameter_value_text(const ParameterValue& value) {
   return std::visit(Visitor{}, value);
 }
 
+std::optional<ParameterValue> coerce_parameter(const ParameterValue& given, const ParameterValue& declared) {
+  if (given.index() == declared.index()) return given;
+  if (std::holds_alternative<double>(declared) && std::holds_alternative<std::int64_t>(given))
+    return static_cast<double>(std::get<std::int64_t>(given));  // YAML "1" for a double is fine
+  if (std::holds_alternative<std::vector<double>>(declared) &&
+      std::holds_alternative<std::vector<std::int64_t>>(given)) {
+    std::vector<double> converted;
+    for (auto i : std::get<std::vector<std::int64_t>>(given)) converted.push_back(static_cast<double>(i));
+    return converted;
+  }
+  if (declared.index() >= 4 && std::holds_alternative<std::vector<std::string>>(given) &&
+      std::get<std::vector<std::string>>(given).empty()) {
+    // "[]" carries no element type: it empties whatever array was declared.
+    return std::visit(
+        [](auto v) -> ParameterValue {
+          if constexpr (!std::is_same_v<decltype(v), bool> && !std::is_same_v<decltype(v), std::int64_t> &&
+                        !std::is_same_v<decltype(v), double> && !std::is_same_v<decltype(v), std::string>)
+            v.clear();
+          return v;
+        },
+        declared);
+  }
+  return std::nullopt;
+}
+
+std::string parameter_violation(const ParameterValue& value, const ParameterDescriptor& desc) {
+  std::string why;
+  auto check_number = [&](double v) {
+    if (!why.empty()) return;
+    if (std::isnan(v)) {
+      why = "is NaN";
+    } else if (!std::isfinite(v)) {
+      why = "is not finite";
+    } else if (desc.min && v < *desc.min) {
+      why = "is below the minimum " + number_text(*desc.min);
+    } else if (desc.max && v > *desc.max) {
+      why = "is above the maximum " + number_text(*desc.max);
+    }
+  };
+  if (auto* i = std::get_if<std::int64_t>(&value)) check_number(static_cast<double>(*i));
+  if (auto* d = std::get_if<double>(&value)) check_number(*d);
+  if (auto* vd = std::get_if<std::vector<double>>(&value))
+    for (double d : *vd) check_number(d);
+  if (auto* vi = std::get_if<std::vector<std::int64_t>>(&value))
+    for (auto i : *vi) check_number(static_cast<double>(i));
+  if (!why.empty()) return why;
+  if (const auto n = array_size(value); desc.length && n && *n != *desc.length)
+    return "has " + std::to_string(*n) + " elements, needs " + std::to_string(*desc.length);
+  if (auto* s = std::get_if<std::string>(&value); s != nullptr && !desc.allowed.empty()) {
+    bool ok = false;
+    std::string list;
+    for (const auto& a : desc.allowed) {
+      ok = ok || a == *s;
+      list += (list.empty() ? "" : ", ") + a;
+    }
+    if (!ok) return "is not one of: " + list;
+  }
+  return {};
+}
+
 ParameterStore::ParameterStore(std::string node_fqn, ParameterOverrides overrides)
     : node_fqn_(std::move(node_fqn)), overrides_(std::move(overrides)) {}
 
@@ -86,64 +146,47 @@ ParameterValue ParameterStore::declare_value(const std::string& name, ParameterV
                             parameter_type_name(default_value) + ", got " + parameter_type_name(given) + " " +
                             parameter_value_text(given));
     };
-    if (given.index() == default_value.index()) {
-      value = given;
-      auto* path = std::get_if<std::string>(&value);
-      if (desc.is_input_file && path != nullptr && !path->empty() && std::filesystem::path(*path).is_relative() &&
-          !it->second.base_dir.empty())
-        *path = (std::filesystem::path(it->second.base_dir) / *path).lexically_normal().string();
-    } else if (std::holds_alternative<double>(default_value) && std::holds_alternative<std::int64_t>(given)) {
-      value = static_cast<double>(std::get<std::int64_t>(given));  // YAML "1" for a double is fine
-    } else if (std::holds_alternative<std::vector<double>>(default_value) &&
-               std::holds_alternative<std::vector<std::int64_t>>(given)) {
-      std::vector<double> converted;
-      for (auto i : std::get<std::vector<std::int64_t>>(given)) converted.push_back(static_cast<double>(i));
-      value = converted;
-    } else if (default_value.index() >= 4 && std::holds_alternative<std::vector<std::string>>(given) &&
-               std::get<std::vector<std::string>>(given).empty()) {
-      // "[]" carries no element type: it empties whatever array was declared.
-      value = std::visit(
-          [](auto v) -> ParameterValue {
-            if constexpr (!std::is_same_v<decltype(v), bool> && !std::is_same_v<decltype(v), std::int64_t> &&
-                          !std::is_same_v<decltype(v), double> && !std::is_same_v<decltype(v), std::string>)
-              v.clear();
-            return v;
-          },
-          default_value);
-    } else {
-      throw bad_type();
-    }
+    const std::optional<ParameterValue> coerced = coerce_parameter(given, default_value);
+    if (!coerced) throw bad_type();
+    value = *coerced;
+    auto* path = std::get_if<std::string>(&value);
+    if (desc.is_input_file && path != nullptr && !path->empty() && std::filesystem::path(*path).is_relative() &&
+        !it->second.base_dir.empty())
+      *path = (std::filesystem::path(it->second.base_dir) / *path).lexically_normal().string();
   }
-  auto range_error = [&](const std::string& why) {
-    return ParameterError((where == "default" ? std::string("default") : where) + ": node " + node_fqn_ +
-                          ": parameter '" + name + "' = " + parameter_value_text(value) + " " + why);
-  };
-  auto check_number = [&](double v) {
-    if (std::isnan(v)) throw range_error("is NaN");
-    if (!std::isfinite(v)) throw range_error("is not finite");
-    if (desc.min && v < *desc.min) throw range_error("is below the minimum " + number_text(*desc.min));
-    if (desc.max && v > *desc.max) throw range_error("is above the maximum " + number_text(*desc.max));
-  };
-  if (auto* i = std::get_if<std::int64_t>(&value)) check_number(static_cast<double>(*i));
-  if (auto* d = std::get_if<double>(&value)) check_number(*d);
-  if (auto* vd = std::get_if<std::vector<double>>(&value))
-    for (double d : *vd) check_number(d);
-  if (auto* vi = std::get_if<std::vector<std::int64_t>>(&value))
-    for (auto i : *vi) check_number(static_cast<double>(i));
-  if (const auto n = array_size(value); desc.length && n && *n != *desc.length)
-    throw range_error("has " + std::to_string(*n) + " elements, needs " + std::to_string(*desc.length));
-  if (auto* s = std::get_if<std::string>(&value); s != nullptr && !desc.allowed.empty()) {
-    bool ok = false;
-    std::string list;
-    for (const auto& a : desc.allowed) {
-      ok = ok || a == *s;
-      list += (list.empty() ? "" : ", ") + a;
-    }
-    if (!ok) throw range_error("is not one of: " + list);
-  }
+  if (const std::string why = parameter_violation(value, desc); !why.empty())
+    throw ParameterError(where + ": node " + node_fqn_ + ": parameter '" + name + "' = " + parameter_value_text(value) +
+                         " " + why);
   values_[name] = value;
   sources_[name] = where;
+  descriptors_[name] = desc;
   return value;
+}
+
+const ParameterDescriptor* ParameterStore::descriptor(const std::string& name) const {
+  const auto it = descriptors_.find(name);
+  return it == descriptors_.end() ? nullptr : &it->second;
+}
+
+ParameterStore::Checked ParameterStore::check(const std::string& name, const ParameterValue& value) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) return {std::nullopt, "parameter '" + name + "' is not declared by node " + node_fqn_};
+  const std::optional<ParameterValue> coerced = coerce_parameter(value, it->second);
+  if (!coerced)
+    return {std::nullopt, "parameter '" + name + "' must be " + parameter_type_name(it->second) + ", got " +
+                              parameter_type_name(value) + " " + parameter_value_text(value)};
+  const ParameterDescriptor& desc = descriptors_.at(name);
+  if (!desc.is_dynamic)
+    return {std::nullopt, "parameter '" + name + "' is read-only: node " + node_fqn_ +
+                              " reads it at start only (give it in a params file and restart)"};
+  if (const std::string why = parameter_violation(*coerced, desc); !why.empty())
+    return {std::nullopt, "parameter '" + name + "' = " + parameter_value_text(*coerced) + " " + why};
+  return {coerced, {}};
+}
+
+void ParameterStore::assign(const std::string& name, ParameterValue value, std::string source) {
+  values_.at(name) = std::move(value);
+  sources_[name] = std::move(source);
 }
 
 ParameterError ParameterStore::invalid(const std::string& name, const std::string& why) const {

@@ -68,6 +68,7 @@ class Timer {
 };
 
 class Rosout;
+class ParameterServices;
 
 /// A node's logger name as rclcpp makes it: the namespace without its leading
 /// '/', '/' as '.', then the name ("/nav/planner_server" → "nav.planner_server").
@@ -91,6 +92,14 @@ class Node {
   T declare_parameter(const std::string& name, T default_value, const ParameterDescriptor& desc = {}) {
     return params_.declare<T>(name, std::move(default_value), desc);
   }
+
+  /// Applies the changes a set_parameters (each parameter alone) or
+  /// set_parameters_atomically (all at once) request asks for, on the strand,
+  /// after they passed the declared checks; only parameters declared
+  /// dynamic() reach it. Return "" to take them (then stored, and announced
+  /// on /parameter_events) or the reason to refuse. Without one, a valid set
+  /// of a dynamic parameter is stored (for a node that reads it as it runs).
+  void on_set_parameters(std::function<std::string(const std::vector<ParameterChange>&)> callback);
 
   /// Expands `name` against this node and applies the remappings.
   std::string resolve_name(const std::string& name) const;
@@ -206,7 +215,9 @@ class Node {
   ParameterStore params_;
   std::shared_ptr<Strand> strand_;
   std::unique_ptr<Rosout> rosout_;  // this node's lines on /rosout
-  std::mutex mutex_;                // guards what follows
+  std::function<std::string(const std::vector<ParameterChange>&)> on_set_parameters_;
+  std::unique_ptr<ParameterServices> parameter_services_;  // <node>/*_parameters, /parameter_events
+  std::mutex mutex_;                                       // guards what follows
   bool started_ = false, stopped_ = false;
   std::atomic<bool> stop_requested_{false};
   ThrottledLog dropped_log_{std::chrono::seconds(10)};

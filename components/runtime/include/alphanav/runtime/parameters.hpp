@@ -29,6 +29,12 @@ std::string parameter_type_name(const ParameterValue& value);
 /// YAML-like text of a value, for messages ("3", "0.5", "'abc'", "[1, 2]").
 std::string parameter_value_text(const ParameterValue& value);
 
+/// A new value for a running node's parameter (Node::on_set_parameters).
+struct ParameterChange {
+  std::string name;  ///< the full key ("obstacle_layer.max_range")
+  ParameterValue value;
+};
+
 /// A value given for a parameter, with where it came from (for error messages).
 struct ParameterOverride {
   ParameterValue value;
@@ -87,6 +93,15 @@ class ParameterDescriptor {
     d.length = n;
     return d;
   }
+  /// A parameter the node applies while it runs: set_parameters may change
+  /// it (validated as at declaration; the node's on_set_parameters callback
+  /// applies it or refuses). The others are read at start only (read_only
+  /// in describe_parameters).
+  [[nodiscard]] ParameterDescriptor dynamic() const {
+    ParameterDescriptor d = *this;
+    d.is_dynamic = true;
+    return d;
+  }
   /// A string naming a file or folder to read: given relative in a launch or
   /// params file, it is relative to that file's directory (as $(dirname)/...).
   [[nodiscard]] ParameterDescriptor input_file() const {
@@ -101,7 +116,15 @@ class ParameterDescriptor {
   std::vector<std::string> allowed;   ///< for strings: the accepted values (empty = any)
   std::optional<std::size_t> length;  ///< for arrays: the required number of elements
   bool is_input_file = false;         ///< see input_file()
+  bool is_dynamic = false;            ///< see dynamic()
 };
+
+/// `given` as a value of the declared one's type: itself, an integer for a
+/// double (YAML's "1"), an empty array for any array; nullopt otherwise.
+std::optional<ParameterValue> coerce_parameter(const ParameterValue& given, const ParameterValue& declared);
+/// Why `value` breaks `desc` (range, finiteness, choices, length), as "is
+/// above the maximum 5"; "" when it does not.
+std::string parameter_violation(const ParameterValue& value, const ParameterDescriptor& desc);
 
 /// A descriptor with a description, to chain the other setters on.
 inline ParameterDescriptor describe(std::string text) {
@@ -133,6 +156,20 @@ class ParameterStore {
   ParameterError invalid(const std::string& name, const std::string& why) const;
 
   bool has(const std::string& name) const { return values_.count(name) != 0; }
+  /// What `name` was declared with; nullptr when it was not.
+  const ParameterDescriptor* descriptor(const std::string& name) const;
+
+  /// A value for a running node's parameter (set_parameters): `value` as the
+  /// value to store, or nullopt and `why` ("parameter 'x' is not declared",
+  /// "... must be double, got string 'a'", "... is read-only: ...",
+  /// "... = 9 is above the maximum 5").
+  struct Checked {
+    std::optional<ParameterValue> value;
+    std::string why;
+  };
+  Checked check(const std::string& name, const ParameterValue& value) const;
+  /// Stores a value check() returned; `source` is where it came from ("set_parameters").
+  void assign(const std::string& name, ParameterValue value, std::string source);
   const std::map<std::string, ParameterValue>& values() const { return values_; }
 
   /// `old_key` is now `new_key` (full keys): a value given under the old key is
@@ -149,6 +186,7 @@ class ParameterStore {
   ParameterOverrides overrides_;
   std::map<std::string, ParameterValue> values_;
   std::map<std::string, std::string> sources_;  // key -> where its value came from ("default" or a file)
+  std::map<std::string, ParameterDescriptor> descriptors_;
 };
 
 /// The parameters of one struct, declared under a prefix: a declare function

@@ -1,0 +1,150 @@
+#include "parameter_services.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "alphanav/runtime/clock.hpp"
+#include "alphanav/runtime/parameter_messages.hpp"
+#include "alphanav/runtime/qos.hpp"
+#include "alphanav/runtime/time.hpp"
+
+namespace alphanav::runtime {
+
+namespace {
+using namespace rcl_interfaces;
+
+std::size_t dots(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '.'));
+}
+
+// rclcpp's list_parameters: with no prefixes every name at most `depth` dots
+// deep (0: any); with prefixes the names equal to one or under it ("prefix."),
+// `depth` counted below the prefix; the prefixes answered are the listed
+// names' own (each up to its last dot).
+msg::ListParametersResult list(const std::map<std::string, ParameterValue>& values,
+                               const std::vector<std::string>& prefixes, std::uint64_t depth) {
+  msg::ListParametersResult out;
+  std::set<std::string> seen_prefixes;
+  for (const auto& [name, value] : values) {
+    bool take =
+        prefixes.empty() && (depth == srv::ListParameters_Request_Constants::DEPTH_RECURSIVE || dots(name) < depth);
+    for (const auto& p : prefixes) {
+      if (name == p) take = true;
+      if (name.size() > p.size() && name.compare(0, p.size(), p) == 0 && name[p.size()] == '.')
+        take = take || depth == srv::ListParameters_Request_Constants::DEPTH_RECURSIVE ||
+               dots(name.substr(p.size() + 1)) < depth;
+    }
+    if (!take) continue;
+    out.names().push_back(name);
+    if (const auto last = name.rfind('.');
+        last != std::string::npos && seen_prefixes.insert(name.substr(0, last)).second)
+      out.prefixes().push_back(name.substr(0, last));
+  }
+  return out;
+}
+}  // namespace
+
+ParameterServices::ParameterServices(EndpointOwner owner, std::string node_fqn, ParameterStore& store,
+                                     const SetParametersCallback& callback)
+    : node_fqn_(std::move(node_fqn)), store_(store), callback_(callback) {
+  events_ = std::make_shared<Publisher<msg::ParameterEvent>>(owner, "/parameter_events", QoS::parameter_events());
+  const std::string base = node_fqn_ + "/";
+  list_ = std::make_shared<Service<srv::ListParameters>>(
+      owner, base + "list_parameters",
+      [this](const srv::ListParameters::Request& req, srv::ListParameters::Response& res) {
+        res.result(list(store_.values(), req.prefixes(), req.depth()));
+      });
+  // An undeclared name: rclcpp answers with no values (and no descriptors) at all.
+  get_ = std::make_shared<Service<srv::GetParameters>>(
+      owner, base + "get_parameters",
+      [this](const srv::GetParameters::Request& req, srv::GetParameters::Response& res) {
+        for (const auto& n : req.names())
+          if (!store_.has(n)) return;
+        for (const auto& n : req.names()) res.values().push_back(to_parameter_value_msg(store_.values().at(n)));
+      });
+  get_types_ = std::make_shared<Service<srv::GetParameterTypes>>(
+      owner, base + "get_parameter_types",
+      [this](const srv::GetParameterTypes::Request& req, srv::GetParameterTypes::Response& res) {
+        for (const auto& n : req.names())
+          res.types().push_back(store_.has(n) ? parameter_type_code(store_.values().at(n))
+                                              : msg::ParameterType_Constants::PARAMETER_NOT_SET);
+      });
+  describe_ = std::make_shared<Service<srv::DescribeParameters>>(
+      owner, base + "describe_parameters",
+      [this](const srv::DescribeParameters::Request& req, srv::DescribeParameters::Response& res) {
+        for (const auto& n : req.names())
+          if (!store_.has(n)) return;
+        for (const auto& n : req.names())
+          res.descriptors().push_back(to_descriptor_msg(n, store_.values().at(n), *store_.descriptor(n)));
+      });
+  set_ = std::make_shared<Service<srv::SetParameters>>(
+      owner, base + "set_parameters",
+      [this](const srv::SetParameters::Request& req, srv::SetParameters::Response& res) {
+        for (const auto& p : req.parameters()) res.results().push_back(set({p}));  // each on its own, as rclcpp
+      });
+  set_atomically_ = std::make_shared<Service<srv::SetParametersAtomically>>(
+      owner, base + "set_parameters_atomically",
+      [this](const srv::SetParametersAtomically::Request& req, srv::SetParametersAtomically::Response& res) {
+        res.result(set(req.parameters()));
+      });
+  for (const auto& s :
+       {std::static_pointer_cast<ServiceBase>(list_), std::static_pointer_cast<ServiceBase>(get_),
+        std::static_pointer_cast<ServiceBase>(get_types_), std::static_pointer_cast<ServiceBase>(describe_),
+        std::static_pointer_cast<ServiceBase>(set_), std::static_pointer_cast<ServiceBase>(set_atomically_)})
+    s->init();
+}
+
+msg::SetParametersResult ParameterServices::set(const std::vector<msg::Parameter>& parameters) {
+  msg::SetParametersResult result;
+  std::vector<ParameterChange> changes;
+  std::set<std::string> names;
+  for (const auto& p : parameters) {
+    std::string why;
+    const std::optional<ParameterValue> value = from_parameter_value_msg(p.value(), why);
+    if (!value) {
+      result.reason("parameter '" + p.name() + "' " + why);
+      return result;
+    }
+    if (!names.insert(p.name()).second) {
+      result.reason("parameter '" + p.name() + "' is given twice");
+      return result;
+    }
+    ParameterStore::Checked checked = store_.check(p.name(), *value);
+    if (!checked.value) {
+      result.reason(checked.why);
+      return result;
+    }
+    changes.push_back({p.name(), std::move(*checked.value)});
+  }
+  if (callback_) {
+    if (const std::string refused = callback_(changes); !refused.empty()) {
+      result.reason(refused);
+      return result;
+    }
+  }
+  for (const auto& c : changes) store_.assign(c.name, c.value, "set_parameters");
+  result.successful(true);
+  if (!changes.empty()) publish_event(changes, false);
+  return result;
+}
+
+void ParameterServices::announce_declared() {
+  std::vector<ParameterChange> all;
+  for (const auto& [name, value] : store_.values()) all.push_back({name, value});
+  publish_event(all, true);
+}
+
+void ParameterServices::publish_event(const std::vector<ParameterChange>& changed, bool as_new) {
+  msg::ParameterEvent e;
+  e.stamp(Time(node_clock::now_ns()).to_msg());
+  e.node(node_fqn_);
+  for (const auto& c : changed) {
+    msg::Parameter p;
+    p.name(c.name);
+    p.value(to_parameter_value_msg(c.value));
+    (as_new ? e.new_parameters() : e.changed_parameters()).push_back(p);
+  }
+  events_->publish(e);
+}
+
+}  // namespace alphanav::runtime
