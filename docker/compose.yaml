@@ -15,6 +15,8 @@ services:
     environment:
       ROS_DOMAIN_ID: "${ROS_DOMAIN_ID:-0}"
       ROS_AUTOMATIC_DISCOVERY_RANGE: "${ROS_AUTOMATIC_DISCOVERY_RANGE:-SUBNET}"
+      # The ROS 2 graph to speak, as the other ROS 2 nodes here (the realsense service is Humble):
+      ROS_DISTRO: "${ROS_DISTRO:-humble}"
       # UDP-only fallback when shared memory fails across containers (different uids, no ipc: host):
       # FASTRTPS_DEFAULT_PROFILES_FILE: /opt/alphanav/params/fastdds_udp_only.xml
     command: ["run", "/opt/alphanav/params/alphabot2.yaml"]

@@ -130,9 +130,21 @@ add_custom_command(
   COMMENT "Generating ROS 2 message types with fastddsgen -typeros2"
   VERBATIM)
 
-add_library(alphanav_msgs STATIC ${gen_sources})
-target_include_directories(alphanav_msgs SYSTEM PUBLIC "${gen_dir}")
+# Each type's RIHS01 hash, for Jazzy's endpoint USER_DATA: computed from the
+# same IDL files by a build tool (rosidl's algorithm, idl_type_hash.cpp).
+find_package(OpenSSL REQUIRED)
+add_executable(idl_type_hash type_hash/idl_type_hash.cpp)
+target_link_libraries(idl_type_hash PRIVATE OpenSSL::Crypto)
+set_target_properties(idl_type_hash PROPERTIES CXX_STANDARD 17)
+add_custom_command(
+  OUTPUT "${gen_dir}/alphanav/msgs/type_hashes.cpp"
+  COMMAND idl_type_hash "${gen_dir}/alphanav/msgs/type_hashes.cpp" "${ALPHANAV_IDL_DIR}" ${ALPHANAV_IDL_FILES}
+  DEPENDS idl_type_hash ${idl_inputs}
+  COMMENT "Computing the RIHS01 type hashes of the IDL types"
+  VERBATIM)
+
+add_library(alphanav_msgs STATIC ${gen_sources} "${gen_dir}/alphanav/msgs/type_hashes.cpp" type_hash/type_hash.cpp)
+target_include_directories(alphanav_msgs SYSTEM PUBLIC "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(alphanav_msgs PUBLIC fastcdr fastrtps)
 target_compile_options(alphanav_msgs PRIVATE -w)
 set_target_properties(alphanav_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_definitions(alphanav_msgs PUBLIC ALPHANAV_GID_SIZE=${ALPHANAV_GID_SIZE})

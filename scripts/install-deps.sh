@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ccache pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen   # Fast DDS 2.9 + code generator
+  libssl-dev                                   # SHA-256 of the type hashes (and DDS Security)
   libeigen3-dev libyaml-cpp-dev libpng-dev     # planner core, params, PGM/PNG I/O
   libgpiod-dev                                 # AlphaBot2 motor driver (v1.6 C++ API)
   catch2                                       # unit tests (v2)

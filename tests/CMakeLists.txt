@@ -41,6 +41,7 @@ function(alphanav_script_test name timeout)
 endfunction()
 
 # --- backbone -----------------------------------------------------------------
+alphanav_add_catch_test(test_type_hash SOURCES runtime/test_type_hash.cpp LIBS alphanav_msgs)
 alphanav_add_catch_test(test_runtime_config
   SOURCES runtime/test_names.cpp runtime/test_parameters.cpp runtime/test_qos.cpp runtime/test_launch.cpp
           runtime/test_clock.cpp

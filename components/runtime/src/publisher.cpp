@@ -19,6 +19,7 @@ PublisherBase::PublisherBase(EndpointOwner owner, std::string topic_fqn, dds::Ty
   dds_topic_ = owner_.context->acquire_topic(dds_topic_name(topic_), type);
   dds::DataWriterQos wqos = owner_.context->publisher()->get_default_datawriter_qos();
   apply_qos(qos, wqos);
+  apply_type_hash(type.get_type_name(), wqos);
   writer_ = owner_.context->publisher()->create_datawriter(dds_topic_, wqos);
   if (writer_ == nullptr) {
     owner_.context->release_topic(dds_topic_);

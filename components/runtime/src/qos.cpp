@@ -3,7 +3,9 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include "alphanav/msgs/type_hash.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/ros_distro.hpp"
 
 namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -35,6 +37,24 @@ void apply_qos(const QoS& qos, dds::DataWriterQos& out) {
 
 void apply_qos(const QoS& qos, dds::DataReaderQos& out) {
   apply_common(qos, out);
+}
+
+namespace {
+template <class Q>
+void set_type_hash(const std::string& dds_type_name, Q& out) {
+  if (ros_distro().distro == RosDistro::kHumble) return;
+  const char* hash = msgs::type_hash(msgs::ros_type_name(dds_type_name));
+  if (hash == nullptr) return;
+  const std::string text = std::string("typehash=") + hash + ";";
+  out.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(text.begin(), text.end()));
+}
+}  // namespace
+
+void apply_type_hash(const std::string& dds_type_name, dds::DataWriterQos& out) {
+  set_type_hash(dds_type_name, out);
+}
+void apply_type_hash(const std::string& dds_type_name, dds::DataReaderQos& out) {
+  set_type_hash(dds_type_name, out);
 }
 
 namespace {

@@ -43,8 +43,10 @@ ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& servi
   reader_topic_ = ctx.acquire_topic(reader_topic, reader_type);
   dds::DataWriterQos wqos = ctx.publisher()->get_default_datawriter_qos();
   apply_qos(QoS::services(), wqos);
+  apply_type_hash(writer_type.get_type_name(), wqos);  // a request's or a reply's type: S_Request / S_Response
   dds::DataReaderQos rqos = ctx.subscriber()->get_default_datareader_qos();
   apply_qos(QoS::services(), rqos);
+  apply_type_hash(reader_type.get_type_name(), rqos);
   writer_ = ctx.publisher()->create_datawriter(
       writer_topic_, wqos, writer_listener,
       writer_listener ? dds::StatusMask::publication_matched() : dds::StatusMask::none());

@@ -26,6 +26,7 @@ void SubscriptionBase::init() {
   dds_topic_ = owner_.context->acquire_topic(dds_topic_name(topic_), type_);
   dds::DataReaderQos rqos = owner_.context->subscriber()->get_default_datareader_qos();
   apply_qos(qos_, rqos);
+  apply_type_hash(type_.get_type_name(), rqos);
   reader_ = owner_.context->subscriber()->create_datareader(dds_topic_, rqos, this, dds::StatusMask::data_available());
   if (reader_ == nullptr) {
     owner_.context->release_topic(dds_topic_);

@@ -90,5 +90,11 @@ struct QoS {
 
 void apply_qos(const QoS& qos, eprosima::fastdds::dds::DataWriterQos& out);
 void apply_qos(const QoS& qos, eprosima::fastdds::dds::DataReaderQos& out);
+/// Jazzy's endpoint USER_DATA, "typehash=RIHS01_<hex>;" (rmw_dds_common's
+/// form, which `ros2 topic info -v` shows), for the DDS type `dds_type_name`;
+/// nothing when speaking Humble's graph (its rmw never reads it) or for a
+/// type no IDL file of ours defines.
+void apply_type_hash(const std::string& dds_type_name, eprosima::fastdds::dds::DataWriterQos& out);
+void apply_type_hash(const std::string& dds_type_name, eprosima::fastdds::dds::DataReaderQos& out);
 
 }  // namespace alphanav::runtime

@@ -1,0 +1,40 @@
+// The RIHS01 hashes our build computes from the IDL files must be rosidl's:
+// each expected value below is one rosidl generated (quoted from generated
+// type-description sources and `ros2 topic info -v` output, Jazzy). (Some
+// generated sources of later rosidl versions carry other values, e.g. Time
+// 4c96d2eb…: their generator hashes differently; Jazzy's rmw compares with
+// Jazzy's.)
+#include <catch2/catch.hpp>
+
+#include "alphanav/msgs/type_hash.hpp"
+
+using alphanav::msgs::ros_type_name;
+using alphanav::msgs::type_hash;
+
+TEST_CASE("type hashes from our IDL equal rosidl's for common types") {
+  const std::pair<const char*, const char*> known[] = {
+      {"builtin_interfaces/msg/Time", "RIHS01_b106235e25a4c5ed35098aa0a61a3ee9c9b18d197f398b0e4206cea9acf9c197"},
+      {"std_msgs/msg/Header", "RIHS01_f49fb3ae2cf070f793645ff749683ac6b06203e41c891e17701b1cb597ce6a01"},
+      {"std_msgs/msg/String", "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18"},
+      {"geometry_msgs/msg/Twist", "RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a"},
+      {"rcl_interfaces/msg/Log", "RIHS01_e28ce254ca8abc06abf92773b74602cdbf116ed34fbaf294fb9f81da9f318eac"},
+      {"nav_msgs/msg/OccupancyGrid", "RIHS01_8d348150c12913a31ee0ec170fbf25089e4745d17035792a1ba94d6f0bc0cfc7"},
+      {"nav_msgs/srv/GetPlan_Request", "RIHS01_f1bb9fab287948b4432a4a7e4f529e7ea6269cd06269ee8fcb911fdb4acd23c3"},
+      {"nav_msgs/srv/GetPlan_Response", "RIHS01_30a947cd360777929073296c368c591dc2117a89c15b7a975a6faa0a901836fd"},
+  };
+  for (const auto& [name, hash] : known) {
+    INFO(name);
+    REQUIRE(type_hash(name) != nullptr);
+    CHECK(std::string(type_hash(name)) == hash);
+  }
+  CHECK(type_hash("std_msgs/msg/Nope") == nullptr);
+}
+
+TEST_CASE("DDS type names map to ROS type names") {
+  CHECK(ros_type_name("std_msgs::msg::dds_::String_") == "std_msgs/msg/String");
+  CHECK(ros_type_name("nav_msgs::srv::dds_::GetPlan_Request_") == "nav_msgs/srv/GetPlan_Request");
+  CHECK(ros_type_name("nav2_msgs::action::dds_::ComputePathToPose_SendGoal_Request_") ==
+        "nav2_msgs/action/ComputePathToPose_SendGoal_Request");
+  CHECK(ros_type_name("std_msgs::msg::String").empty());
+  CHECK(ros_type_name("plain").empty());
+}
