@@ -73,7 +73,7 @@ class Navigator : public runtime::Node {
     params_ = p.follower;
     follower_ = navigation::PathFollower(params_);
     // The speed limits change while driving (`ros2 param set /navigator max_linear 0.1`): from the next command on.
-    on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
+    on_set_ = on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
       for (const auto& c : changes) {
         if (c.name == "max_linear") params_.max_linear = std::get<double>(c.value);
         if (c.name == "max_angular") params_.max_angular = std::get<double>(c.value);
@@ -300,6 +300,7 @@ class Navigator : public runtime::Node {
   std::shared_ptr<runtime::Publisher<alphanav_msgs::msg::NavigationResult>> result_pub_;
   std::shared_ptr<runtime::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::unique_ptr<runtime::Timer> control_timer_, plan_timer_;
+  runtime::SetParametersHandle on_set_;  // last: no set reaches the members after they are gone
 };
 
 }  // namespace alphanav::components

@@ -137,7 +137,7 @@ class PlannerServer : public runtime::Node {
       described += (described.empty() ? "" : ", ") + plugin.id + ": " + algorithm_name(plugin.policy.algorithm);
       planners_.push_back(std::move(planner));
     }
-    on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
+    on_set_ = on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
       for (const auto& c : changes)
         if (c.name == "diff_threshold") set_diff_threshold(static_cast<int>(std::get<std::int64_t>(c.value)));
       return std::string();
@@ -639,6 +639,7 @@ class PlannerServer : public runtime::Node {
   std::unique_ptr<runtime::ActionServer<ComputePathToPose>> action_;
   std::unique_ptr<runtime::ActionServer<ComputePathThroughPoses>> through_action_;
   std::size_t max_through_poses_ = 32;
+  runtime::SetParametersHandle on_set_;  // last: no set reaches the members after they are gone
 };
 
 }  // namespace alphanav::components

@@ -36,7 +36,7 @@ class Talker : public runtime::Node {
       : Node(std::move(options)), params_(declare_talker_params(parameters().scope())) {
     publisher_ = create_publisher<std_msgs::msg::String>("chatter", runtime::QoS::default_profile());
     timer_ = create_timer(std::chrono::duration<double>(params_.period), [this] { tick(); });
-    on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
+    on_set_ = on_set_parameters([this](const std::vector<runtime::ParameterChange>& changes) {
       for (const auto& c : changes) {
         if (c.name == "message") params_.message = std::get<std::string>(c.value);
         if (c.name == "period") {
@@ -64,6 +64,7 @@ class Talker : public runtime::Node {
   std::int64_t count_ = 0;
   std::shared_ptr<runtime::Publisher<std_msgs::msg::String>> publisher_;
   std::unique_ptr<runtime::Timer> timer_;
+  runtime::SetParametersHandle on_set_;  // last: no set reaches the members after they are gone
 };
 
 }  // namespace alphanav::components

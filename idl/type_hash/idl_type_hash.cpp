@@ -85,6 +85,7 @@ std::vector<std::string> tokens(const std::string& text) {
       i += 2;
     } else if (c == '"') {
       const auto end = text.find('"', i + 1);
+      if (end == std::string::npos) throw std::runtime_error("a string literal is not closed");
       out.push_back(text.substr(i, end - i + 1));
       i = end + 1;
     } else {
@@ -96,8 +97,8 @@ std::vector<std::string> tokens(const std::string& text) {
 }
 
 const std::map<std::string, int> kBase = {
-    {"int8", 2},    {"uint8", 3},   {"int16", 4},  {"uint16", 5},  {"int32", 6},   {"uint32", 7},
-    {"int64", 8},   {"uint64", 9},  {"float", 10}, {"double", 11}, {"char", 13},   {"wchar", 14},
+    {"int8", 2},     {"uint8", 3},  {"int16", 4},   {"uint16", 5},   {"int32", 6}, {"uint32", 7},
+    {"int64", 8},    {"uint64", 9}, {"float", 10},  {"double", 11},  {"char", 13}, {"wchar", 14},
     {"boolean", 15}, {"octet", 16}, {"string", 17}, {"wstring", 18}, {"short", 4}, {"long", 6}};
 
 class Parser {
@@ -293,8 +294,9 @@ std::string individual(const std::string& name, const std::vector<Field>& fields
   std::string out = "{\"type_name\": " + quoted(name) + ", \"fields\": [";
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const Field& f = fields[i];
-    out += std::string(i ? ", " : "") + "{\"name\": " + quoted(f.name) + ", \"type\": {\"type_id\": " +
-           std::to_string(f.type.type_id) + ", \"capacity\": " + std::to_string(f.type.capacity) +
+    out += std::string(i ? ", " : "") + "{\"name\": " + quoted(f.name) +
+           ", \"type\": {\"type_id\": " + std::to_string(f.type.type_id) +
+           ", \"capacity\": " + std::to_string(f.type.capacity) +
            ", \"string_capacity\": " + std::to_string(f.type.string_capacity) +
            ", \"nested_type_name\": " + quoted(f.type.nested) + "}}";
   }
@@ -310,7 +312,8 @@ std::string description_json(const Types& types, const std::string& name) {
       if (!f.type.nested.empty() && f.type.nested != name && refs.insert(f.type.nested).second) collect(f.type.nested);
   };
   collect(name);
-  std::string out = "{\"type_description\": " + individual(name, types.at(name)) + ", \"referenced_type_descriptions\": [";
+  std::string out =
+      "{\"type_description\": " + individual(name, types.at(name)) + ", \"referenced_type_descriptions\": [";
   bool first = true;
   for (const auto& r : refs) {  // std::set: sorted byte-wise, as Python's sorted() on ASCII names
     out += std::string(first ? "" : ", ") + individual(r, types.at(r));

@@ -414,7 +414,7 @@ TEST_CASE("planner_server: ComputePathToPose answers with the optimal path and N
   auto costmap = open_costmap();
   for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;  // a wall to go round
   h.publish(costmap);
-  runtime::NodeOptions o = server_options();
+  runtime::NodeOptions o = server_options(0.0);  // never stale: the test is not about age
   o.parameters["tolerance"] = {0.0, "test"};
   auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
   server->start();
@@ -501,7 +501,7 @@ TEST_CASE("planner_server: ComputePathToPose on tb3_sandbox's costmap_raw meets 
   Harness h;
   auto raw_pub = h.node.create_publisher<nav2_msgs::msg::Costmap>("/ps_test/costmap_raw", runtime::QoS::latched());
   raw_pub->publish(ros_conversions::to_costmap_raw(costmap, "map", ros_conversions::now()));
-  runtime::NodeOptions o = server_options();
+  runtime::NodeOptions o = server_options(0.0);  // never stale: the test is not about age
   o.parameters["costmap_type"] = {std::string("costmap_raw"), "test"};
   o.parameters["costmap_topic"] = {std::string("costmap_raw"), "test"};
   o.parameters["tolerance"] = {0.0, "test"};
@@ -543,7 +543,7 @@ TEST_CASE("planner_server: a cancel or a newer goal ends a ComputePathToPose goa
   planner_core::Costmap costmap(400, 400, 0.05, -1.0, -1.0);
   for (int y = 0; y < 380; ++y) costmap.at({200, y}) = planner_core::cost::kLethal;
   h.publish(costmap);
-  runtime::NodeOptions o = server_options();
+  runtime::NodeOptions o = server_options(0.0);  // never stale: a loaded machine may take seconds per section
   o.parameters["tolerance"] = {0.0, "test"};
   auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
   server->start();
@@ -729,7 +729,7 @@ TEST_CASE("planner_server: ComputePathThroughPoses plans leg by leg, and a goal 
   auto costmap = open_costmap();
   for (int y = 0; y < 60; ++y) costmap.at({60, y}) = planner_core::cost::kLethal;
   h.publish(costmap);
-  runtime::NodeOptions o = server_options();
+  runtime::NodeOptions o = server_options(0.0);  // never stale: the test is not about age
   o.parameters["tolerance"] = {0.0, "test"};
   o.parameters["max_through_poses"] = {std::int64_t{3}, "test"};
   auto server = runtime::ComponentRegistry::instance().create("planner_server", o);
@@ -786,7 +786,7 @@ TEST_CASE("planner_server: ComputePathThroughPoses plans leg by leg, and a goal 
 
 TEST_CASE("planner_server: planner_plugins name the planners goals choose, each with its algorithm") {
   auto with = [](std::vector<std::string> ids) {
-    runtime::NodeOptions o = server_options();
+    runtime::NodeOptions o = server_options(0.0);  // never stale: the test is not about age
     o.parameters["planner_plugins"] = {std::move(ids), "test"};
     return o;
   };

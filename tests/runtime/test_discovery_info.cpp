@@ -101,11 +101,18 @@ TEST_CASE("ParticipantEntitiesInfoType: both Gid layouts round trip, and a cut o
       CHECK_FALSE(type.deserialize(&payload, &partial));
     }
     payload.length = full;
-    // Read in the other distribution's layout it is not these nodes: refused,
-    // or (Humble's zero padding read as Jazzy's node count) a participant with none.
+    // Read in the other distribution's layout it is refused (Humble's zero
+    // padding would read as Jazzy's node count 0, the rest left unread).
     ParticipantEntitiesInfoType other(size == 16 ? 24 : 16);
     ParticipantEntitiesInfo foreign;
-    const bool decoded = other.deserialize(&payload, &foreign);
-    CHECK((!decoded || foreign.nodes.empty()));
+    CHECK_FALSE(other.deserialize(&payload, &foreign));
+    // A participant with no nodes yet is a valid sample in both layouts.
+    ParticipantEntitiesInfo empty;
+    empty.gid = info.gid;
+    eprosima::fastrtps::rtps::SerializedPayload_t alone(type.getSerializedSizeProvider(&empty)());
+    REQUIRE(type.serialize(&empty, &alone));
+    ParticipantEntitiesInfo back_alone;
+    CHECK(type.deserialize(&alone, &back_alone));
+    CHECK(back_alone.nodes.empty());
   }
 }

@@ -2,7 +2,6 @@
 
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
-#include "alphanav/runtime/node.hpp"
 
 using namespace alphanav::runtime;
 

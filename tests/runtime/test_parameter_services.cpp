@@ -38,7 +38,7 @@ class ProbeNode : public Node {
     declare_parameter("layer.max_range", 4.0, describe("[m] range").dynamic());
     declare_parameter("layer.sub.x", true, describe("a flag"));
     // Mode b only at a rate up to 5 Hz: a rule across two parameters, checked by the node.
-    on_set_parameters([this](const std::vector<ParameterChange>& changes) {
+    on_set_ = on_set_parameters([this](const std::vector<ParameterChange>& changes) {
       std::lock_guard<std::mutex> lock(mutex);
       ++calls;
       double rate = parameters().get<double>("rate");
@@ -52,6 +52,7 @@ class ProbeNode : public Node {
   }
   std::mutex mutex;
   int calls = 0;
+  SetParametersHandle on_set_;
 };
 
 template <class S>
@@ -129,7 +130,7 @@ TEST_CASE("parameter services: list, get, types, describe and set as rclcpp answ
     REQUIRE(list.call(req, res));
     CHECK(res.result().names() == std::vector<std::string>{"fixed", "mode", "rate"});
   }
-  SECTION("get_parameters and get_parameter_types: values and codes; an unknown name gets no values") {
+  SECTION("get_parameters and get_parameter_types: values and codes; an unknown name gets none") {
     ri::srv::GetParameters::Request req;
     ri::srv::GetParameters::Response res;
     req.names({"rate", "mode", "fixed", "layer.sub.x"});
@@ -145,10 +146,12 @@ TEST_CASE("parameter services: list, get, types, describe and set as rclcpp answ
     CHECK(res.values().empty());
     ri::srv::GetParameterTypes::Request treq;
     ri::srv::GetParameterTypes::Response tres;
-    treq.names({"fixed", "nope", "layer.sub.x"});
+    treq.names({"fixed", "layer.sub.x"});
     REQUIRE(get_types.call(treq, tres));
-    CHECK(tres.types() ==
-          std::vector<std::uint8_t>{types::PARAMETER_INTEGER, types::PARAMETER_NOT_SET, types::PARAMETER_BOOL});
+    CHECK(tres.types() == std::vector<std::uint8_t>{types::PARAMETER_INTEGER, types::PARAMETER_BOOL});
+    treq.names({"fixed", "nope"});
+    REQUIRE(get_types.call(treq, tres));
+    CHECK(tres.types().empty());  // as rclcpp: an undeclared name, no types at all
   }
   SECTION("describe_parameters: descriptions, ranges, choices, read_only") {
     ri::srv::DescribeParameters::Request req;

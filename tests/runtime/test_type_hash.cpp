@@ -8,7 +8,6 @@
 
 #include "alphanav/msgs/type_hash.hpp"
 
-using alphanav::msgs::ros_type_name;
 using alphanav::msgs::type_hash;
 
 TEST_CASE("type hashes from our IDL equal rosidl's for common types") {
@@ -28,13 +27,4 @@ TEST_CASE("type hashes from our IDL equal rosidl's for common types") {
     CHECK(std::string(type_hash(name)) == hash);
   }
   CHECK(type_hash("std_msgs/msg/Nope") == nullptr);
-}
-
-TEST_CASE("DDS type names map to ROS type names") {
-  CHECK(ros_type_name("std_msgs::msg::dds_::String_") == "std_msgs/msg/String");
-  CHECK(ros_type_name("nav_msgs::srv::dds_::GetPlan_Request_") == "nav_msgs/srv/GetPlan_Request");
-  CHECK(ros_type_name("nav2_msgs::action::dds_::ComputePathToPose_SendGoal_Request_") ==
-        "nav2_msgs/action/ComputePathToPose_SendGoal_Request");
-  CHECK(ros_type_name("std_msgs::msg::String").empty());
-  CHECK(ros_type_name("plain").empty());
 }

@@ -50,6 +50,7 @@ GraphPublisher::GraphPublisher(Context& context) : context_(context) {
   dds::Topic* topic = context_.acquire_topic("ros_discovery_info", participant_info_type());
   dds::DataWriterQos qos = context_.publisher()->get_default_datawriter_qos();
   apply_qos(QoS::graph_info(), qos);
+  apply_type_hash(topic->get_type_name(), qos);
   writer_ = context_.publisher()->create_datawriter(topic, qos);
   if (writer_ == nullptr) throw DdsError("cannot create the ros_discovery_info writer");
   std::lock_guard<std::mutex> lock(mutex_);
@@ -127,6 +128,7 @@ GraphCache::GraphCache(Context& context) : context_(context) {
   dds::DataReaderQos qos = context_.subscriber()->get_default_datareader_qos();
   // Unkeyed: one history for all participants; deep enough for every late joiner's latched sample.
   apply_qos(QoS::graph_info().keep_last(256), qos);
+  apply_type_hash(topic_->get_type_name(), qos);
   reader_ = context_.subscriber()->create_datareader(topic_, qos, this, dds::StatusMask::data_available());
   if (reader_ == nullptr) {
     context_.release_topic(topic_);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
+#include <vector>
 
 namespace alphanav::runtime {
 namespace {
@@ -21,9 +23,17 @@ std::atomic<LogLevel>& level_ref() {
   return level;
 }
 
+// A sink is called under its own lock, not the registry's: a slow sink (a
+// DDS write) holds up only its own next record, and remove_log_sink waits
+// for a call running now by taking that lock.
+struct SinkEntry {
+  std::mutex mutex;
+  LogSink sink;
+  bool removed = false;
+};
 struct Sinks {
   std::mutex mutex;
-  std::map<int, LogSink> sinks;
+  std::map<int, std::shared_ptr<SinkEntry>> sinks;
   int next_id = 1;
 };
 Sinks& sinks() {
@@ -78,15 +88,25 @@ LogLevel log_level() {
 }
 
 int add_log_sink(LogSink sink) {
+  auto entry = std::make_shared<SinkEntry>();
+  entry->sink = std::move(sink);
   std::lock_guard<std::mutex> lock(sinks().mutex);
   const int id = sinks().next_id++;
-  sinks().sinks.emplace(id, std::move(sink));
+  sinks().sinks.emplace(id, std::move(entry));
   return id;
 }
 
 void remove_log_sink(int id) {
-  std::lock_guard<std::mutex> lock(sinks().mutex);
-  sinks().sinks.erase(id);
+  std::shared_ptr<SinkEntry> entry;
+  {
+    std::lock_guard<std::mutex> lock(sinks().mutex);
+    const auto it = sinks().sinks.find(id);
+    if (it == sinks().sinks.end()) return;
+    entry = it->second;
+    sinks().sinks.erase(it);
+  }
+  std::lock_guard<std::mutex> lock(entry->mutex);  // a call running now ends first
+  entry->removed = true;
 }
 
 void log_message(LogLevel level, std::string_view logger, std::string_view message, SourceLocation location) {
@@ -104,13 +124,20 @@ void log_message(LogLevel level, std::string_view logger, std::string_view messa
   std::fwrite(line.data(), 1, line.size(), output_stream());
   std::fflush(output_stream());
   if (in_sink) return;  // a sink that logs must not recurse
-  in_sink = true;
+  struct InSink {
+    InSink() { in_sink = true; }
+    ~InSink() { in_sink = false; }
+  } guard;
+  std::vector<std::shared_ptr<SinkEntry>> entries;
   {
     std::lock_guard<std::mutex> lock(sinks().mutex);
-    const LogRecord record{level, logger, message, location, static_cast<std::int64_t>(ns)};
-    for (auto& entry : sinks().sinks) entry.second(record);
+    for (const auto& [id, entry] : sinks().sinks) entries.push_back(entry);
   }
-  in_sink = false;
+  const LogRecord record{level, logger, message, location, static_cast<std::int64_t>(ns)};
+  for (const auto& entry : entries) {
+    std::lock_guard<std::mutex> lock(entry->mutex);
+    if (!entry->removed) entry->sink(record);
+  }
 }
 
 void ThrottledLog::log(const Logger& logger, LogLevel level, const std::string& key, std::string_view message,

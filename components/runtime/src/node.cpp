@@ -34,12 +34,6 @@ std::string checked_name(const std::string& name) {
 }
 }  // namespace
 
-std::string node_logger_name(const std::string& ns, const std::string& name) {
-  std::string out;
-  for (const char c : ns.size() > 1 ? ns.substr(1) : std::string()) out += c == '/' ? '.' : c;
-  return out.empty() ? name : out + "." + name;
-}
-
 void request_shutdown(const std::string& reason, int exit_code) {
   auto& s = shutdown_state();
   {
@@ -91,10 +85,9 @@ Node::Node(NodeOptions options)
   parameter_services_ = std::make_unique<ParameterServices>(owner(), fqn(), params_, on_set_parameters_);
 }
 
-void Node::on_set_parameters(std::function<std::string(const std::vector<ParameterChange>&)> callback) {
-  // Read by the parameter services on the strand: set before start() (a
-  // component's constructor), or from a callback on the strand.
-  on_set_parameters_ = std::move(callback);
+SetParametersHandle Node::on_set_parameters(SetParametersCallback callback) {
+  on_set_parameters_->set(std::move(callback));
+  return SetParametersHandle(on_set_parameters_);
 }
 
 Node::~Node() {

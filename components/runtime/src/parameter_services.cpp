@@ -45,8 +45,8 @@ msg::ListParametersResult list(const std::map<std::string, ParameterValue>& valu
 }  // namespace
 
 ParameterServices::ParameterServices(EndpointOwner owner, std::string node_fqn, ParameterStore& store,
-                                     const SetParametersCallback& callback)
-    : node_fqn_(std::move(node_fqn)), store_(store), callback_(callback) {
+                                     std::shared_ptr<SetParametersSlot> callback)
+    : node_fqn_(std::move(node_fqn)), store_(store), callback_(std::move(callback)) {
   events_ = std::make_shared<Publisher<msg::ParameterEvent>>(owner, "/parameter_events", QoS::parameter_events());
   const std::string base = node_fqn_ + "/";
   list_ = std::make_shared<Service<srv::ListParameters>>(
@@ -54,7 +54,7 @@ ParameterServices::ParameterServices(EndpointOwner owner, std::string node_fqn, 
       [this](const srv::ListParameters::Request& req, srv::ListParameters::Response& res) {
         res.result(list(store_.values(), req.prefixes(), req.depth()));
       });
-  // An undeclared name: rclcpp answers with no values (and no descriptors) at all.
+  // An undeclared name: rclcpp answers with no values (types, descriptors) at all.
   get_ = std::make_shared<Service<srv::GetParameters>>(
       owner, base + "get_parameters",
       [this](const srv::GetParameters::Request& req, srv::GetParameters::Response& res) {
@@ -66,8 +66,8 @@ ParameterServices::ParameterServices(EndpointOwner owner, std::string node_fqn, 
       owner, base + "get_parameter_types",
       [this](const srv::GetParameterTypes::Request& req, srv::GetParameterTypes::Response& res) {
         for (const auto& n : req.names())
-          res.types().push_back(store_.has(n) ? parameter_type_code(store_.values().at(n))
-                                              : msg::ParameterType_Constants::PARAMETER_NOT_SET);
+          if (!store_.has(n)) return;
+        for (const auto& n : req.names()) res.types().push_back(parameter_type_code(store_.values().at(n)));
       });
   describe_ = std::make_shared<Service<srv::DescribeParameters>>(
       owner, base + "describe_parameters",
@@ -116,11 +116,9 @@ msg::SetParametersResult ParameterServices::set(const std::vector<msg::Parameter
     }
     changes.push_back({p.name(), std::move(*checked.value)});
   }
-  if (callback_) {
-    if (const std::string refused = callback_(changes); !refused.empty()) {
-      result.reason(refused);
-      return result;
-    }
+  if (const std::string refused = callback_->call(changes); !refused.empty()) {
+    result.reason(refused);
+    return result;
   }
   for (const auto& c : changes) store_.assign(c.name, c.value, "set_parameters");
   result.successful(true);

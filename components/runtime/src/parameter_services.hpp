@@ -29,14 +29,11 @@
 
 namespace alphanav::runtime {
 
-/// Takes the changes ("" back) or refuses them (the reason back).
-using SetParametersCallback = std::function<std::string(const std::vector<ParameterChange>&)>;
-
 class ParameterServices {
  public:
-  /// `node_fqn` "/ns/name"; `store` and `callback` outlive this.
+  /// `node_fqn` "/ns/name"; `store` outlives this.
   ParameterServices(EndpointOwner owner, std::string node_fqn, ParameterStore& store,
-                    const SetParametersCallback& callback);
+                    std::shared_ptr<SetParametersSlot> callback);
   /// /parameter_events: every declared parameter as new (when the node starts).
   void announce_declared();
 
@@ -46,7 +43,7 @@ class ParameterServices {
 
   std::string node_fqn_;
   ParameterStore& store_;
-  const SetParametersCallback& callback_;
+  std::shared_ptr<SetParametersSlot> callback_;
   std::shared_ptr<Publisher<rcl_interfaces::msg::ParameterEvent>> events_;
   std::shared_ptr<Service<rcl_interfaces::srv::ListParameters>> list_;
   std::shared_ptr<Service<rcl_interfaces::srv::GetParameters>> get_;

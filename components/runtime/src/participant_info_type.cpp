@@ -29,12 +29,18 @@ void put_gids(Cdr& c, const std::vector<Gid>& gids, std::size_t size) {
   c << static_cast<std::uint32_t>(gids.size());
   for (const Gid& g : gids) put_gid(c, g, size);
 }
-// `limit`: the sample's length [bytes], which no count of Gids can exceed.
-std::vector<Gid> get_gids(Cdr& c, std::size_t size, std::size_t limit) {
+// [bytes] what is left of the sample to read.
+std::size_t remaining(Cdr& c, std::size_t length) {
+  const std::size_t used = c.getSerializedDataLength();
+  return used < length ? length - used : 0;
+}
+// `length`: the sample's [bytes]; a count of Gids it cannot hold is a
+// malformed sample, not an allocation.
+std::vector<Gid> get_gids(Cdr& c, std::size_t size, std::size_t length) {
   std::uint32_t n = 0;
   c >> n;
-  // A count the payload cannot hold is a malformed sample, not an allocation.
-  if (n > limit) throw eprosima::fastcdr::exception::NotEnoughMemoryException("a Gid count past the sample's end");
+  if (n > remaining(c, length) / size)
+    throw eprosima::fastcdr::exception::NotEnoughMemoryException("a Gid count past the sample's end");
   std::vector<Gid> out;
   out.reserve(n);
   for (std::uint32_t i = 0; i < n; ++i) out.push_back(get_gid(c, size));
@@ -93,7 +99,8 @@ bool ParticipantEntitiesInfoType::deserialize(eprosima::fastrtps::rtps::Serializ
     info.gid = get_gid(c, gid_size_);
     std::uint32_t count = 0;
     c >> count;
-    if (count > payload->length) return false;  // each node takes bytes: a malformed count
+    // Each node takes at least its two names' lengths and two counts (16 bytes): a malformed count.
+    if (count > remaining(c, payload->length) / 16) return false;
     info.nodes.clear();
     for (std::uint32_t i = 0; i < count; ++i) {
       NodeEntitiesInfo n;
@@ -103,6 +110,10 @@ bool ParticipantEntitiesInfoType::deserialize(eprosima::fastrtps::rtps::Serializ
       n.writer_gids = get_gids(c, gid_size_, payload->length);
       info.nodes.push_back(std::move(n));
     }
+    // More than CDR's final padding left: not this layout (Humble's 24-byte
+    // Gid read as Jazzy's leaves its zero padding as a node count of 0 and
+    // the rest unread), or malformed.
+    if (remaining(c, payload->length) > 3) return false;
   } catch (const eprosima::fastcdr::exception::Exception&) {
     return false;  // a sample of the other layout, or malformed: dropped
   }

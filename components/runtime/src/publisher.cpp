@@ -67,7 +67,7 @@ bool PublisherBase::write_sample(void* sample) {
   if (writer_->write(sample)) return true;
   // A reliable writer can time out waiting for a stuck reader; the data is
   // lost, but the node is not broken: say so (rate-limited) and go on.
-  refused_log_.log(Logger(owner_.node_name), LogLevel::Warn, "refused",
+  refused_log_.log(Logger(node_logger_name(owner_.node_namespace, owner_.node_name)), LogLevel::Warn, "refused",
                    "DDS refused a sample on " + topic_ + " (a reliable reader not keeping up?)");
   return false;
 }

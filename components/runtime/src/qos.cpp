@@ -5,6 +5,7 @@
 
 #include "alphanav/msgs/type_hash.hpp"
 #include "alphanav/runtime/errors.hpp"
+#include "alphanav/runtime/names.hpp"
 #include "alphanav/runtime/ros_distro.hpp"
 
 namespace alphanav::runtime {
@@ -43,7 +44,7 @@ namespace {
 template <class Q>
 void set_type_hash(const std::string& dds_type_name, Q& out) {
   if (ros_distro().distro == RosDistro::kHumble) return;
-  const char* hash = msgs::type_hash(msgs::ros_type_name(dds_type_name));
+  const char* hash = msgs::type_hash(ros_type_name(dds_type_name));
   if (hash == nullptr) return;
   const std::string text = std::string("typehash=") + hash + ";";
   out.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(text.begin(), text.end()));

@@ -202,7 +202,7 @@ void ServiceBase::deliver(void* response, const std::function<std::shared_ptr<vo
     return;
   }
   if (held_.size() >= kMaxHeldReplies) {
-    log_message(LogLevel::Warn, owner_.node_name,
+    log_message(LogLevel::Warn, node_logger_name(owner_.node_namespace, owner_.node_name),
                 "service " + name_ + ": " + std::to_string(kMaxHeldReplies) +
                     " replies already wait for their clients' reply readers; dropped the oldest");
     held_.pop_front();
@@ -221,7 +221,8 @@ void ServiceBase::write_reply(void* response, const rtps::SampleIdentity& reply_
   rtps::WriteParams params;
   params.related_sample_identity(reply_to);
   if (!endpoints_->writer()->write(response, params))
-    log_message(LogLevel::Error, owner_.node_name, "service " + name_ + ": DDS refused the reply");
+    log_message(LogLevel::Error, node_logger_name(owner_.node_namespace, owner_.node_name),
+                "service " + name_ + ": DDS refused the reply");
 }
 
 void ServiceBase::flush_held() {
@@ -243,7 +244,7 @@ void ServiceBase::flush_held() {
   }
   held_count_.store(held_.size());
   if (dropped > 0)
-    log_message(LogLevel::Warn, owner_.node_name,
+    log_message(LogLevel::Warn, node_logger_name(owner_.node_namespace, owner_.node_name),
                 "service " + name_ + ": dropped " + std::to_string(dropped) + " repl" + (dropped == 1 ? "y" : "ies") +
                     ": the client's reply reader did not match within " +
                     std::to_string(reply_match_timeout().count()) + " ms (the client left?)");

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <string_view>
 
 namespace alphanav::msgs {
@@ -19,7 +18,5 @@ extern const std::size_t kTypeHashCount;
 
 /// The hash of ROS type `ros_name`; nullptr when no IDL file of ours defines it.
 const char* type_hash(std::string_view ros_name);
-/// "pkg/msg/Name" of a DDS type name as ROS 2 writes it ("pkg::msg::dds_::Name_"); "" for another form.
-std::string ros_type_name(std::string_view dds_type_name);
 
 }  // namespace alphanav::msgs

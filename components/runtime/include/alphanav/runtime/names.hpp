@@ -40,4 +40,8 @@ std::string dds_type_name(std::string_view ros_type);
 /// Inverse of dds_type_name; returns the input unchanged when it is not mangled.
 std::string ros_type_name(std::string_view dds_type);
 
+/// A node's logger name as rclcpp makes it: the namespace without its leading
+/// '/', '/' as '.', then the name ("/nav/planner_server" → "nav.planner_server").
+std::string node_logger_name(const std::string& ns, const std::string& name);
+
 }  // namespace alphanav::runtime

@@ -70,10 +70,6 @@ class Timer {
 class Rosout;
 class ParameterServices;
 
-/// A node's logger name as rclcpp makes it: the namespace without its leading
-/// '/', '/' as '.', then the name ("/nav/planner_server" → "nav.planner_server").
-std::string node_logger_name(const std::string& ns, const std::string& name);
-
 class Node {
  public:
   explicit Node(NodeOptions options);
@@ -97,9 +93,11 @@ class Node {
   /// set_parameters_atomically (all at once) request asks for, on the strand,
   /// after they passed the declared checks; only parameters declared
   /// dynamic() reach it. Return "" to take them (then stored, and announced
-  /// on /parameter_events) or the reason to refuse. Without one, a valid set
-  /// of a dynamic parameter is stored (for a node that reads it as it runs).
-  void on_set_parameters(std::function<std::string(const std::vector<ParameterChange>&)> callback);
+  /// on /parameter_events) or the reason to refuse, before changing anything.
+  /// Without one, a valid set of a dynamic parameter is stored (for a node
+  /// that reads it as it runs). Keep the handle as the component's last
+  /// member: calls end when it goes.
+  [[nodiscard]] SetParametersHandle on_set_parameters(SetParametersCallback callback);
 
   /// Expands `name` against this node and applies the remappings.
   std::string resolve_name(const std::string& name) const;
@@ -215,7 +213,7 @@ class Node {
   ParameterStore params_;
   std::shared_ptr<Strand> strand_;
   std::unique_ptr<Rosout> rosout_;  // this node's lines on /rosout
-  std::function<std::string(const std::vector<ParameterChange>&)> on_set_parameters_;
+  std::shared_ptr<SetParametersSlot> on_set_parameters_ = std::make_shared<SetParametersSlot>();
   std::unique_ptr<ParameterServices> parameter_services_;  // <node>/*_parameters, /parameter_events
   std::mutex mutex_;                                       // guards what follows
   bool started_ = false, stopped_ = false;

@@ -9,8 +9,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -33,6 +36,53 @@ std::string parameter_value_text(const ParameterValue& value);
 struct ParameterChange {
   std::string name;  ///< the full key ("obstacle_layer.max_range")
   ParameterValue value;
+};
+
+/// Takes a set request's changes ("" back) or refuses them (the reason back);
+/// it refuses before it changes anything, so a refused set leaves the node as it was.
+using SetParametersCallback = std::function<std::string(const std::vector<ParameterChange>&)>;
+
+/// Where a node's SetParametersCallback lives: the parameter services call
+/// it under the slot's lock, and clearing it waits for a call running now.
+class SetParametersSlot {
+ public:
+  /// The callback's answer; "" (taken) when there is none.
+  std::string call(const std::vector<ParameterChange>& changes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return callback_ ? callback_(changes) : std::string();
+  }
+  void set(SetParametersCallback callback) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    callback_ = std::move(callback);
+  }
+
+ private:
+  std::mutex mutex_;
+  SetParametersCallback callback_;
+};
+
+/// Node::on_set_parameters' registration: the callback is called while this
+/// lives; destroying it waits for a call running now and ends the calls. A
+/// component keeps it as its last member, so no set reaches a component
+/// whose members are gone.
+class SetParametersHandle {
+ public:
+  SetParametersHandle() = default;
+  explicit SetParametersHandle(std::shared_ptr<SetParametersSlot> slot) : slot_(std::move(slot)) {}
+  SetParametersHandle(SetParametersHandle&&) = default;
+  SetParametersHandle& operator=(SetParametersHandle&& other) {
+    reset();
+    slot_ = std::move(other.slot_);
+    return *this;
+  }
+  ~SetParametersHandle() { reset(); }
+  void reset() {
+    if (slot_) slot_->set(nullptr);
+    slot_.reset();
+  }
+
+ private:
+  std::shared_ptr<SetParametersSlot> slot_;
 };
 
 /// A value given for a parameter, with where it came from (for error messages).
