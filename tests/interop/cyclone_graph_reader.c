@@ -5,11 +5,7 @@
  * zero-padded), within 60 s. With argv[2] TOPIC and argv[3] USER_DATA, the
  * writer of DDS topic TOPIC must also carry that endpoint USER_DATA ("" for
  * none): Jazzy's "typehash=RIHS01_<hex>;", as `ros2 topic info -v` reads it. */
-#include <dds/dds.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
+#include "cyclone_ros.h"
 #include "rmw_dds_common/msg/ParticipantEntitiesInfo.h"
 
 #define GID_SIZE sizeof(((rmw_dds_common_msg_Gid*)0)->data)
@@ -61,28 +57,11 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: %s NODE_NAME [TOPIC USER_DATA]\n", argv[0]);
     return 2;
   }
-  const char* domain_env = getenv("ROS_DOMAIN_ID");
-  const dds_domainid_t domain = domain_env && *domain_env ? (dds_domainid_t)atoi(domain_env) : 0;
-  dds_entity_t pp = dds_create_participant(domain, NULL, NULL);
-  if (pp < 0) {
-    fprintf(stderr, "cyclone_graph_reader: create_participant: %s\n", dds_strretcode(pp));
-    return 2;
-  }
-  /* rmw_dds_common's graph QoS: reliable, transient local, keep last 1. */
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
-  dds_topic_descriptor_t desc;
-  memcpy(&desc, &rmw_dds_common_msg_ParticipantEntitiesInfo_desc, sizeof desc);
-  const char* type_name = "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_";
-  memcpy((void*)&desc.m_typename, &type_name, sizeof type_name);
-  dds_entity_t topic = dds_create_topic(pp, &desc, "ros_discovery_info", qos, NULL);
-  dds_entity_t reader = topic < 0 ? topic : dds_create_reader(pp, topic, qos, NULL);
-  if (reader < 0) {
-    fprintf(stderr, "cyclone_graph_reader: reader: %s\n", dds_strretcode(reader));
-    return 2;
-  }
+  dds_entity_t pp = cyclone_ros_participant("cyclone_graph_reader");
+  dds_qos_t* qos = cyclone_ros_qos(1, 1);  // rmw_dds_common's graph QoS
+  dds_entity_t reader =
+      cyclone_ros_reader("cyclone_graph_reader", pp, &rmw_dds_common_msg_ParticipantEntitiesInfo_desc,
+                         "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_", "ros_discovery_info", qos);
   int found = 0, decoded = 0;
   for (int tick = 0; tick < 600 && !found; ++tick) {
     void* s[1] = {NULL};

@@ -3,11 +3,7 @@
  * rcl_interfaces/msg/ParameterEvent, reliable, volatile, keep last 1000, types
  * from Cyclone's idlc. Exit 0 once node argv[1] announces parameter argv[2]
  * changed to the string argv[3], within 60 s. */
-#include <dds/dds.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
+#include "cyclone_ros.h"
 #include "rcl_interfaces/msg/ParameterEvent.h"
 
 int main(int argc, char** argv) {
@@ -15,23 +11,10 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: %s NODE PARAMETER STRING_VALUE\n", argv[0]);
     return 2;
   }
-  const char* domain_env = getenv("ROS_DOMAIN_ID");
-  const dds_domainid_t domain = domain_env && *domain_env ? (dds_domainid_t)atoi(domain_env) : 0;
-  dds_entity_t pp = dds_create_participant(domain, NULL, NULL);
-  if (pp < 0) return 2;
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1000);
-  dds_topic_descriptor_t desc;
-  memcpy(&desc, &rcl_interfaces_msg_ParameterEvent_desc, sizeof desc);
-  const char* type_name = "rcl_interfaces::msg::dds_::ParameterEvent_";
-  memcpy((void*)&desc.m_typename, &type_name, sizeof type_name);
-  dds_entity_t topic = dds_create_topic(pp, &desc, "rt/parameter_events", qos, NULL);
-  dds_entity_t reader = topic < 0 ? topic : dds_create_reader(pp, topic, qos, NULL);
-  if (reader < 0) {
-    fprintf(stderr, "cyclone_parameter_events: reader: %s\n", dds_strretcode(reader));
-    return 2;
-  }
+  dds_entity_t pp = cyclone_ros_participant("cyclone_parameter_events");
+  dds_qos_t* qos = cyclone_ros_qos(0, 1000);  // rmw_qos_profile_parameter_events
+  dds_entity_t reader = cyclone_ros_reader("cyclone_parameter_events", pp, &rcl_interfaces_msg_ParameterEvent_desc,
+                                           "rcl_interfaces::msg::dds_::ParameterEvent_", "rt/parameter_events", qos);
   int found = 0, events = 0;
   for (int tick = 0; tick < 600 && !found; ++tick) {
     void* s[1] = {NULL};

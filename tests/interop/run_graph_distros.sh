@@ -12,7 +12,7 @@ launch="$2"
 reader_humble="$3"
 reader_jazzy="$4"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-export CYCLONEDDS_URI='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>'
+. "$(dirname "$0")/cyclone_env.sh"
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 rc=0

@@ -5,8 +5,7 @@ set -u
 alphanav_peer="$1"
 cyclone_peer="$2"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-# Cyclone on loopback only, unicast discovery of the peers on 127.0.0.1.
-export CYCLONEDDS_URI='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>'
+. "$(dirname "$0")/cyclone_env.sh"
 "$alphanav_peer" &
 a=$!
 "$cyclone_peer"

@@ -23,9 +23,8 @@ server=$!
 "$client" /compute_path_to_pose
 rc=$?
 if [ -n "$late_reader" ]; then
-  # Cyclone on loopback only, unicast discovery on 127.0.0.1 (as run_interop.sh).
-  CYCLONEDDS_URI='<CycloneDDS><Domain id="any"><General><Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>' \
-    "$late_reader" /compute_path_to_pose || { echo "FAIL: the late Cyclone status reader"; rc=1; }
+  . "$(dirname "$0")/../interop/cyclone_env.sh"
+  "$late_reader" /compute_path_to_pose || { echo "FAIL: the late Cyclone status reader"; rc=1; }
 fi
 kill -INT $server
 wait $server
