@@ -480,7 +480,6 @@ TEST_CASE("planner_server: diff_threshold set while running, checked and then us
   h.plan(0.0, 0.0, 4.0, 2.0);
   CHECK(h.stats_of(3).reason() == "reuse");  // a refused set changes nothing
   CHECK(set_threshold(10).successful());
-  CHECK(server->parameters().get<std::int64_t>("diff_threshold") == 10);
   h.plan(0.0, 0.0, 4.0, 2.0);
   CHECK(h.stats_of(4).reason() == "initial");  // the policy anew, under the new threshold
   server->stop();

@@ -103,6 +103,16 @@ TEST_CASE("parameter services: list, get, types, describe and set as rclcpp answ
   REQUIRE(set.wait_matched(60s));
   REQUIRE(set_atomically.wait_matched(60s));
 
+  // A parameter's value as a client reads it (get_parameters), not from the
+  // node's store across threads.
+  auto value_of = [&](const std::string& name) {
+    ri::srv::GetParameters::Request req;
+    req.names({name});
+    ri::srv::GetParameters::Response res;
+    REQUIRE(get.call(req, res));
+    REQUIRE(res.values().size() == 1);
+    return res.values()[0];
+  };
   // /parameter_events, read as rclcpp's ParameterEventHandler reads it.
   namespace fdds = eprosima::fastdds::dds;
   fdds::TypeSupport event_type(new ri::msg::ParameterEventPubSubType());
@@ -221,8 +231,8 @@ TEST_CASE("parameter services: list, get, types, describe and set as rclcpp answ
     CHECK_THAT(res.results()[4].reason(), Catch::Contains("must be double") && Catch::Contains("string"));
     CHECK_THAT(res.results()[5].reason(), Catch::Contains("undeclared"));
     CHECK(res.results()[6].successful());  // an integer for a double, as in a params file
-    CHECK(node.parameters().get<double>("rate") == 2.5);
-    CHECK(node.parameters().get<double>("layer.max_range") == 3.0);
+    CHECK(value_of("rate").double_value() == 2.5);
+    CHECK(value_of("layer.max_range").double_value() == 3.0);
     {
       std::lock_guard<std::mutex> lock(node.mutex);
       CHECK(node.calls - calls_before == 2);  // only the two that passed the checks reached the node
@@ -249,17 +259,17 @@ TEST_CASE("parameter services: list, get, types, describe and set as rclcpp answ
     REQUIRE(set_atomically.call(req, res));
     CHECK_FALSE(res.result().successful());
     CHECK(res.result().reason() == "mode b needs a rate of at most 5 Hz");
-    CHECK(node.parameters().get<double>("rate") == 1.0);  // neither applied
-    CHECK(node.parameters().get<std::string>("mode") == "a");
+    CHECK(value_of("rate").double_value() == 1.0);  // neither applied
+    CHECK(value_of("mode").string_value() == "a");
     req.parameters({param("rate", double_value(4.0)), param("mode", b), param("fixed", double_value(1.0))});
     REQUIRE(set_atomically.call(req, res));
     CHECK_FALSE(res.result().successful());  // fixed is read-only: the whole set refused
-    CHECK(node.parameters().get<double>("rate") == 1.0);
+    CHECK(value_of("rate").double_value() == 1.0);
     req.parameters({param("rate", double_value(4.0)), param("mode", b)});
     REQUIRE(set_atomically.call(req, res));
     CHECK(res.result().successful());
-    CHECK(node.parameters().get<double>("rate") == 4.0);
-    CHECK(node.parameters().get<std::string>("mode") == "b");
+    CHECK(value_of("rate").double_value() == 4.0);
+    CHECK(value_of("mode").string_value() == "b");
   }
   node.stop();
 }
