@@ -158,6 +158,11 @@ void SearchBudget::over_expansions() const {
   throw Timeout("search stopped after " + std::to_string(limits_.max_expansions) + " expansions");
 }
 
+void SearchBudget::check_time() const {
+  if (limits_.cancel != nullptr && (*limits_.cancel)()) cancelled();
+  if (limits_.max_seconds > 0.0 && std::chrono::steady_clock::now() > deadline_) over_time();
+}
+
 void SearchBudget::over_time() const {
   throw Timeout("search exceeded " + std::to_string(limits_.max_seconds) + " s");
 }

@@ -52,11 +52,9 @@ class SearchBudget {
     if (limits_.max_expansions != 0 && expanded > limits_.max_expansions) over_expansions();
     if ((expanded & 1023) == 0) check_time();
   }
-  /// Throws Cancelled once the cancel check says so, Timeout past the deadline (reads the clock).
-  void check_time() const {
-    if (limits_.cancel != nullptr && (*limits_.cancel)()) cancelled();
-    if (limits_.max_seconds > 0.0 && std::chrono::steady_clock::now() > deadline_) over_time();
-  }
+  /// Throws Cancelled once the cancel check says so, Timeout past the deadline
+  /// (reads the clock). Out of line: the searches' loops inline check() only.
+  void check_time() const;
 
  private:
   [[noreturn]] void over_expansions() const;
