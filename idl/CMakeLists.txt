@@ -130,20 +130,22 @@ add_custom_command(
   COMMENT "Generating ROS 2 message types with fastddsgen -typeros2"
   VERBATIM)
 
-# Each type's RIHS01 hash, for Jazzy's endpoint USER_DATA: computed from the
-# same IDL files by a build tool (rosidl's algorithm, idl_type_hash.cpp).
+# Each type's RIHS01 hash (Jazzy's endpoint USER_DATA) and ros2msg schema
+# (Foxglove, MCAP), computed from the same IDL files by a build tool
+# (idl_describe.cpp: rosidl's algorithm for the hash, rosbag2's encoding for the schema).
 find_package(OpenSSL REQUIRED)
-add_executable(idl_type_hash type_hash/idl_type_hash.cpp)
-target_link_libraries(idl_type_hash PRIVATE OpenSSL::Crypto)
-set_target_properties(idl_type_hash PROPERTIES CXX_STANDARD 17)
+add_executable(idl_describe describe/idl_describe.cpp)
+target_link_libraries(idl_describe PRIVATE OpenSSL::Crypto)
+set_target_properties(idl_describe PROPERTIES CXX_STANDARD 17)
+set(described "${gen_dir}/alphanav/msgs/type_hashes.cpp" "${gen_dir}/alphanav/msgs/type_schemas.cpp")
 add_custom_command(
-  OUTPUT "${gen_dir}/alphanav/msgs/type_hashes.cpp"
-  COMMAND idl_type_hash "${gen_dir}/alphanav/msgs/type_hashes.cpp" "${ALPHANAV_IDL_DIR}" ${ALPHANAV_IDL_FILES}
-  DEPENDS idl_type_hash ${idl_inputs}
-  COMMENT "Computing the RIHS01 type hashes of the IDL types"
+  OUTPUT ${described}
+  COMMAND idl_describe ${described} "${ALPHANAV_IDL_DIR}" ${ALPHANAV_IDL_FILES}
+  DEPENDS idl_describe ${idl_inputs}
+  COMMENT "Describing the IDL types: RIHS01 hashes and ros2msg schemas"
   VERBATIM)
 
-add_library(alphanav_msgs STATIC ${gen_sources} "${gen_dir}/alphanav/msgs/type_hashes.cpp" type_hash/type_hash.cpp)
+add_library(alphanav_msgs STATIC ${gen_sources} ${described} describe/type_hash.cpp describe/type_schema.cpp)
 target_include_directories(alphanav_msgs SYSTEM PUBLIC "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(alphanav_msgs PUBLIC fastcdr fastrtps)
 target_compile_options(alphanav_msgs PRIVATE -w)

@@ -1,4 +1,5 @@
-// The RIHS01 hashes our build computes from the IDL files must be rosidl's:
+// The RIHS01 hashes and ros2msg schemas our build makes of the IDL files.
+// The hashes must be rosidl's:
 // each expected value below is one rosidl generated (quoted from generated
 // type-description sources and `ros2 topic info -v` output, Jazzy). (Some
 // generated sources of later rosidl versions carry other values, e.g. Time
@@ -7,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "alphanav/msgs/type_hash.hpp"
+#include "alphanav/msgs/type_schema.hpp"
 
 using alphanav::msgs::type_hash;
 
@@ -27,4 +29,33 @@ TEST_CASE("type hashes from our IDL equal rosidl's for common types") {
     CHECK(std::string(type_hash(name)) == hash);
   }
   CHECK(type_hash("std_msgs/msg/Nope") == nullptr);
+}
+
+TEST_CASE("every IDL type has its ros2msg schema, in rosbag2's message definition encoding") {
+  REQUIRE(alphanav::msgs::kTypeSchemaCount == alphanav::msgs::kTypeHashCount);
+  for (std::size_t i = 0; i < alphanav::msgs::kTypeHashCount; ++i) {
+    const char* name = alphanav::msgs::kTypeHashes[i].ros_name;
+    INFO(name);
+    REQUIRE(alphanav::msgs::type_schema(name) != nullptr);
+    CHECK(std::string(alphanav::msgs::type_schema(name)).size() > 3);
+  }
+  const std::string sep = "\n" + std::string(80, '=') + "\nMSG: ";
+  CHECK(std::string(alphanav::msgs::type_schema("nav_msgs/msg/OccupancyGrid")) ==
+        "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data" + sep +
+            "builtin_interfaces/msg/Time\nint32 sec\nuint32 nanosec" + sep +
+            "geometry_msgs/msg/Point\nfloat64 x\nfloat64 y\nfloat64 z" + sep +
+            "geometry_msgs/msg/Pose\ngeometry_msgs/Point position\ngeometry_msgs/Quaternion orientation" + sep +
+            "geometry_msgs/msg/Quaternion\nfloat64 x\nfloat64 y\nfloat64 z\nfloat64 w" + sep +
+            "nav_msgs/msg/MapMetaData\nbuiltin_interfaces/Time map_load_time\nfloat32 resolution\nuint32 width\n"
+            "uint32 height\ngeometry_msgs/Pose origin" +
+            sep + "std_msgs/msg/Header\nbuiltin_interfaces/Time stamp\nstring frame_id");
+  // Constants first, as NAME=VALUE; bounded strings and sequences, fixed arrays.
+  const std::string status = alphanav::msgs::type_schema("action_msgs/msg/GoalStatus");
+  CHECK(status.rfind("int8 STATUS_UNKNOWN=0\nint8 STATUS_ACCEPTED=1\n", 0) == 0);
+  CHECK_THAT(
+      alphanav::msgs::type_schema("rmw_dds_common/msg/NodeEntitiesInfo"),
+      Catch::Contains("string<=256 node_name\n") && Catch::Contains("MSG: rmw_dds_common/msg/Gid\nuint8[16] data"));
+  CHECK_THAT(alphanav::msgs::type_schema("rcl_interfaces/msg/ParameterDescriptor"),
+             Catch::Contains("rcl_interfaces/IntegerRange[<=1] integer_range"));
+  CHECK(alphanav::msgs::type_schema("std_msgs/msg/Nope") == nullptr);
 }

@@ -1,6 +1,13 @@
-// Build tool: the RIHS01 type hash of every struct in our IDL files, as
-// rosidl_generator_type_description computes it for Jazzy's
-// `typehash=RIHS01_<hex>;` endpoint USER_DATA (REP-2011):
+// Build tool: what other programs need to know of every struct in our IDL
+// files, the one source of truth for the types.
+//
+// 1. Its ros2msg schema (rosbag2's message definition encoding, which
+//    Foxglove's WebSocket protocol and MCAP carry): the .msg text of the type,
+//    constants first, then each type it uses, each after a line of 80 '=' and
+//    "MSG: pkg/msg/Name".
+//
+// 2. Its RIHS01 type hash, as rosidl_generator_type_description computes it
+//    for Jazzy's `typehash=RIHS01_<hex>;` endpoint USER_DATA (REP-2011):
 //
 //   {"type_description": {"type_name": "pkg/msg/Name", "fields": [...]},
 //    "referenced_type_descriptions": [every nested type, transitively, sorted by name]}
@@ -9,13 +16,14 @@
 // serialized as Python's json.dumps(separators=(', ', ': ')) writes it, then
 // SHA-256. type_id: type_description_interfaces/FieldType (int8 2 … string 17,
 // bounded string 21; +48 for an array, +96 a bounded, +144 an unbounded
-// sequence). Constants modules and comments are not part of it.
+// sequence). Constants and comments are not part of it.
 //
-//   idl_type_hash OUT.cpp IDL_DIR FILE.idl...   (FILE relative to IDL_DIR)
+//   idl_describe HASHES.cpp SCHEMAS.cpp IDL_DIR FILE.idl...   (FILE relative to IDL_DIR)
 //
-// Writes a table of {ros type name, hash} sorted by name
-// (alphanav/msgs/type_hash.hpp reads it). A struct or member it cannot read
-// is an error naming the file and the text.
+// Writes two tables sorted by ros type name: {name, hash}
+// (alphanav/msgs/type_hash.hpp reads it) and {name, schema}
+// (alphanav/msgs/type_schema.hpp). A struct, member or constant it cannot
+// read is an error naming the file and the text.
 #include <openssl/sha.h>
 
 #include <cctype>
@@ -42,6 +50,11 @@ struct Field {
   FieldType type;
 };
 using Types = std::map<std::string, std::vector<Field>>;  // "pkg/msg/Name" -> fields
+struct Constant {
+  FieldType type;
+  std::string name, value;  // value as the IDL writes it (a number, or a quoted string)
+};
+using Constants = std::map<std::string, std::vector<Constant>>;  // "pkg/msg/Name" -> its X_Constants module
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
@@ -105,8 +118,8 @@ class Parser {
  public:
   Parser(std::string file, std::vector<std::string> toks) : file_(std::move(file)), t_(std::move(toks)) {}
 
-  void parse(Types& types) {
-    while (i_ < t_.size()) statement(types);
+  void parse(Types& types, Constants& constants) {
+    while (i_ < t_.size()) statement(types, constants);
   }
 
  private:
@@ -141,7 +154,7 @@ class Parser {
     return out;
   }
 
-  void statement(Types& types) {
+  void statement(Types& types, Constants& constants) {
     const std::string kw = next();
     if (kw == ";") return;
     if (kw == "}") {
@@ -154,7 +167,11 @@ class Parser {
       const std::string name = next();
       expect("{");
       if (name.size() > 10 && name.compare(name.size() - 10, 10, "_Constants") == 0) {
-        skip_block();  // constants are not part of the hash
+        // The constants of struct X, in X's module.
+        auto& out = constants[scope_name() + "/" + name.substr(0, name.size() - 10)];
+        while (peek() == "const") out.push_back(constant());
+        expect("}");
+        if (peek() == ";") next();
         return;
       }
       modules_.push_back(name);
@@ -184,14 +201,17 @@ class Parser {
     fail("cannot read this");
   }
 
-  void skip_block() {
-    int depth = 1;
-    while (depth > 0) {
-      const std::string s = next();
-      if (s == "{") ++depth;
-      if (s == "}") --depth;
-    }
-    if (peek() == ";") next();
+  // const TYPE NAME = VALUE;
+  Constant constant() {
+    expect("const");
+    Constant c;
+    c.type = element();
+    c.name = next();
+    expect("=");
+    while (peek() != ";") c.value += next();
+    expect(";");
+    if (c.value.empty()) fail("a constant without a value");
+    return c;
   }
   void skip_parens() {
     int depth = 0;
@@ -322,6 +342,63 @@ std::string description_json(const Types& types, const std::string& name) {
   return out + "]}";
 }
 
+// The .msg spelling of a field's type: "float64", "string<=256", "geometry_msgs/Pose[]", "uint8[16]", "T[<=1]".
+std::string msg_type(const FieldType& t) {
+  static const std::map<int, const char*> names = {
+      {2, "int8"},  {3, "uint8"},  {4, "int16"},    {5, "uint16"},   {6, "int32"},   {7, "uint32"},
+      {8, "int64"}, {9, "uint64"}, {10, "float32"}, {11, "float64"}, {13, "char"},   {14, "wchar"},
+      {15, "bool"}, {16, "byte"},  {17, "string"},  {18, "wstring"}, {21, "string"}, {22, "wstring"}};
+  const int base = (t.type_id - 1) % 48 + 1;
+  const int container = (t.type_id - 1) / 48;  // 0 none, 1 array, 2 bounded sequence, 3 sequence
+  std::string out;
+  if (base == 1) {  // pkg/msg/Name is written pkg/Name in a .msg file
+    const auto first = t.nested.find('/'), last = t.nested.rfind('/');
+    out = t.nested.substr(0, first) + t.nested.substr(last);
+  } else {
+    out = names.at(base);
+    if (base == 21 || base == 22) out += "<=" + std::to_string(t.string_capacity);
+  }
+  if (container == 1) out += "[" + std::to_string(t.capacity) + "]";
+  if (container == 2) out += "[<=" + std::to_string(t.capacity) + "]";
+  if (container == 3) out += "[]";
+  return out;
+}
+
+std::string msg_text(const Types& types, const Constants& constants, const std::string& name) {
+  std::string out;
+  if (const auto c = constants.find(name); c != constants.end())
+    for (const Constant& k : c->second) out += msg_type(k.type) + " " + k.name + "=" + k.value + "\n";
+  for (const Field& f : types.at(name)) out += msg_type(f.type) + " " + f.name + "\n";
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
+std::string schema(const Types& types, const Constants& constants, const std::string& name) {
+  std::set<std::string> refs;
+  std::function<void(const std::string&)> collect = [&](const std::string& t) {
+    for (const Field& f : types.at(t))
+      if (!f.type.nested.empty() && f.type.nested != name && refs.insert(f.type.nested).second) collect(f.type.nested);
+  };
+  collect(name);
+  std::string out = msg_text(types, constants, name);
+  for (const auto& r : refs) out += "\n" + std::string(80, '=') + "\nMSG: " + r + "\n" + msg_text(types, constants, r);
+  return out;
+}
+
+// `text` as a C++ string literal.
+std::string literal(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '\n') {
+      out += "\\n\"\n        \"";  // one source line per schema line
+    } else {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 std::string sha256_hex(const std::string& text) {
   unsigned char digest[SHA256_DIGEST_LENGTH];
   SHA256(reinterpret_cast<const unsigned char*>(text.data()), text.size(), digest);
@@ -337,18 +414,21 @@ std::string sha256_hex(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 4) {
-    std::cerr << "usage: idl_type_hash OUT.cpp IDL_DIR FILE.idl...\n";
+  if (argc < 5) {
+    std::cerr << "usage: idl_describe HASHES.cpp SCHEMAS.cpp IDL_DIR FILE.idl...\n";
     return 2;
   }
   try {
     Types types;
-    for (int i = 3; i < argc; ++i) {
-      const std::string path = std::string(argv[2]) + "/" + argv[i];
-      Parser(path, tokens(strip(read_file(path)))).parse(types);
+    Constants constants;
+    for (int i = 4; i < argc; ++i) {
+      const std::string path = std::string(argv[3]) + "/" + argv[i];
+      Parser(path, tokens(strip(read_file(path)))).parse(types, constants);
     }
+    for (const auto& [name, list] : constants)
+      if (types.count(name) == 0) throw std::runtime_error("constants of " + name + ", which no IDL file defines");
     std::ostringstream out;
-    out << "// Generated by idl_type_hash from the IDL files: do not edit.\n"
+    out << "// Generated by idl_describe from the IDL files: do not edit.\n"
            "#include \"alphanav/msgs/type_hash.hpp\"\n\n"
            "namespace alphanav::msgs {\n"
            "const TypeHashEntry kTypeHashes[] = {\n";
@@ -358,6 +438,17 @@ int main(int argc, char** argv) {
     std::ofstream file(argv[1]);
     file << out.str();
     if (!file) throw std::runtime_error(std::string(argv[1]) + ": cannot be written");
+    std::ostringstream schemas;
+    schemas << "// Generated by idl_describe from the IDL files: do not edit.\n"
+               "#include \"alphanav/msgs/type_schema.hpp\"\n\n"
+               "namespace alphanav::msgs {\n"
+               "const TypeSchemaEntry kTypeSchemas[] = {\n";
+    for (const auto& [name, fields] : types)
+      schemas << "    {\"" << name << "\",\n        " << literal(schema(types, constants, name)) << "},\n";
+    schemas << "};\nconst std::size_t kTypeSchemaCount = " << types.size() << ";\n}  // namespace alphanav::msgs\n";
+    std::ofstream schema_file(argv[2]);
+    schema_file << schemas.str();
+    if (!schema_file) throw std::runtime_error(std::string(argv[2]) + ": cannot be written");
   } catch (const std::exception& e) {
     std::cerr << "idl_type_hash: " << e.what() << "\n";
     return 1;
