@@ -5,8 +5,9 @@ add_subdirectory(ros_conversions)
 add_subdirectory(tf_buffer)
 
 # The JSON writer of the bench output and the run report (header only).
-add_library(alphanav_json INTERFACE)
-target_include_directories(alphanav_json INTERFACE json/include)
+add_library(alphanav_json STATIC json/src/json_value.cpp)
+target_include_directories(alphanav_json PUBLIC json/include)
+target_link_libraries(alphanav_json PRIVATE alphanav_warnings)
 
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
 # An OBJECT library, so every registration is linked into each executable.
