@@ -34,6 +34,7 @@ add_library(alphanav_runtime STATIC
   src/ros_distro.cpp
   src/rosout.cpp
   src/participant_info_type.cpp
+  src/serialized_subscription.cpp
   src/service.cpp
   src/strand.cpp
   src/subscription.cpp

@@ -6,9 +6,12 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include <typeinfo>
+
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/graph.hpp"
 #include "alphanav/runtime/logging.hpp"
+#include "alphanav/runtime/serialized_subscription.hpp"
 
 namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -82,9 +85,16 @@ dds::Topic* Context::acquire_topic(const std::string& dds_name, dds::TypeSupport
     ++it->second.refs;
     return it->second.topic;
   }
-  if (participant_->find_type(type.get_type_name()).empty()) {
+  const dds::TypeSupport registered = participant_->find_type(type.get_type_name());
+  if (registered.empty()) {
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       throw DdsError("cannot register type " + type.get_type_name());
+  } else if (typeid(*registered.get()) != typeid(*type.get())) {
+    // One name, one type support per participant: a typed message and its
+    // serialized bytes (SerializedSubscription) would read each other's samples.
+    throw DdsError("type " + type.get_type_name() + " is registered in this participant with another type support (" +
+                   (typeid(*registered.get()) == typeid(SerializedType) ? "serialized" : "typed") + "); topic " +
+                   dds_name + " needs a context of its own");
   }
   dds::Topic* topic = participant_->create_topic(dds_name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw DdsError("cannot create topic " + dds_name + " (" + type.get_type_name() + ")");

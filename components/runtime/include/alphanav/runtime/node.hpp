@@ -29,6 +29,7 @@
 #include "alphanav/runtime/parameters.hpp"
 #include "alphanav/runtime/publisher.hpp"
 #include "alphanav/runtime/qos.hpp"
+#include "alphanav/runtime/serialized_subscription.hpp"
 #include "alphanav/runtime/service.hpp"
 #include "alphanav/runtime/strand.hpp"
 #include "alphanav/runtime/subscription.hpp"
@@ -119,6 +120,19 @@ class Node {
   std::shared_ptr<Subscription<M>> create_subscription(const std::string& topic, const QoS& qos,
                                                        std::function<void(const M&, const MessageInfo&)> callback) {
     auto sub = std::make_shared<Subscription<M>>(owner(), resolve_name(topic), qos, std::move(callback));
+    sub->init();
+    return sub;
+  }
+
+  /// A reader of `topic` handing over each sample's serialized bytes, for a
+  /// type named by its DDS name (serialized_subscription.hpp). The node's
+  /// context must hold no typed endpoint of that type.
+  std::shared_ptr<SerializedSubscription> create_serialized_subscription(const std::string& topic,
+                                                                         const std::string& dds_type_name,
+                                                                         const QoS& qos,
+                                                                         SerializedSubscription::Callback callback) {
+    auto sub =
+        std::make_shared<SerializedSubscription>(owner(), resolve_name(topic), dds_type_name, qos, std::move(callback));
     sub->init();
     return sub;
   }
