@@ -51,16 +51,9 @@ SerializedSubscription::SerializedSubscription(EndpointOwner owner, std::string 
       callback_(std::move(callback)) {}
 
 std::size_t SerializedSubscription::take_and_dispatch(std::size_t max) {
-  std::size_t taken = 0;
-  eprosima::fastdds::dds::SampleInfo info;
-  while (taken < max && reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
-    ++taken;
-    if (!info.valid_data) continue;
-    MessageInfo mi;
-    mi.publisher = to_gid(info.sample_identity.writer_guid());
-    callback_(sample_, mi, node_clock::now_ns());
-  }
-  return taken;
+  return take_each(sample_, max, [this](const SerializedMessage& m, const MessageInfo& mi) {
+    callback_(m, mi, node_clock::now_ns());
+  });
 }
 
 }  // namespace alphanav::runtime
