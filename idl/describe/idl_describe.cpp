@@ -323,7 +323,9 @@ std::string individual(const std::string& name, const std::vector<Field>& fields
   return out + "]}";
 }
 
-std::string description_json(const Types& types, const std::string& name) {
+// Every type `name` uses, transitively, without itself: sorted byte-wise
+// (std::set), as Python's sorted() orders ASCII names for the hash.
+std::set<std::string> referenced_types(const Types& types, const std::string& name) {
   std::set<std::string> refs;
   std::function<void(const std::string&)> collect = [&](const std::string& t) {
     const auto it = types.find(t);
@@ -332,10 +334,14 @@ std::string description_json(const Types& types, const std::string& name) {
       if (!f.type.nested.empty() && f.type.nested != name && refs.insert(f.type.nested).second) collect(f.type.nested);
   };
   collect(name);
+  return refs;
+}
+
+std::string description_json(const Types& types, const std::string& name) {
   std::string out =
       "{\"type_description\": " + individual(name, types.at(name)) + ", \"referenced_type_descriptions\": [";
   bool first = true;
-  for (const auto& r : refs) {  // std::set: sorted byte-wise, as Python's sorted() on ASCII names
+  for (const auto& r : referenced_types(types, name)) {
     out += std::string(first ? "" : ", ") + individual(r, types.at(r));
     first = false;
   }
@@ -374,14 +380,9 @@ std::string msg_text(const Types& types, const Constants& constants, const std::
 }
 
 std::string schema(const Types& types, const Constants& constants, const std::string& name) {
-  std::set<std::string> refs;
-  std::function<void(const std::string&)> collect = [&](const std::string& t) {
-    for (const Field& f : types.at(t))
-      if (!f.type.nested.empty() && f.type.nested != name && refs.insert(f.type.nested).second) collect(f.type.nested);
-  };
-  collect(name);
   std::string out = msg_text(types, constants, name);
-  for (const auto& r : refs) out += "\n" + std::string(80, '=') + "\nMSG: " + r + "\n" + msg_text(types, constants, r);
+  for (const auto& r : referenced_types(types, name))
+    out += "\n" + std::string(80, '=') + "\nMSG: " + r + "\n" + msg_text(types, constants, r);
   return out;
 }
 
