@@ -54,28 +54,32 @@ ParameterServices::ParameterServices(EndpointOwner owner, std::string node_fqn, 
       [this](const srv::ListParameters::Request& req, srv::ListParameters::Response& res) {
         res.result(list(store_.values(), req.prefixes(), req.depth()));
       });
-  // An undeclared name: rclcpp answers with no values (types, descriptors) at all.
+  // rclcpp answers a request naming an undeclared parameter with nothing at
+  // all (no values, types, descriptors): each entry, only when all are declared.
+  auto each_declared = [this](const std::vector<std::string>& names, auto&& answer) {
+    if (std::all_of(names.begin(), names.end(), [this](const std::string& n) { return store_.has(n); }))
+      for (const auto& n : names) answer(n, store_.values().at(n));
+  };
   get_ = std::make_shared<Service<srv::GetParameters>>(
       owner, base + "get_parameters",
-      [this](const srv::GetParameters::Request& req, srv::GetParameters::Response& res) {
-        for (const auto& n : req.names())
-          if (!store_.has(n)) return;
-        for (const auto& n : req.names()) res.values().push_back(to_parameter_value_msg(store_.values().at(n)));
+      [each_declared](const srv::GetParameters::Request& req, srv::GetParameters::Response& res) {
+        each_declared(req.names(), [&](const std::string&, const ParameterValue& v) {
+          res.values().push_back(to_parameter_value_msg(v));
+        });
       });
   get_types_ = std::make_shared<Service<srv::GetParameterTypes>>(
       owner, base + "get_parameter_types",
-      [this](const srv::GetParameterTypes::Request& req, srv::GetParameterTypes::Response& res) {
-        for (const auto& n : req.names())
-          if (!store_.has(n)) return;
-        for (const auto& n : req.names()) res.types().push_back(parameter_type_code(store_.values().at(n)));
+      [each_declared](const srv::GetParameterTypes::Request& req, srv::GetParameterTypes::Response& res) {
+        each_declared(req.names(), [&](const std::string&, const ParameterValue& v) {
+          res.types().push_back(parameter_type_code(v));
+        });
       });
   describe_ = std::make_shared<Service<srv::DescribeParameters>>(
       owner, base + "describe_parameters",
-      [this](const srv::DescribeParameters::Request& req, srv::DescribeParameters::Response& res) {
-        for (const auto& n : req.names())
-          if (!store_.has(n)) return;
-        for (const auto& n : req.names())
-          res.descriptors().push_back(to_descriptor_msg(n, store_.values().at(n), *store_.descriptor(n)));
+      [this, each_declared](const srv::DescribeParameters::Request& req, srv::DescribeParameters::Response& res) {
+        each_declared(req.names(), [&](const std::string& n, const ParameterValue& v) {
+          res.descriptors().push_back(to_descriptor_msg(n, v, *store_.descriptor(n)));
+        });
       });
   set_ = std::make_shared<Service<srv::SetParameters>>(
       owner, base + "set_parameters",
