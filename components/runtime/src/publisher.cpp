@@ -10,6 +10,7 @@
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/graph.hpp"
 #include "alphanav/runtime/names.hpp"
+#include "dds_wait.hpp"
 
 namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -57,17 +58,14 @@ bool PublisherBase::wait_for_matched(std::size_t n, std::chrono::milliseconds ti
 }
 
 bool PublisherBase::wait_for_all_acked(std::chrono::milliseconds timeout) const {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
-  const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(ns / 1000000000),
-                                            static_cast<std::uint32_t>(ns % 1000000000));
-  return writer_->wait_for_acknowledgments(wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  return all_acknowledged(*writer_, timeout);
 }
 
 bool PublisherBase::write_sample(void* sample) {
   if (writer_->write(sample)) return true;
   // A reliable writer can time out waiting for a stuck reader; the data is
   // lost, but the node is not broken: say so (rate-limited) and go on.
-  refused_log_.log(Logger(node_logger_name(owner_.node_namespace, owner_.node_name)), LogLevel::Warn, "refused",
+  refused_log_.log(Logger(owner_.logger_name()), LogLevel::Warn, "refused",
                    "DDS refused a sample on " + topic_ + " (a reliable reader not keeping up?)");
   return false;
 }

@@ -7,6 +7,7 @@
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/runtime/names.hpp"
 #include "alphanav/runtime/ros_distro.hpp"
+#include "dds_wait.hpp"
 
 namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -29,11 +30,8 @@ void apply_common(const QoS& qos, Q& out) {
 void apply_qos(const QoS& qos, dds::DataWriterQos& out) {
   apply_common(qos, out);
   out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
-  if (qos.lifespan > 0) {
-    const auto ns = static_cast<std::int64_t>(qos.lifespan * 1e9);
-    out.lifespan().duration = eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
-                                                             static_cast<std::uint32_t>(ns % 1000000000));
-  }
+  if (qos.lifespan > 0)
+    out.lifespan().duration = dds_duration(std::chrono::nanoseconds(static_cast<std::int64_t>(qos.lifespan * 1e9)));
 }
 
 void apply_qos(const QoS& qos, dds::DataReaderQos& out) {

@@ -22,6 +22,7 @@
 #include "alphanav/runtime/names.hpp"
 #include "alphanav/runtime/qos.hpp"
 #include "alphanav/runtime/strand.hpp"
+#include "dds_wait.hpp"
 
 namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
@@ -202,7 +203,7 @@ void ServiceBase::deliver(void* response, const std::function<std::shared_ptr<vo
     return;
   }
   if (held_.size() >= kMaxHeldReplies) {
-    log_message(LogLevel::Warn, node_logger_name(owner_.node_namespace, owner_.node_name),
+    log_message(LogLevel::Warn, owner_.logger_name(),
                 "service " + name_ + ": " + std::to_string(kMaxHeldReplies) +
                     " replies already wait for their clients' reply readers; dropped the oldest");
     held_.pop_front();
@@ -221,8 +222,7 @@ void ServiceBase::write_reply(void* response, const rtps::SampleIdentity& reply_
   rtps::WriteParams params;
   params.related_sample_identity(reply_to);
   if (!endpoints_->writer()->write(response, params))
-    log_message(LogLevel::Error, node_logger_name(owner_.node_namespace, owner_.node_name),
-                "service " + name_ + ": DDS refused the reply");
+    log_message(LogLevel::Error, owner_.logger_name(), "service " + name_ + ": DDS refused the reply");
 }
 
 void ServiceBase::flush_held() {
@@ -244,7 +244,7 @@ void ServiceBase::flush_held() {
   }
   held_count_.store(held_.size());
   if (dropped > 0)
-    log_message(LogLevel::Warn, node_logger_name(owner_.node_namespace, owner_.node_name),
+    log_message(LogLevel::Warn, owner_.logger_name(),
                 "service " + name_ + ": dropped " + std::to_string(dropped) + " repl" + (dropped == 1 ? "y" : "ies") +
                     ": the client's reply reader did not match within " +
                     std::to_string(reply_match_timeout().count()) + " ms (the client left?)");
@@ -344,11 +344,7 @@ std::size_t ClientBase::pending_requests() const {
 }
 
 bool ClientBase::wait_for_requests_acked(std::chrono::milliseconds timeout) const {
-  if (!endpoints_) return false;
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
-  const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(ns / 1000000000),
-                                            static_cast<std::uint32_t>(ns % 1000000000));
-  return endpoints_->writer()->wait_for_acknowledgments(wait) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  return endpoints_ && all_acknowledged(*endpoints_->writer(), timeout);
 }
 
 bool ClientBase::cancel(RequestId id) {

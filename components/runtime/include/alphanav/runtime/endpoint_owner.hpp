@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "alphanav/runtime/names.hpp"
+
 namespace alphanav::runtime {
 
 class Context;
@@ -16,6 +18,8 @@ struct EndpointOwner {
   std::shared_ptr<Strand> strand;
   std::string node_namespace;
   std::string node_name;
+  /// The node's logger ("ns.node"), for an endpoint's own log lines: they go to the node's /rosout.
+  std::string logger_name() const { return node_logger_name(node_namespace, node_name); }
 };
 
 }  // namespace alphanav::runtime
