@@ -74,6 +74,7 @@ set(idl_inputs "")
 set(gen_sources "")
 set(names_seen "")
 set(traits "")
+set(factories "")
 foreach(rel IN LISTS ALPHANAV_IDL_FILES)
   get_filename_component(dir "${rel}" DIRECTORY)
   get_filename_component(name "${rel}" NAME_WE)
@@ -94,6 +95,7 @@ foreach(rel IN LISTS ALPHANAV_IDL_FILES)
   if(dir MATCHES "/srv$")
     foreach(part Request Response)
       string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}_${part}, ${ns}::${name}_${part}PubSubType)\n")
+      string(APPEND factories "  make<${ns}::${name}_${part}PubSubType>,\n")
     endforeach()
     string(APPEND traits
       "namespace ${pkg} { namespace srv { struct ${name} {\n"
@@ -104,6 +106,7 @@ foreach(rel IN LISTS ALPHANAV_IDL_FILES)
     foreach(part Goal Result Feedback SendGoal_Request SendGoal_Response GetResult_Request GetResult_Response
                  FeedbackMessage)
       string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}_${part}, ${ns}::${name}_${part}PubSubType)\n")
+      string(APPEND factories "  make<${ns}::${name}_${part}PubSubType>,\n")
     endforeach()
     string(APPEND traits
       "namespace ${pkg} { namespace action { struct ${name} {\n"
@@ -114,11 +117,14 @@ foreach(rel IN LISTS ALPHANAV_IDL_FILES)
       "  static constexpr const char* kRosName = \"${dir}/${name}\";\n} ; } }\n")
   else()
     string(APPEND traits "ALPHANAV_TYPE_SUPPORT(${ns}::${name}, ${ns}::${name}PubSubType)\n")
+    string(APPEND factories "  make<${ns}::${name}PubSubType>,\n")
   endif()
 endforeach()
 
 set(ALPHANAV_TYPE_SUPPORT_LINES "${traits}")
 configure_file(type_support.hpp.in "${gen_dir}/alphanav/msgs/type_support.hpp" @ONLY)
+set(ALPHANAV_TYPE_FACTORIES "${factories}")
+configure_file(describe/type_registry.cpp.in "${gen_dir}/alphanav/msgs/type_registry.cpp" @ONLY)
 
 add_custom_command(
   OUTPUT ${gen_sources}
@@ -145,7 +151,8 @@ add_custom_command(
   COMMENT "Describing the IDL types: RIHS01 hashes and ros2msg schemas"
   VERBATIM)
 
-add_library(alphanav_msgs STATIC ${gen_sources} ${described} describe/type_hash.cpp describe/type_schema.cpp)
+add_library(alphanav_msgs STATIC ${gen_sources} ${described} describe/type_hash.cpp describe/type_schema.cpp
+  "${gen_dir}/alphanav/msgs/type_registry.cpp")
 target_include_directories(alphanav_msgs SYSTEM PUBLIC "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(alphanav_msgs PUBLIC fastcdr fastrtps)
 target_compile_options(alphanav_msgs PRIVATE -w)

@@ -58,7 +58,7 @@ target_compile_definitions(test_registry PRIVATE ALPHANAV_COMPONENT_NAMES="${com
 
 alphanav_add_catch_test(test_dds SOURCES runtime/test_dds.cpp runtime/test_discovery_info.cpp
           runtime/test_service_client.cpp runtime/test_service_server.cpp runtime/test_worker.cpp
-          runtime/test_parameter_services.cpp runtime/test_serialized_subscription.cpp
+          runtime/test_parameter_services.cpp runtime/test_serialized_subscription.cpp runtime/test_topic_graph.cpp
   LIBS alphanav_runtime)
 
 # What script tests wait for on the DDS graph (a latched costmap, the robot standing still), with a deadline.

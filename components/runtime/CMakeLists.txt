@@ -34,10 +34,14 @@ add_library(alphanav_runtime STATIC
   src/ros_distro.cpp
   src/rosout.cpp
   src/participant_info_type.cpp
+  src/serialized_client.cpp
+  src/serialized_message.cpp
+  src/serialized_publisher.cpp
   src/serialized_subscription.cpp
   src/service.cpp
   src/strand.cpp
   src/subscription.cpp
+  src/topic_graph.cpp
   src/worker.cpp
 )
 target_include_directories(alphanav_runtime PUBLIC include)

@@ -1,6 +1,6 @@
-// A serialized subscription hands over the CDR bytes as they came, for a
-// type named only by its DDS name; a participant never mixes it with a typed
-// endpoint of the same type.
+// Serialized endpoints hand over and take the CDR bytes, for a type named
+// only by its DDS name; for our own types they share a participant with
+// typed endpoints of the same type.
 #include <catch2/catch.hpp>
 
 #include <std_msgs/msg/String.h>
@@ -65,18 +65,82 @@ TEST_CASE("a serialized subscription gets each sample's CDR bytes, encapsulation
   talker.stop();
 }
 
-TEST_CASE("one participant never mixes a typed and a serialized endpoint of one type") {
-  Node typed({"mix_typed", "/", {}, {}, std::make_shared<Context>()});
-  auto pub = typed.create_publisher<std_msgs::msg::String>("/mix_a", QoS::default_profile());
-  CHECK_THROWS_WITH(
-      typed.create_serialized_subscription("/mix_b", "std_msgs::msg::dds_::String_", QoS::default_profile(),
-                                           [](const SerializedMessage&, const MessageInfo&, std::int64_t) {}),
-      Catch::Contains("std_msgs::msg::dds_::String_") && Catch::Contains("another type support") &&
-          Catch::Contains("/mix_b"));
-  Node serialized({"mix_serialized", "/", {}, {}, std::make_shared<Context>()});
+namespace {
+std::vector<std::uint8_t> string_cdr(const std::string& text) {
+  std::vector<std::uint8_t> out = {0, 1, 0, 0};
+  const auto n = static_cast<std::uint32_t>(text.size() + 1);
+  for (int b = 0; b < 4; ++b) out.push_back(static_cast<std::uint8_t>(n >> (8 * b)));
+  out.insert(out.end(), text.begin(), text.end());
+  out.push_back(0);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("serialized endpoints of our types share one participant with typed ones both ways") {
+  // One context: the typed support serves both (msgs/type_registry.hpp).
+  Node node({"mix_node", "/", {}, {}, std::make_shared<Context>()});
+  std::mutex m;
+  std::vector<std::uint8_t> bytes;
+  std::string text;
+  auto typed_pub = node.create_publisher<std_msgs::msg::String>("/mix_a", QoS::default_profile());
+  auto bytes_sub =
+      node.create_serialized_subscription("/mix_a", "std_msgs::msg::dds_::String_", QoS::default_profile(),
+                                          [&](const SerializedMessage& msg, const MessageInfo&, std::int64_t) {
+                                            std::lock_guard<std::mutex> lock(m);
+                                            bytes = msg.data;
+                                          });
+  auto bytes_pub = node.create_serialized_publisher("/mix_b", "std_msgs::msg::dds_::String_", QoS::default_profile());
+  auto typed_sub = node.create_subscription<std_msgs::msg::String>("/mix_b", QoS::default_profile(),
+                                                                   [&](const std_msgs::msg::String& s) {
+                                                                     std::lock_guard<std::mutex> lock(m);
+                                                                     text = s.data();
+                                                                   });
+  node.start();
+  std_msgs::msg::String hi;
+  hi.data("typed");
+  REQUIRE(alphanav::test::repeat_until([&] { typed_pub->publish(hi); },
+                                       [&] {
+                                         std::lock_guard<std::mutex> lock(m);
+                                         return !bytes.empty();
+                                       },
+                                       100ms, 30s));
+  REQUIRE(alphanav::test::repeat_until([&] { CHECK(bytes_pub->publish({string_cdr("as bytes")})); },
+                                       [&] {
+                                         std::lock_guard<std::mutex> lock(m);
+                                         return !text.empty();
+                                       },
+                                       100ms, 30s));
+  std::lock_guard<std::mutex> lock(m);
+  const auto want = string_cdr("typed");
+  REQUIRE(bytes.size() >= want.size());
+  CHECK(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(want.size())) == want);
+  CHECK(text == "as bytes");
+  // Bytes that are not a String are refused, not sent.
+  CHECK_FALSE(bytes_pub->publish({{0, 1, 0, 0, 200, 0, 0, 0, 'x'}}));
+  CHECK_FALSE(bytes_pub->publish({{0, 1}}));
+  node.stop();
+}
+
+TEST_CASE("a serialized endpoint of a type we do not have carries the bytes as they are") {
+  Node node({"raw_node", "/", {}, {}, std::make_shared<Context>()});
+  std::mutex m;
+  std::vector<std::uint8_t> got;
   auto sub =
-      serialized.create_serialized_subscription("/mix_c", "std_msgs::msg::dds_::String_", QoS::default_profile(),
-                                                [](const SerializedMessage&, const MessageInfo&, std::int64_t) {});
-  CHECK_THROWS_WITH(serialized.create_publisher<std_msgs::msg::String>("/mix_d", QoS::default_profile()),
-                    Catch::Contains("(serialized)"));
+      node.create_serialized_subscription("/raw_probe", "other_msgs::msg::dds_::Unknown_", QoS::default_profile(),
+                                          [&](const SerializedMessage& msg, const MessageInfo&, std::int64_t) {
+                                            std::lock_guard<std::mutex> lock(m);
+                                            got = msg.data;
+                                          });
+  auto pub = node.create_serialized_publisher("/raw_probe", "other_msgs::msg::dds_::Unknown_", QoS::default_profile());
+  node.start();
+  const std::vector<std::uint8_t> payload = {0, 1, 0, 0, 1, 2, 3, 4, 5};
+  REQUIRE(alphanav::test::repeat_until([&] { pub->publish({payload}); },
+                                       [&] {
+                                         std::lock_guard<std::mutex> lock(m);
+                                         return !got.empty();
+                                       },
+                                       100ms, 30s));
+  std::lock_guard<std::mutex> lock(m);
+  CHECK(got == payload);
+  node.stop();
 }

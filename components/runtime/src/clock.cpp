@@ -1,5 +1,6 @@
 #include "alphanav/runtime/clock.hpp"
 
+#include <atomic>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -62,7 +63,16 @@ double now_s() {
   return static_cast<double>(now_ns()) * 1e-9;
 }
 
+namespace {
+std::atomic<bool> followed{false};
+}  // namespace
+
+bool following() {
+  return followed.load();
+}
+
 void follow(std::int64_t ros_ns) {
+  followed = true;
   std::lock_guard<std::mutex> lock(anchor_mutex());
   Anchor& a = anchor();
   const auto t = std::chrono::steady_clock::now();

@@ -40,7 +40,10 @@ Context::Context(ContextOptions options) : options_(std::move(options)) {
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.wire_protocol().builtin.writerHistoryMemoryPolicy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
-  participant_ = factory->create_participant(options_.discovery.domain_id, qos);
+  topic_graph_ = std::make_unique<TopicGraph>();
+  // Discovery callbacks do not depend on the mask; no status goes to it.
+  participant_ =
+      factory->create_participant(options_.discovery.domain_id, qos, topic_graph_.get(), dds::StatusMask::none());
   if (participant_ == nullptr)
     throw DdsError("cannot create the DDS participant on domain " + std::to_string(options_.discovery.domain_id) +
                    " (discovery range " + discovery_range_name(options_.discovery.range) + ")");
@@ -51,6 +54,7 @@ Context::Context(ContextOptions options) : options_(std::move(options)) {
     factory->delete_participant(participant_);
     throw DdsError("cannot create the DDS publisher/subscriber");
   }
+  topic_graph_->set_own_participant(to_gid(participant_->guid()));
   graph_ = std::make_unique<GraphPublisher>(*this);
   graph_cache_ = std::make_unique<GraphCache>(*this);
 }
@@ -90,8 +94,10 @@ dds::Topic* Context::acquire_topic(const std::string& dds_name, dds::TypeSupport
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       throw DdsError("cannot register type " + type.get_type_name());
   } else if (typeid(*registered.get()) != typeid(*type.get())) {
-    // One name, one type support per participant: a typed message and its
-    // serialized bytes (SerializedSubscription) would read each other's samples.
+    // One name, one type support per participant: a typed message and raw
+    // bytes would read each other's samples. (Serialized endpoints of our
+    // own types use the typed support, so only a type we do not have can
+    // meet this, registered by hand.)
     throw DdsError("type " + type.get_type_name() + " is registered in this participant with another type support (" +
                    (typeid(*registered.get()) == typeid(SerializedType) ? "serialized" : "typed") + "); topic " +
                    dds_name + " needs a context of its own");

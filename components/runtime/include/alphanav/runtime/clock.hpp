@@ -27,6 +27,8 @@ double now_s();
 /// backward steps (< 0.5 s, transport latency) are ignored so that node time
 /// never runs backwards; larger ones are taken (the source restarted).
 void follow(std::int64_t ros_ns);
+/// True once follow() was called: node time comes from /clock.
+bool following();
 
 /// The wall (steady) time a span of node time takes.
 std::chrono::steady_clock::duration to_wall(std::chrono::duration<double> node_span);

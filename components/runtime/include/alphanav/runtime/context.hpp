@@ -12,6 +12,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "alphanav/runtime/discovery.hpp"
+#include "alphanav/runtime/topic_graph.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
@@ -50,6 +51,8 @@ class Context {
   /// Every participant's nodes and their writers, as announced on ros_discovery_info.
   const GraphCache& graph_cache() const { return *graph_cache_; }
   const DiscoveryOptions& discovery() const { return options_.discovery; }
+  /// The topics and services the other participants announced.
+  const TopicGraph& topic_graph() const { return *topic_graph_; }
 
   /// Registers `type` (once per name) and returns the shared Topic for `dds_name`,
   /// creating it on first use. Balanced by release_topic. Throws DdsError.
@@ -59,6 +62,7 @@ class Context {
  private:
   ContextOptions options_;
   std::shared_ptr<eprosima::fastdds::dds::DomainParticipantFactory> factory_;
+  std::unique_ptr<TopicGraph> topic_graph_;  // the participant's listener: outlives it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

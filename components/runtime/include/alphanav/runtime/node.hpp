@@ -29,6 +29,8 @@
 #include "alphanav/runtime/parameters.hpp"
 #include "alphanav/runtime/publisher.hpp"
 #include "alphanav/runtime/qos.hpp"
+#include "alphanav/runtime/serialized_client.hpp"
+#include "alphanav/runtime/serialized_publisher.hpp"
 #include "alphanav/runtime/serialized_subscription.hpp"
 #include "alphanav/runtime/service.hpp"
 #include "alphanav/runtime/strand.hpp"
@@ -146,6 +148,23 @@ class Node {
   std::string publisher_node(const Gid& writer) const;
   /// "/node_name (writer 01.0f…)", or the writer alone while its node is not known.
   std::string describe_publisher(const Gid& writer) const;
+
+  /// A writer of `topic` sending serialized bytes of the type named
+  /// `dds_type_name` (serialized_publisher.hpp); the same rule as above.
+  std::shared_ptr<SerializedPublisher> create_serialized_publisher(const std::string& topic,
+                                                                   const std::string& dds_type_name, const QoS& qos) {
+    return std::make_shared<SerializedPublisher>(owner(), resolve_name(topic), dds_type_name, qos);
+  }
+
+  /// A client of service `name` sending serialized requests (serialized_client.hpp).
+  std::shared_ptr<SerializedClient> create_serialized_client(const std::string& name,
+                                                             const std::string& request_dds_type,
+                                                             const std::string& response_dds_type) {
+    auto client = std::make_shared<SerializedClient>(owner(), resolve_name(name), request_dds_type, response_dds_type);
+    client->init();
+    add_client(client);
+    return client;
+  }
 
   template <class S>
   std::shared_ptr<Service<S>> create_service(const std::string& name, typename Service<S>::Handler handler) {

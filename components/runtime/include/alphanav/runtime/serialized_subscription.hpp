@@ -4,38 +4,19 @@
 // types it does not compile in. The bytes are the CDR payload as it came,
 // its 4-byte encapsulation header first.
 //
-// Its type support carries bytes, not a message, so it cannot share a
-// participant with a typed reader or writer of the same type name:
-// Context::acquire_topic refuses the mix; give such a node a Context of its own.
+// For a type of our IDL it reads with the typed support (serialized_message.hpp),
+// so it shares a participant with typed endpoints of that type.
 #pragma once
-
-#include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
-#include <vector>
 
+#include "alphanav/runtime/serialized_message.hpp"
 #include "alphanav/runtime/subscription.hpp"
 
 namespace alphanav::runtime {
-
-struct SerializedMessage {
-  std::vector<std::uint8_t> data;  ///< the CDR payload, encapsulation header first
-};
-
-/// A TopicDataType named as ROS 2 names a type ("nav_msgs::msg::dds_::OccupancyGrid_")
-/// whose samples are SerializedMessages.
-class SerializedType : public eprosima::fastdds::dds::TopicDataType {
- public:
-  explicit SerializedType(const std::string& dds_type_name);
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override;
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override;
-  std::function<uint32_t()> getSerializedSizeProvider(void* data) override;
-  void* createData() override;
-  void deleteData(void* data) override;
-  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool force_md5) override;
-};
 
 class SerializedSubscription : public SubscriptionBase {
  public:
@@ -48,8 +29,13 @@ class SerializedSubscription : public SubscriptionBase {
   std::size_t take_and_dispatch(std::size_t max) override;
 
  private:
+  SerializedSubscription(EndpointOwner owner, std::string topic_fqn, SerializedCodec codec, const QoS& qos,
+                         Callback callback);
+
   Callback callback_;
-  SerializedMessage sample_;
+  SerializedCodec codec_;
+  std::shared_ptr<void> sample_;  // reused
+  SerializedMessage bytes_;       // reused
 };
 
 }  // namespace alphanav::runtime

@@ -44,18 +44,18 @@ class SubscriptionBase : public std::enable_shared_from_this<SubscriptionBase>,
  protected:
   /// Takes up to `max` samples and dispatches them; returns how many it took.
   virtual std::size_t take_and_dispatch(std::size_t max) = 0;
-  /// Takes up to `max` samples into `sample` (reused), calling `deliver(sample,
-  /// info)` for each with data; returns how many it took.
-  template <class Sample, class Deliver>
-  std::size_t take_each(Sample& sample, std::size_t max, Deliver&& deliver) {
+  /// Takes up to `max` samples into `sample` (reused; of the reader's type),
+  /// calling `deliver(info)` for each with data; returns how many it took.
+  template <class Deliver>
+  std::size_t take_each(void* sample, std::size_t max, Deliver&& deliver) {
     std::size_t taken = 0;
     eprosima::fastdds::dds::SampleInfo info;
-    while (taken < max && reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    while (taken < max && reader_->take_next_sample(sample, &info) == ReturnCode_t::RETCODE_OK) {
       ++taken;
       if (!info.valid_data) continue;
       MessageInfo mi;
       mi.publisher = to_gid(info.sample_identity.writer_guid());
-      deliver(sample, mi);
+      deliver(mi);
     }
     return taken;
   }
@@ -88,7 +88,7 @@ class Subscription : public SubscriptionBase {
 
  protected:
   std::size_t take_and_dispatch(std::size_t max) override {
-    return take_each(sample_, max, [this](const M& m, const MessageInfo& mi) { callback_(m, mi); });
+    return take_each(&sample_, max, [this](const MessageInfo& mi) { callback_(sample_, mi); });
   }
 
  private:
