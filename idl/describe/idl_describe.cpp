@@ -4,7 +4,9 @@
 // 1. Its ros2msg schema (rosbag2's message definition encoding, which
 //    Foxglove's WebSocket protocol and MCAP carry): the .msg text of the type,
 //    constants first, then each type it uses, each after a line of 80 '=' and
-//    "MSG: pkg/msg/Name".
+//    "MSG: pkg/Name", spelt as the fields name it (what rosbag2's and
+//    foxglove_bridge's definition caches write, and what Foxglove's parser
+//    matches each field's type against).
 //
 // 2. Its RIHS01 type hash, as rosidl_generator_type_description computes it
 //    for Jazzy's `typehash=RIHS01_<hex>;` endpoint USER_DATA (REP-2011):
@@ -348,6 +350,11 @@ std::string description_json(const Types& types, const std::string& name) {
   return out + "]}";
 }
 
+// pkg/msg/Name as a .msg file writes it: pkg/Name.
+std::string msg_name(const std::string& nested) {
+  return nested.substr(0, nested.find('/')) + nested.substr(nested.rfind('/'));
+}
+
 // The .msg spelling of a field's type: "float64", "string<=256", "geometry_msgs/Pose[]", "uint8[16]", "T[<=1]".
 std::string msg_type(const FieldType& t) {
   static const std::map<int, const char*> names = {
@@ -357,9 +364,8 @@ std::string msg_type(const FieldType& t) {
   const int base = (t.type_id - 1) % 48 + 1;
   const int container = (t.type_id - 1) / 48;  // 0 none, 1 array, 2 bounded sequence, 3 sequence
   std::string out;
-  if (base == 1) {  // pkg/msg/Name is written pkg/Name in a .msg file
-    const auto first = t.nested.find('/'), last = t.nested.rfind('/');
-    out = t.nested.substr(0, first) + t.nested.substr(last);
+  if (base == 1) {
+    out = msg_name(t.nested);
   } else {
     out = names.at(base);
     if (base == 21 || base == 22) out += "<=" + std::to_string(t.string_capacity);
@@ -382,7 +388,7 @@ std::string msg_text(const Types& types, const Constants& constants, const std::
 std::string schema(const Types& types, const Constants& constants, const std::string& name) {
   std::string out = msg_text(types, constants, name);
   for (const auto& r : referenced_types(types, name))
-    out += "\n" + std::string(80, '=') + "\nMSG: " + r + "\n" + msg_text(types, constants, r);
+    out += "\n" + std::string(80, '=') + "\nMSG: " + msg_name(r) + "\n" + msg_text(types, constants, r);
   return out;
 }
 

@@ -31,6 +31,8 @@ TEST_CASE("type hashes from our IDL equal rosidl's for common types") {
   CHECK(type_hash("std_msgs/msg/Nope") == nullptr);
 }
 
+// Each dependency's MSG line spells its type as the fields do (pkg/Name):
+// Foxglove's parser (@foxglove/rosmsg) finds a field's type by that exact name.
 TEST_CASE("every IDL type has its ros2msg schema, in rosbag2's message definition encoding") {
   REQUIRE(alphanav::msgs::kTypeSchemaCount == alphanav::msgs::kTypeHashCount);
   for (std::size_t i = 0; i < alphanav::msgs::kTypeHashCount; ++i) {
@@ -42,19 +44,18 @@ TEST_CASE("every IDL type has its ros2msg schema, in rosbag2's message definitio
   const std::string sep = "\n" + std::string(80, '=') + "\nMSG: ";
   CHECK(std::string(alphanav::msgs::type_schema("nav_msgs/msg/OccupancyGrid")) ==
         "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data" + sep +
-            "builtin_interfaces/msg/Time\nint32 sec\nuint32 nanosec" + sep +
-            "geometry_msgs/msg/Point\nfloat64 x\nfloat64 y\nfloat64 z" + sep +
-            "geometry_msgs/msg/Pose\ngeometry_msgs/Point position\ngeometry_msgs/Quaternion orientation" + sep +
-            "geometry_msgs/msg/Quaternion\nfloat64 x\nfloat64 y\nfloat64 z\nfloat64 w" + sep +
-            "nav_msgs/msg/MapMetaData\nbuiltin_interfaces/Time map_load_time\nfloat32 resolution\nuint32 width\n"
+            "builtin_interfaces/Time\nint32 sec\nuint32 nanosec" + sep +
+            "geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z" + sep +
+            "geometry_msgs/Pose\ngeometry_msgs/Point position\ngeometry_msgs/Quaternion orientation" + sep +
+            "geometry_msgs/Quaternion\nfloat64 x\nfloat64 y\nfloat64 z\nfloat64 w" + sep +
+            "nav_msgs/MapMetaData\nbuiltin_interfaces/Time map_load_time\nfloat32 resolution\nuint32 width\n"
             "uint32 height\ngeometry_msgs/Pose origin" +
-            sep + "std_msgs/msg/Header\nbuiltin_interfaces/Time stamp\nstring frame_id");
+            sep + "std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id");
   // Constants first, as NAME=VALUE; bounded strings and sequences, fixed arrays.
   const std::string status = alphanav::msgs::type_schema("action_msgs/msg/GoalStatus");
   CHECK(status.rfind("int8 STATUS_UNKNOWN=0\nint8 STATUS_ACCEPTED=1\n", 0) == 0);
-  CHECK_THAT(
-      alphanav::msgs::type_schema("rmw_dds_common/msg/NodeEntitiesInfo"),
-      Catch::Contains("string<=256 node_name\n") && Catch::Contains("MSG: rmw_dds_common/msg/Gid\nuint8[16] data"));
+  CHECK_THAT(alphanav::msgs::type_schema("rmw_dds_common/msg/NodeEntitiesInfo"),
+             Catch::Contains("string<=256 node_name\n") && Catch::Contains("MSG: rmw_dds_common/Gid\nuint8[16] data"));
   CHECK_THAT(alphanav::msgs::type_schema("rcl_interfaces/msg/ParameterDescriptor"),
              Catch::Contains("rcl_interfaces/IntegerRange[<=1] integer_range"));
   CHECK(alphanav::msgs::type_schema("std_msgs/msg/Nope") == nullptr);
