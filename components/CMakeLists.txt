@@ -9,6 +9,9 @@ add_library(alphanav_json STATIC json/src/json_value.cpp)
 target_include_directories(alphanav_json PUBLIC json/include)
 target_link_libraries(alphanav_json PRIVATE alphanav_warnings)
 
+add_subdirectory(foxglove)
+add_subdirectory(foxglove_server)
+
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
 # An OBJECT library, so every registration is linked into each executable.
 set(ALPHANAV_COMPONENTS
@@ -22,6 +25,7 @@ set(ALPHANAV_COMPONENTS
   simulator
   navigator
   run_recorder
+  foxglove_server
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)
@@ -42,7 +46,7 @@ target_include_directories(alphanav_path_follower PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(alphanav_path_follower PRIVATE alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json alphanav_foxglove_transport PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

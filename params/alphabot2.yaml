@@ -37,3 +37,8 @@ components:
         estop: ir_gpio
         max_linear: 0.2
         max_angular: 1.5
+  # Watch and steer from the lab's Wi-Fi: Foxglove/Lichtblick ws://ROBOT:8765, or http://ROBOT:8765/.
+  # Every interface: anyone on the network sees the robot and may send goals (client_topic_whitelist).
+  - type: foxglove_server
+    parameters:
+      - {port: 8765, address: 0.0.0.0}

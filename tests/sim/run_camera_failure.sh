@@ -3,6 +3,7 @@
 # refreshed (depth_timeout), the planner refuses the stale costmap, and the
 # navigator stops the robot: it must end close to where the camera died.
 set -u
+any_port="$(cd "$(dirname "${BASH_SOURCE[0]}")/../foxglove" && pwd)/any_port.params.yaml"  # foxglove_server on a free port
 alphanav="$1"
 launch="$2"
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
@@ -16,7 +17,8 @@ navigator:
   ros__parameters:
     goal_timeout: 18.0
 Y
-timeout 60 "$alphanav" run "$launch" --params-file "$work/failure.params.yaml" >"$work/log" 2>&1
+timeout 60 "$alphanav" run "$launch" --params-file "$work/failure.params.yaml" \
+  --params-file "$any_port" >"$work/log" 2>&1
 rc=$?
 fail=0
 [ $rc -eq 3 ] && echo "ok: gave up (exit 3)" || { echo "FAIL: exit $rc"; fail=1; }

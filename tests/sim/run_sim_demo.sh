@@ -3,6 +3,7 @@
 # with both obstacles dropped, the plan repaired because of them, requests
 # served mostly by reuse, and the robot never pushing into an obstacle.
 set -u
+any_port="$(cd "$(dirname "${BASH_SOURCE[0]}")/../foxglove" && pwd)/any_port.params.yaml"  # foxglove_server on a free port
 alphanav="$(realpath "$1")"
 launch="$(realpath "$2")"
 drops="${3:-2}"  # obstacles the launch file drops onto the path
@@ -12,7 +13,8 @@ log="$work/log"
 trap 'rm -rf "$work"' EXIT
 # At twice real time: the run checks the node clock too (every component on it).
 t0=$(date +%s.%N)
-(cd "$work" && timeout 170 "$alphanav" run "$launch" --time-scale 2 >"$log" 2>&1)
+(cd "$work" && timeout 170 "$alphanav" run "$launch" --time-scale 2 \
+  --params-file "$any_port" >"$log" 2>&1)
 rc=$?
 wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 fail=0
