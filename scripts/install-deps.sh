@@ -14,7 +14,14 @@ packages=(
   cyclonedds-dev cyclonedds-tools              # interop tests: an independent DDS vendor
   iproute2 util-linux                          # hermetic tests: unshare -n + ip link set lo up
   stress-ng                                    # CPU hog: the tests must pass on a loaded machine too
+  libwebsocketpp-dev libasio-dev               # the Foxglove WebSocket server (as foxglove_bridge)
+  chromium                                     # the live-view page's test, in a real (headless) browser
 )
+# Node runs the independent Foxglove clients (tests/foxglove); where a node is
+# installed already (NodeSource, nvm) its npm comes with it.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -23,8 +30,23 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The npm packages of the tests, exactly as the lock file pins them; again
+# only when missing (npm ci wipes node_modules).
+npm_deps() {
+  local dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/foxglove"
+  [ -f "$dir/package-lock.json" ] || return 0
+  # npm ci writes node_modules/.package-lock.json: newer than the lock, it is that lock installed.
+  if [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then
+    echo "install-deps: npm packages of tests/foxglove present"
+    return 0
+  fi
+  echo "install-deps: npm ci in tests/foxglove"
+  (cd "$dir" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  npm_deps
   exit 0
 fi
 
@@ -41,3 +63,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_deps

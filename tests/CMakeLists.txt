@@ -155,6 +155,11 @@ alphanav_script_test(sim_planner_killed 120 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_
 alphanav_script_test(sim_split_time_scale 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_split_time_scale.sh $<TARGET_FILE:alphanav>)
 alphanav_script_test(sim_blocked_way 150 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_blocked_way.sh $<TARGET_FILE:alphanav>
                      $<TARGET_FILE:dds_probe>)
+# The live view (components/foxglove_server): independent npm clients, a real browser, bad clients.
+foreach(t npm_client page bad_clients)
+  alphanav_script_test(foxglove_${t} 240 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_${t}.sh $<TARGET_FILE:alphanav>)
+  set_tests_properties(foxglove_${t} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)
 
 # --- hostile input (tests/hostile) -------------------------------------------------
