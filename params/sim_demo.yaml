@@ -45,7 +45,7 @@ components:
       - {world_yaml: $(dirname)/worlds/room.yaml, output_dir: .}
   # Watch it live: Foxglove/Lichtblick "Open connection" ws://127.0.0.1:8765,
   # or a browser at http://127.0.0.1:8765/ (click to send a goal; run with
-  # --params-file params/keep_running.yaml so that the run outlives the first goal).
+  # --params-file params/keep_running.params.yaml so that the run outlives the first goal).
   - type: foxglove_server
     parameters:
       - {port: 8765, address: 127.0.0.1}
