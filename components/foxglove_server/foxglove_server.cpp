@@ -43,15 +43,6 @@ namespace fg = alphanav::foxglove;
 using foxglove_server::ClientId;
 using foxglove_server::FoxgloveServerParams;
 
-runtime::NodeOptions with_own_context(runtime::NodeOptions options) {
-  options.context = std::make_shared<runtime::Context>();
-  return options;
-}
-
-bool hidden(const std::string& name) {
-  return name.find("/_") != std::string::npos;
-}
-
 // "geometry_msgs/msg/PoseStamped", or ROS 1's "geometry_msgs/PoseStamped" that some panels send.
 std::string full_type_name(const std::string& name) {
   const auto slash = name.find('/');
@@ -101,11 +92,14 @@ fg::Frame text(std::string s) {
 class FoxgloveServer : public runtime::Node {
  public:
   explicit FoxgloveServer(runtime::NodeOptions options)
-      : Node(with_own_context(std::move(options))),
+      : Node(runtime::with_own_context(std::move(options))),
         params_(foxglove_server::declare_foxglove_server_params(parameters().scope())),
-        topic_patterns_(compile(parameters().scope(), "topic_whitelist", params_.topic_whitelist)),
-        service_patterns_(compile(parameters().scope(), "service_whitelist", params_.service_whitelist)),
-        client_topic_patterns_(compile(parameters().scope(), "client_topic_whitelist", params_.client_topic_whitelist)),
+        topic_patterns_(
+            foxglove_server::compile_patterns(parameters().scope(), "topic_whitelist", params_.topic_whitelist)),
+        service_patterns_(
+            foxglove_server::compile_patterns(parameters().scope(), "service_whitelist", params_.service_whitelist)),
+        client_topic_patterns_(foxglove_server::compile_patterns(parameters().scope(), "client_topic_whitelist",
+                                                                 params_.client_topic_whitelist)),
         session_id_(session_id()) {
     foxglove_server::WebSocketOptions o;
     o.address = params_.address;
@@ -116,6 +110,8 @@ class FoxgloveServer : public runtime::Node {
     ws_ = std::make_unique<foxglove_server::WebSocketServer>(std::move(o), handlers());
     try {
       ws_->listen();
+    } catch (const foxglove_server::BadAddress& e) {
+      throw parameters().invalid("address", e.what());
     } catch (const std::exception& e) {
       throw parameters().invalid("port", e.what());
     }
@@ -127,7 +123,7 @@ class FoxgloveServer : public runtime::Node {
     });
     graph_timer_ =
         create_wall_timer(std::chrono::duration<double>(params_.graph_update_period), [this] { refresh_graph(); });
-    if (has("time"))
+    if (has(fg::capability::kTime))
       time_timer_ = create_wall_timer(std::chrono::duration<double>(params_.time_period), [this] { send_time(); });
   }
 
@@ -153,16 +149,13 @@ class FoxgloveServer : public runtime::Node {
   struct ClientState {
     std::map<std::uint32_t, std::uint32_t> subscriptions;     // subscription id → channel id
     std::map<std::uint32_t, ClientPublication> publications;  // client channel id → writer
+    bool time = false;  // its serverInfo said "time": only then may it get Time messages
   };
   struct ParameterNode {
     std::shared_ptr<runtime::Client<rcl_interfaces::srv::ListParameters>> list;
     std::shared_ptr<runtime::Client<rcl_interfaces::srv::GetParameters>> get;
   };
 
-  static std::vector<std::regex> compile(const runtime::ParameterScope& p, const std::string& key,
-                                         const std::vector<std::string>& v) {
-    return foxglove_server::compile_patterns(p, key, v);
-  }
   bool has(const std::string& capability) const {
     return std::find(params_.capabilities.begin(), params_.capabilities.end(), capability) !=
            params_.capabilities.end();
@@ -173,21 +166,34 @@ class FoxgloveServer : public runtime::Node {
   foxglove_server::WebSocketHandlers handlers() {
     foxglove_server::WebSocketHandlers h;
     h.on_open = [this](ClientId id, const std::string& remote) { post([this, id, remote] { opened(id, remote); }); };
-    h.on_close = [this](ClientId id) { post([this, id] { closed(id); }); };
-    h.on_text = [this](ClientId id, std::string&& s) {
+    h.on_close = [this](ClientId id) {
+      forget_backlog(id);
+      post([this, id] { closed(id); });
+    };
+    h.on_text = [this](ClientId id, std::string&& text_message) {
+      if (!admit(id)) return;
       try {
-        auto msg = std::make_shared<fg::ClientText>(fg::parse_client_text(s));
-        post([this, id, msg] { std::visit([&](auto& m) { handle(id, m); }, *msg); });
+        auto msg = std::make_shared<fg::ClientText>(fg::parse_client_text(text_message));
+        post([this, id, msg] {
+          std::visit([&](auto& m) { handle(id, m); }, *msg);
+          done(id);
+        });
       } catch (const fg::ProtocolError& e) {
+        done(id);
         refuse(id, e.what());
       }
     };
     h.on_binary = [this](ClientId id, std::string&& bytes) {
+      if (!admit(id)) return;
       try {
         auto frame = std::make_shared<std::string>(std::move(bytes));
         auto msg = fg::parse_client_binary(*frame);  // views into *frame, which the task keeps
-        post([this, id, frame, msg] { std::visit([&](const auto& m) { handle(id, m); }, msg); });
+        post([this, id, frame, msg] {
+          std::visit([&](const auto& m) { handle(id, m); }, msg);
+          done(id);
+        });
       } catch (const fg::ProtocolError& e) {
+        done(id);
         refuse(id, e.what());
       }
     };
@@ -199,6 +205,24 @@ class FoxgloveServer : public runtime::Node {
     };
     h.on_warning = [this](const std::string& w) { logger().warn(w); };
     return h;
+  }
+
+  // A client's messages waiting for the strand, bounded as its send queue is:
+  // one that sends faster than they are handled is closed, not queued without end.
+  bool admit(ClientId id) {
+    std::lock_guard<std::mutex> lock(backlog_mutex_);
+    if (++backlog_[id] <= kMaxBacklog) return true;
+    --backlog_[id];
+    ws_->close(id, "too many messages waiting to be handled");
+    return false;
+  }
+  void done(ClientId id) {
+    std::lock_guard<std::mutex> lock(backlog_mutex_);
+    if (auto it = backlog_.find(id); it != backlog_.end() && it->second > 0) --it->second;
+  }
+  void forget_backlog(ClientId id) {
+    std::lock_guard<std::mutex> lock(backlog_mutex_);
+    backlog_.erase(id);
   }
 
   // A client's message the protocol does not allow: it is told why (and the
@@ -219,16 +243,19 @@ class FoxgloveServer : public runtime::Node {
     info.name = "alphanav " + fqn();
     info.capabilities = params_.capabilities;
     if (!time_differs())
-      info.capabilities.erase(std::remove(info.capabilities.begin(), info.capabilities.end(), "time"),
+      info.capabilities.erase(std::remove(info.capabilities.begin(), info.capabilities.end(), fg::capability::kTime),
                               info.capabilities.end());
     info.supported_encodings = {"cdr"};
     info.metadata = {{"ROS_DISTRO", runtime::ros_distro().name}};
     info.session_id = session_id_;
     ws_->send(id, text(fg::server_info_json(info)));
+    clients_[id].time =
+        std::find(info.capabilities.begin(), info.capabilities.end(), fg::capability::kTime) != info.capabilities.end();
+    // The spec: at least one advertise, even with no channel yet.
     std::vector<fg::Channel> channels;
     for (const auto& [cid, c] : channels_) channels.push_back(c.channel);
-    if (!channels.empty()) ws_->send(id, text(fg::advertise_json(channels)));
-    if (has("services")) {
+    ws_->send(id, text(fg::advertise_json(channels)));
+    if (has(fg::capability::kServices)) {
       std::vector<fg::Service> services;
       for (const auto& [sid, s] : services_) services.push_back(s.service);
       if (!services.empty()) ws_->send(id, text(fg::advertise_services_json(services)));
@@ -244,7 +271,9 @@ class FoxgloveServer : public runtime::Node {
   }
 
   void handle(ClientId id, const fg::Subscribe& m) {
-    auto& client = clients_[id];
+    auto found = clients_.find(id);
+    if (found == clients_.end()) return;  // closed while this waited
+    auto& client = found->second;
     for (const auto& item : m.subscriptions) {
       auto ch = channels_.find(item.channel_id);
       if (ch == channels_.end()) {
@@ -268,7 +297,9 @@ class FoxgloveServer : public runtime::Node {
   }
 
   void handle(ClientId id, const fg::Unsubscribe& m) {
-    auto& client = clients_[id];
+    auto found = clients_.find(id);
+    if (found == clients_.end()) return;  // closed while this waited
+    auto& client = found->second;
     for (const auto sub : m.subscription_ids) {
       auto it = client.subscriptions.find(sub);
       if (it == client.subscriptions.end()) {
@@ -281,8 +312,10 @@ class FoxgloveServer : public runtime::Node {
   }
 
   void handle(ClientId id, const fg::ClientAdvertise& m) {
-    if (!has("clientPublish")) return refuse(id, "advertise: this server does not offer clientPublish");
-    auto& client = clients_[id];
+    if (!has(fg::capability::kClientPublish)) return refuse(id, "advertise: this server does not offer clientPublish");
+    auto found = clients_.find(id);
+    if (found == clients_.end()) return;  // closed while this waited
+    auto& client = found->second;
     for (const auto& c : m.channels) {
       const std::string topic = c.topic.empty() || c.topic[0] == '/' ? c.topic : "/" + c.topic;
       const std::string type = full_type_name(c.schema_name);
@@ -310,14 +343,18 @@ class FoxgloveServer : public runtime::Node {
   }
 
   void handle(ClientId id, const fg::ClientUnadvertise& m) {
-    auto& client = clients_[id];
+    auto found = clients_.find(id);
+    if (found == clients_.end()) return;  // closed while this waited
+    auto& client = found->second;
     for (const auto cid : m.channel_ids)
       if (client.publications.erase(cid) == 0)
         refuse(id, "unadvertise: no client channel " + std::to_string(cid), fg::StatusLevel::kWarning);
   }
 
   void handle(ClientId id, const fg::ClientMessageData& m) {
-    auto& client = clients_[id];
+    auto found = clients_.find(id);
+    if (found == clients_.end()) return;  // closed while this waited
+    auto& client = found->second;
     auto it = client.publications.find(m.channel_id);
     if (it == client.publications.end())
       return refuse(id, "message data on client channel " + std::to_string(m.channel_id) + ", never advertised");
@@ -332,12 +369,16 @@ class FoxgloveServer : public runtime::Node {
     auto fail = [&](const std::string& why) {
       ws_->send(id, text(fg::service_call_failure_json(m.service_id, m.call_id, why)));
     };
-    if (!has("services")) return fail("this server does not offer services");
+    if (!has(fg::capability::kServices)) return fail("this server does not offer services");
     auto it = services_.find(m.service_id);
     if (it == services_.end()) return fail("no service " + std::to_string(m.service_id));
     if (m.encoding != "cdr") return fail("encoding '" + std::string(m.encoding) + "': this server takes cdr");
     ServiceEntry& s = it->second;
-    if (!s.client) s.client = create_serialized_client(s.service.name, s.request_dds, s.response_dds);
+    try {
+      if (!s.client) s.client = create_serialized_client(s.service.name, s.request_dds, s.response_dds);
+    } catch (const std::exception& e) {
+      return fail(s.service.name + ": " + e.what());
+    }
     runtime::SerializedMessage request;
     request.data.assign(m.payload.begin(), m.payload.end());
     const std::uint32_t service_id = m.service_id, call_id = m.call_id;
@@ -345,7 +386,8 @@ class FoxgloveServer : public runtime::Node {
       s.client->async_send_request(
           request, std::chrono::duration<double>(params_.service_timeout),
           [this, id, service_id, call_id](runtime::SerializedClient::Result&& r) {
-            if (!r.ok()) {
+            if (r.ok() && r.response.data.empty()) r.message = "the reply could not be serialized";
+            if (!r.ok() || r.response.data.empty()) {
               ws_->send(id, text(fg::service_call_failure_json(service_id, call_id, r.message)));
               return;
             }
@@ -359,16 +401,16 @@ class FoxgloveServer : public runtime::Node {
   }
 
   void handle(ClientId id, const fg::GetParameters& m) {
-    if (!has("parameters")) return refuse(id, "getParameters: this server does not offer parameters");
+    if (!has(fg::capability::kParameters)) return refuse(id, "getParameters: this server does not offer parameters");
     read_parameters(id, m.names, m.id);
   }
 
+  // Not taken (set them with ros2 param set, or a node's set_parameters
+  // service here); the reply is what they are, so a panel shows the truth.
   void handle(ClientId id, const fg::SetParameters& m) {
-    refuse(
-        id,
-        "setParameters: parameters are read-only through this server (use ros2 param set)" +
-            std::string(m.names.empty() ? "" : "; not set: " + m.names.front() + (m.names.size() > 1 ? ", ..." : "")),
-        fg::StatusLevel::kWarning);
+    refuse(id, "setParameters: not taken by this server (use ros2 param set, or the node's set_parameters service)",
+           fg::StatusLevel::kWarning);
+    if (has(fg::capability::kParameters)) read_parameters(id, m.names, m.id);
   }
 
   void handle(ClientId id, const fg::Unsupported& m) {
@@ -397,12 +439,18 @@ class FoxgloveServer : public runtime::Node {
     for (const auto& [client, sub] : it->second.subscribers)
       ws_->send(client, {fg::message_data_frame(sub, static_cast<std::uint64_t>(std::max<std::int64_t>(0, receive_ns)),
                                                 payload),
-                         true, true});
+                         true, true, subscription_tag(sub)});
   }
+
+  // Frames of a subscription carry its tag, so that none still queued goes
+  // out after it ended (the client may reuse the id for another channel).
+  static std::uint64_t subscription_tag(std::uint32_t sub) { return std::uint64_t{sub} + 1; }
 
   void drop_subscriber(std::uint32_t channel_id, ClientId id) {
     auto it = channels_.find(channel_id);
     if (it == channels_.end()) return;
+    if (auto sub = it->second.subscribers.find(id); sub != it->second.subscribers.end())
+      ws_->drop_queued(id, subscription_tag(sub->second));
     it->second.subscribers.erase(id);
     if (it->second.subscribers.empty()) it->second.reader.reset();
   }
@@ -419,41 +467,38 @@ class FoxgloveServer : public runtime::Node {
     const runtime::TopicGraphSnapshot snap = graph.snapshot();
     graph_version_ = snap.version;
 
-    struct Offer {
-      std::string ros_type, dds_type;
-      bool types_agree = true, all_reliable = true, all_transient_local = true;
-    };
-    std::map<std::string, Offer> topics, services;
-    for (const auto& e : snap.endpoints) {
-      if (!params_.include_hidden && hidden(e.name)) continue;
-      if (e.kind == runtime::DiscoveredEndpoint::Kind::Topic && e.writer) {
-        auto [it, fresh] = topics.try_emplace(e.name, Offer{e.ros_type, e.dds_type});
-        Offer& o = it->second;
-        if (!fresh && o.dds_type != e.dds_type) o.types_agree = false;
-        o.all_reliable = o.all_reliable && e.reliable;
-        o.all_transient_local = o.all_transient_local && e.transient_local;
-      } else if (e.kind == runtime::DiscoveredEndpoint::Kind::Request && !e.writer) {
-        services.try_emplace(e.name, Offer{e.ros_type, e.dds_type});  // the server's request reader
-      }
+    refresh_topics(runtime::topic_offers(snap, params_.include_hidden));
+    const auto all_services = runtime::service_offers(snap, true);
+    if (has(fg::capability::kServices)) refresh_services(runtime::service_offers(snap, params_.include_hidden));
+    parameter_servers_.clear();
+    for (const auto& [name, type] : all_services)
+      if (type == "rcl_interfaces/srv/GetParameters" && runtime::has_suffix(name, "/get_parameters"))
+        parameter_servers_.insert(name.substr(0, name.size() - std::string("/get_parameters").size()));
+    // Clients of nodes gone, once no read waits on them; service clients of services gone, once their calls ended.
+    for (auto it = parameter_nodes_.begin(); it != parameter_nodes_.end();) {
+      const bool idle = it->second.list->pending_requests() == 0 && it->second.get->pending_requests() == 0;
+      it = parameter_servers_.count(it->first) == 0 && idle ? parameter_nodes_.erase(it) : std::next(it);
     }
-    refresh_topics(topics);
-    if (has("services")) refresh_services(services);
+    retired_clients_.erase(std::remove_if(retired_clients_.begin(), retired_clients_.end(),
+                                          [](const auto& c) { return c->pending_requests() == 0; }),
+                           retired_clients_.end());
   }
-
-  template <class Offers>
-  void refresh_topics(const Offers& topics) {
+  void refresh_topics(const std::map<std::string, runtime::TopicOffer>& topics) {
     std::vector<std::uint32_t> gone;
     for (auto it = channels_.begin(); it != channels_.end();) {
       const auto t = topics.find(it->second.channel.topic);
       if (t == topics.end() || !t->second.types_agree || t->second.dds_type != it->second.dds_type) {
         gone.push_back(it->first);
-        for (const auto& [client, sub] : it->second.subscribers) clients_[client].subscriptions.erase(sub);
+        for (const auto& [client, sub] : it->second.subscribers) {
+          if (auto c = clients_.find(client); c != clients_.end()) c->second.subscriptions.erase(sub);
+          ws_->drop_queued(client, subscription_tag(sub));
+        }
         channel_by_topic_.erase(it->second.channel.topic);
         it = channels_.erase(it);
         continue;
       }
       // A writer of another durability or reliability: read as the writers now allow.
-      const runtime::QoS qos = reader_qos(t->second.all_reliable, t->second.all_transient_local);
+      const runtime::QoS qos = runtime::QoS::matching(t->second.all_reliable(), t->second.all_transient_local());
       if (qos.reliability != it->second.qos.reliability || qos.durability != it->second.qos.durability) {
         it->second.qos = qos;
         if (it->second.reader) {
@@ -483,7 +528,7 @@ class FoxgloveServer : public runtime::Node {
       c.channel.schema_name = o.ros_type;
       c.channel.schema = schema;
       c.dds_type = o.dds_type;
-      c.qos = reader_qos(o.all_reliable, o.all_transient_local);
+      c.qos = runtime::QoS::matching(o.all_reliable(), o.all_transient_local());
       fresh.push_back(c.channel);
       channel_by_topic_[topic] = c.channel.id;
       channels_.emplace(c.channel.id, std::move(c));
@@ -491,12 +536,13 @@ class FoxgloveServer : public runtime::Node {
     if (!fresh.empty()) broadcast(fg::advertise_json(fresh));
   }
 
-  template <class Offers>
-  void refresh_services(const Offers& services) {
+  void refresh_services(const std::map<std::string, std::string>& services) {
     std::vector<std::uint32_t> gone;
     for (auto it = services_.begin(); it != services_.end();) {
       if (services.count(it->second.service.name) == 0) {
         gone.push_back(it->first);
+        // Its calls still end (server gone, or the timeout) and their callers are told.
+        if (it->second.client) retired_clients_.push_back(std::move(it->second.client));
         service_by_name_.erase(it->second.service.name);
         it = services_.erase(it);
       } else {
@@ -505,13 +551,8 @@ class FoxgloveServer : public runtime::Node {
     }
     if (!gone.empty()) broadcast(fg::unadvertise_services_json(gone));
     std::vector<fg::Service> fresh;
-    for (const auto& [name, o] : services) {
+    for (const auto& [name, type] : services) {
       if (service_by_name_.count(name) != 0 || !foxglove_server::matches_any(service_patterns_, name)) continue;
-      const std::string suffix = "_Request";
-      if (o.ros_type.size() <= suffix.size() ||
-          o.ros_type.compare(o.ros_type.size() - suffix.size(), suffix.size(), suffix) != 0)
-        continue;
-      const std::string type = o.ros_type.substr(0, o.ros_type.size() - suffix.size());
       const char* req = msgs::type_schema(type + "_Request");
       const char* res = msgs::type_schema(type + "_Response");
       if (req == nullptr || res == nullptr) continue;
@@ -530,16 +571,6 @@ class FoxgloveServer : public runtime::Node {
     if (!fresh.empty()) broadcast(fg::advertise_services_json(fresh));
   }
 
-  // As foxglove_bridge: reliable only when every writer is, transient local
-  // only when every writer is (a transient-local reader never matches a
-  // volatile writer), keep last 10.
-  static runtime::QoS reader_qos(bool reliable, bool transient_local) {
-    runtime::QoS q = runtime::QoS::default_profile();
-    if (!reliable) q.best_effort();
-    if (transient_local) q.transient_local();
-    return q;
-  }
-
   void warn_once(const std::string& key, const std::string& text) {
     if (warned_.insert(key).second) logger().warn(text);
   }
@@ -552,7 +583,8 @@ class FoxgloveServer : public runtime::Node {
     if (clients_.empty() || !time_differs()) return;
     const std::string frame =
         fg::time_frame(static_cast<std::uint64_t>(std::max<std::int64_t>(0, now().nanoseconds())));
-    for (const auto& [id, c] : clients_) ws_->send(id, {frame, true, true});
+    for (const auto& [id, c] : clients_)
+      if (c.time) ws_->send(id, {frame, true, true});
   }
 
   // One getParameters: the nodes asked of (all nodes with a get_parameters
@@ -570,11 +602,7 @@ class FoxgloveServer : public runtime::Node {
     auto read = std::make_shared<ParameterRead>(ParameterRead{client, id});
     std::map<std::string, std::vector<std::string>> by_node;  // node → parameter names (empty: all)
     if (names.empty()) {
-      for (const auto& [name, sid] : service_by_name_) {
-        const std::string suffix = "/get_parameters";
-        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-          by_node[name.substr(0, name.size() - suffix.size())];
-      }
+      for (const auto& node : parameter_servers_) by_node[node];
     } else {
       for (const auto& n : names) {
         const auto dot = n.find('.');
@@ -582,7 +610,13 @@ class FoxgloveServer : public runtime::Node {
           read->failures.push_back("'" + n + "' is not /node.parameter");
           continue;
         }
-        by_node[n.substr(0, dot)].push_back(n.substr(dot + 1));
+        // Only nodes the graph has: a name from a client never becomes an endpoint of its own.
+        const std::string node = n.substr(0, dot);
+        if (parameter_servers_.count(node) == 0) {
+          read->failures.push_back(n + ": no node " + node + " with a get_parameters service in the graph");
+          continue;
+        }
+        by_node[node].push_back(n.substr(dot + 1));
       }
     }
     read->waiting = by_node.size();
@@ -590,6 +624,8 @@ class FoxgloveServer : public runtime::Node {
     for (auto& [node, params] : by_node) read_node(read, node, std::move(params));
   }
 
+  // The clients of one node's parameter services, made at its first read
+  // (only for nodes in the graph, and dropped with them: refresh_graph).
   ParameterNode& parameter_node(const std::string& node) {
     auto& n = parameter_nodes_[node];
     if (!n.get) {
@@ -599,20 +635,28 @@ class FoxgloveServer : public runtime::Node {
     return n;
   }
 
-  void read_node(const std::shared_ptr<ParameterRead>& read, const std::string& node, std::vector<std::string> names) {
+  void read_node(const std::shared_ptr<ParameterRead>& read, const std::string& node, std::vector<std::string> names,
+                 bool listed = false) {
     const std::chrono::duration<double> timeout(params_.service_timeout);
+    ParameterNode* clients = nullptr;
+    try {
+      clients = &parameter_node(node);
+    } catch (const std::exception& e) {
+      return node_failed(read, node, e.what());
+    }
     if (names.empty()) {
+      if (listed) return node_failed(read, node, "");  // it has none: answered
       rcl_interfaces::srv::ListParameters::Request req;
       req.depth(0);
-      parameter_node(node).list->async_send_request(req, timeout, [this, read, node](auto&& r) {
+      clients->list->async_send_request(req, timeout, [this, read, node](auto&& r) {
         if (!r.ok()) return node_failed(read, node, r.message);
-        read_node(read, node, r.response.result().names());
+        read_node(read, node, r.response.result().names(), true);
       });
       return;
     }
     rcl_interfaces::srv::GetParameters::Request req;
     req.names(names);
-    parameter_node(node).get->async_send_request(req, timeout, [this, read, node, names](auto&& r) {
+    clients->get->async_send_request(req, timeout, [this, read, node, names](auto&& r) {
       if (!r.ok()) return node_failed(read, node, r.message);
       const auto& values = r.response.values();
       for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
@@ -621,8 +665,9 @@ class FoxgloveServer : public runtime::Node {
     });
   }
 
+  // One node done without values: `why` says what failed ("" when it has no parameters).
   void node_failed(const std::shared_ptr<ParameterRead>& read, const std::string& node, const std::string& why) {
-    read->failures.push_back(node + ": " + why);
+    if (!why.empty()) read->failures.push_back(node + ": " + why);
     if (--read->waiting == 0) finish_read(read);
   }
 
@@ -642,6 +687,9 @@ class FoxgloveServer : public runtime::Node {
   std::string session_id_;
   runtime::ThrottledLog refused_log_{std::chrono::seconds(5)};
   std::unique_ptr<foxglove_server::WebSocketServer> ws_;
+  static constexpr std::size_t kMaxBacklog = 1000;  // client messages waiting for the strand
+  std::mutex backlog_mutex_;                        // guards backlog_ (I/O thread and strand)
+  std::map<ClientId, std::size_t> backlog_;
   // On the strand:
   std::map<std::uint32_t, TopicChannel> channels_;
   std::map<std::string, std::uint32_t> channel_by_topic_;
@@ -649,6 +697,8 @@ class FoxgloveServer : public runtime::Node {
   std::map<std::string, std::uint32_t> service_by_name_;
   std::map<ClientId, ClientState> clients_;
   std::map<std::string, ParameterNode> parameter_nodes_;
+  std::set<std::string> parameter_servers_;  // nodes with a get_parameters service in the graph
+  std::vector<std::shared_ptr<runtime::SerializedClient>> retired_clients_;  // of services gone, calls pending
   std::set<std::string> warned_;
   std::uint64_t graph_version_ = ~std::uint64_t{0};
   std::uint32_t next_channel_id_ = 1, next_service_id_ = 1;

@@ -21,7 +21,7 @@ struct FoxgloveServerParams {
   std::vector<std::string> capabilities = {"clientPublish", "parameters", "services", "time"};
   bool include_hidden = false;       ///< offer topics and services with a '_'-prefixed part
   double graph_update_period = 0.5;  ///< [s] wall: how often the DDS graph is compared
-  double service_timeout = 5.0;      ///< [s] a service call or parameter read, before it fails
+  double service_timeout = 5.0;      ///< [s] node time: a service call or parameter read, before it fails
   double time_period = 0.1;          ///< [s] wall: Time messages, when node time is not wall time
 };
 
@@ -59,18 +59,25 @@ inline FoxgloveServerParams declare_foxglove_server_params(const runtime::Parame
   out.service_whitelist = p.declare("service_whitelist", out.service_whitelist, describe("regexes: services offered"));
   out.client_topic_whitelist = p.declare("client_topic_whitelist", out.client_topic_whitelist,
                                          describe("regexes: topics a client may publish on (clientPublish)"));
-  out.capabilities =
-      p.declare("capabilities", out.capabilities, describe("of clientPublish, parameters, services, time"));
-  for (const auto& c : out.capabilities)
-    if (c != "clientPublish" && c != "parameters" && c != "services" && c != "time")
+  out.capabilities = p.declare("capabilities", out.capabilities,
+                               describe("of clientPublish, parameters, services, time (foxglove_bridge's others are "
+                                        "taken and ignored: parametersSubscribe, connectionGraph, assets)"));
+  std::vector<std::string> offered;
+  for (const auto& c : out.capabilities) {
+    if (c == "clientPublish" || c == "parameters" || c == "services" || c == "time") {
+      offered.push_back(c);
+    } else if (c != "parametersSubscribe" && c != "connectionGraph" && c != "assets") {
       throw p.invalid("capabilities", "'" + c + "' is not one of: clientPublish, parameters, services, time");
+    }
+  }
+  out.capabilities = offered;
   out.include_hidden = p.declare("include_hidden", out.include_hidden,
                                  describe("offer topics and services with a '_'-prefixed part (/_action/...)"));
   out.graph_update_period = p.declare("graph_update_period", out.graph_update_period,
                                       describe("[s] wall: how often the DDS graph is compared").range(0.01, 60.0));
   out.service_timeout =
       p.declare("service_timeout", out.service_timeout,
-                describe("[s] a service call or parameter read, before it fails").range(0.01, 3600.0));
+                describe("[s] node time: a service call or parameter read, before it fails").range(0.01, 3600.0));
   out.time_period = p.declare("time_period", out.time_period,
                               describe("[s] wall: Time messages, when node time is not wall time").range(0.01, 10.0));
   return out;

@@ -27,6 +27,7 @@ struct WebSocketServer::Impl {
     Hdl hdl;
     foxglove::SendQueue queue;
     bool flush_scheduled = false;
+    bool closing = false;  // over its hard limit: a close is on its way, nothing more is queued
     std::chrono::milliseconds retry = kRetryMin;
     std::unique_ptr<asio::steady_timer> timer;
   };
@@ -163,7 +164,11 @@ struct WebSocketServer::Impl {
       foxglove::Frame f = *s.queue.pop();
       auto msg = con->get_message(f.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text, 0);
       msg->get_raw_payload().swap(f.bytes);
-      if (con->send(msg)) break;  // closing: what is left goes with the session
+      if (const auto error = con->send(msg)) {
+        if (error == websocketpp::error::make_error_code(websocketpp::error::invalid_state)) break;  // closing
+        warn("a frame for client " + std::to_string(id) + " was not sent: " + error.message());
+        continue;
+      }
       sent = true;
     }
     if (s.queue.empty()) {
@@ -207,7 +212,7 @@ void WebSocketServer::listen() {
   asio::error_code ec;
   const auto address = asio::ip::make_address(impl_->options.address, ec);
   const std::string where = impl_->options.address + ":" + std::to_string(impl_->options.port);
-  if (ec) throw std::runtime_error("address '" + impl_->options.address + "' is not an IP address: " + ec.message());
+  if (ec) throw BadAddress("'" + impl_->options.address + "' is not an IP address: " + ec.message());
   impl_->server.listen(asio::ip::tcp::endpoint(address, impl_->options.port), ec);
   if (ec) throw std::runtime_error("cannot listen on " + where + ": " + ec.message());
   impl_->server.start_accept(ec);
@@ -244,7 +249,9 @@ void WebSocketServer::send(ClientId client, foxglove::Frame frame) {
   auto it = impl_->sessions.find(client);
   if (it == impl_->sessions.end()) return;  // gone meanwhile
   Impl::Session& s = it->second;
+  if (s.closing) return;
   if (!s.queue.push(std::move(frame))) {
+    s.closing = true;
     const Hdl h = s.hdl;
     Impl* impl = impl_.get();
     asio::post(impl->io, [impl, h, client] {
@@ -258,6 +265,11 @@ void WebSocketServer::send(ClientId client, foxglove::Frame frame) {
   s.flush_scheduled = true;
   Impl* impl = impl_.get();
   asio::post(impl->io, [impl, client] { impl->flush(client); });
+}
+
+void WebSocketServer::drop_queued(ClientId client, std::uint64_t tag) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (auto it = impl_->sessions.find(client); it != impl_->sessions.end()) it->second.queue.drop_tagged(tag);
 }
 
 void WebSocketServer::close(ClientId client, const std::string& reason) {

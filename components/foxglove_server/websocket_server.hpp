@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@
 namespace alphanav::components::foxglove_server {
 
 using ClientId = std::uint64_t;
+
+/// listen(): `address` is not an IP address (the port may still be fine).
+class BadAddress : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct HttpResponse {
   int status = 200;
@@ -68,6 +75,8 @@ class WebSocketServer {
   /// Queues `frame` for `client` (any thread). A client that has stopped
   /// reading while its control frames pile up is closed.
   void send(ClientId client, foxglove::Frame frame);
+  /// Withdraws `client`'s queued frames tagged `tag` (any thread).
+  void drop_queued(ClientId client, std::uint64_t tag);
   /// Closes `client` with a reason (any thread).
   void close(ClientId client, const std::string& reason);
   std::size_t client_count() const;

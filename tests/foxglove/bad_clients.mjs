@@ -54,7 +54,7 @@ async function until(what, cond, seconds) {
 function client(protocols = ["foxglove.websocket.v1"]) {
   const ws = new WebSocket(url, protocols);
   ws.binaryType = "nodebuffer";
-  const c = { ws, open: false, closed: false, info: null, channels: new Map(), statuses: [], counts: new Map(), subs: new Map() };
+  const c = { ws, open: false, closed: false, info: null, channels: new Map(), statuses: [], parameterReplies: [], counts: new Map(), subs: new Map() };
   ws.on("open", () => (c.open = true));
   ws.on("close", () => (c.closed = true));
   ws.on("error", () => {});
@@ -64,6 +64,7 @@ function client(protocols = ["foxglove.websocket.v1"]) {
       if (m.op === "serverInfo") c.info = m;
       if (m.op === "advertise") for (const ch of m.channels) c.channels.set(ch.topic, ch);
       if (m.op === "status") c.statuses.push(m);
+      if (m.op === "parameterValues") c.parameterReplies.push(m);
       return;
     }
     if (data[0] === 1) {
@@ -149,6 +150,9 @@ const garbage = [
   JSON.stringify({ op: "unsubscribe", subscriptionIds: [424242] }),
   JSON.stringify({ op: "advertise", channels: [{ id: 1, topic: "/not_allowed", encoding: "cdr", schemaName: "std_msgs/msg/String" }] }),
   JSON.stringify({ op: "advertise", channels: [{ id: 2, topic: "/goal_pose", encoding: "json", schemaName: "geometry_msgs/msg/PoseStamped" }] }),
+  // Node names that are no node: not a valid name, and one the graph does not have.
+  JSON.stringify({ op: "getParameters", parameterNames: ["/{.x"], id: "bad1" }),
+  JSON.stringify({ op: "getParameters", parameterNames: ["/no_such_node.x", "noslash"], id: "bad2" }),
   "\u0000".repeat(10),
 ];
 for (const g of garbage) bad.ws.send(g);
@@ -156,9 +160,11 @@ bad.ws.send(Buffer.from([0x09, 1, 2, 3]));         // unknown binary opcode
 bad.ws.send(Buffer.from([0x01, 1]));               // short client message data
 bad.ws.send(Buffer.from([0x01, 7, 0, 0, 0, 1, 2])); // data on a channel never advertised
 bad.ws.send(Buffer.from([0x02, 1, 0, 0, 0, 1, 0, 0, 0, 0xff, 0, 0, 0])); // encoding length past the end
-const want = garbage.length + 4;  // one status for each
+const want = garbage.length + 4;  // one status for each (the getParameters: one each, beside their reply)
 await until(`${want} status replies`, () => bad.statuses.length >= want, 20);
 if (bad.closed) fail("the server closed a client for sending garbage");
+await until("the replies to getParameters of nodes that are none", () => ["bad1", "bad2"].every((id) => bad.parameterReplies.some((p) => p.id === id)), 20);
+for (const r of bad.parameterReplies) if (r.parameters.length) fail(`getParameters ${r.id} of no node gave values: ${JSON.stringify(r)}`);
 bad.subscribe("/tf", 5);
 await until("/tf on the client that sent garbage", () => bad.count("/tf") > 0, 20);
 ok(`garbage and wrong ops: ${bad.statuses.length} status replies, e.g. "${bad.statuses[3].message}"; the connection still works`);

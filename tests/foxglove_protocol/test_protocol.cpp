@@ -160,3 +160,10 @@ TEST_CASE("the client binary messages are read and short or unknown ones refused
                     Catch::Contains("encoding length 1000"));
   CHECK_THROWS_WITH(parse_client_binary(std::string("\x09", 1)), Catch::Contains("unknown binary opcode 9"));
 }
+
+TEST_CASE("text messages are valid UTF-8 whatever bytes a string held") {
+  const auto j = status_json(StatusLevel::kInfo, "caf\xc3\xa9 \xff\xfe end \xe2\x82");
+  CHECK_THAT(j, Catch::Contains("caf\xc3\xa9"));  // well-formed: kept
+  CHECK_THAT(j, Catch::Contains("\xef\xbf\xbd\xef\xbf\xbd end \xef\xbf\xbd\xef\xbf\xbd"));
+  CHECK(alphanav::json::parse_json(j).at("message").as_string().find('\xff') == std::string::npos);
+}

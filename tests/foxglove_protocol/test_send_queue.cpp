@@ -58,3 +58,17 @@ TEST_CASE("control messages past the hard limit mean the client does not read") 
   CHECK(pushed > q.hard_limit());
   CHECK(pushed <= q.hard_limit() + 1000);
 }
+
+TEST_CASE("a subscription that ended takes its queued frames along") {
+  SendQueue q(10000);
+  REQUIRE(q.push({"a1", true, true, 1}));
+  REQUIRE(q.push({"b1", true, true, 2}));
+  REQUIRE(q.push({"C", false, false, 0}));
+  REQUIRE(q.push({"a2", true, true, 1}));
+  q.drop_tagged(1);
+  std::string order;
+  while (auto f = q.pop()) order += f->bytes;
+  CHECK(order == "b1C");
+  CHECK(q.dropped() == 0);
+  CHECK(q.bytes() == 0);
+}

@@ -121,6 +121,15 @@ TEST_CASE("serialized endpoints of our types share one participant with typed on
   node.stop();
 }
 
+TEST_CASE("a serialized reader made first keeps the raw bytes and a typed endpoint after it is refused") {
+  Node node({"raw_first", "/", {}, {}, std::make_shared<Context>()});
+  auto sub = node.create_serialized_subscription("/raw_first_a", "std_msgs::msg::dds_::String_", QoS::default_profile(),
+                                                 [](const SerializedMessage&, const MessageInfo&, std::int64_t) {});
+  CHECK_THROWS_WITH(node.create_publisher<std_msgs::msg::String>("/raw_first_b", QoS::default_profile()),
+                    Catch::Contains("std_msgs::msg::dds_::String_") && Catch::Contains("(serialized)") &&
+                        Catch::Contains("/raw_first_b"));
+}
+
 TEST_CASE("a serialized endpoint of a type we do not have carries the bytes as they are") {
   Node node({"raw_node", "/", {}, {}, std::make_shared<Context>()});
   std::mutex m;

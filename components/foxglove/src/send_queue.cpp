@@ -30,6 +30,19 @@ bool SendQueue::push(Frame frame) {
   return fixed_bytes_ <= hard_limit();
 }
 
+void SendQueue::drop_tagged(std::uint64_t tag) {
+  if (tag == 0) return;
+  for (auto it = frames_.begin(); it != frames_.end();) {
+    if (it->tag != tag) {
+      ++it;
+      continue;
+    }
+    bytes_ -= it->bytes.size();
+    if (!it->droppable) fixed_bytes_ -= it->bytes.size();
+    it = frames_.erase(it);
+  }
+}
+
 std::optional<Frame> SendQueue::pop() {
   if (frames_.empty()) return std::nullopt;
   Frame f = std::move(frames_.front());

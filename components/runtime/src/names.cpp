@@ -150,6 +150,10 @@ std::string ros_type_name(std::string_view dds_type) {
   return ns + "/" + std::string(tail.substr(0, tail.size() - 1));
 }
 
+bool has_suffix(std::string_view s, std::string_view tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 std::string node_logger_name(const std::string& ns, const std::string& name) {
   std::string out;
   for (const char c : ns.size() > 1 ? ns.substr(1) : std::string()) out += c == '/' ? '.' : c;

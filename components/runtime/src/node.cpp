@@ -11,6 +11,11 @@
 
 namespace alphanav::runtime {
 
+NodeOptions with_own_context(NodeOptions options) {
+  options.context = std::make_shared<Context>(options.context ? options.context->options() : ContextOptions{});
+  return options;
+}
+
 namespace {
 struct ShutdownState {
   std::mutex mutex;

@@ -6,8 +6,9 @@ namespace alphanav::runtime {
 
 SerializedClient::SerializedClient(EndpointOwner owner, std::string service_fqn, const std::string& request_dds_type,
                                    const std::string& response_dds_type)
-    : SerializedClient(std::move(owner), std::move(service_fqn), SerializedCodec(request_dds_type),
-                       SerializedCodec(response_dds_type)) {}
+    : SerializedClient(std::move(owner), std::move(service_fqn),
+                       SerializedCodec(request_dds_type, SerializedCodec::Use::kTyped, nullptr),
+                       SerializedCodec(response_dds_type, SerializedCodec::Use::kTyped, nullptr)) {}
 
 SerializedClient::SerializedClient(EndpointOwner owner, std::string service_fqn, SerializedCodec request,
                                    SerializedCodec response)

@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+
 #include "alphanav/msgs/type_registry.hpp"
 
 namespace alphanav::runtime {
@@ -46,7 +48,15 @@ bool SerializedType::getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, 
   return false;  // ROS 2 types are unkeyed
 }
 
-SerializedCodec::SerializedCodec(const std::string& dds_type_name) {
+SerializedCodec::SerializedCodec(const std::string& dds_type_name, Use use,
+                                 const eprosima::fastdds::dds::DomainParticipant* participant) {
+  if (use == Use::kRawBytes && participant != nullptr) {
+    const auto registered = participant->find_type(dds_type_name);
+    if (registered.empty() || dynamic_cast<SerializedType*>(registered.get()) != nullptr) {
+      type_ = eprosima::fastdds::dds::TypeSupport(new SerializedType(dds_type_name));
+      return;
+    }
+  }
   if (auto t = msgs::make_type_support(dds_type_name)) {
     type_ = eprosima::fastdds::dds::TypeSupport(t.release());
     typed_ = true;

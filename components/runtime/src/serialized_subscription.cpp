@@ -1,13 +1,16 @@
 #include "alphanav/runtime/serialized_subscription.hpp"
 
 #include "alphanav/runtime/clock.hpp"
+#include "alphanav/runtime/context.hpp"
 
 namespace alphanav::runtime {
 
 SerializedSubscription::SerializedSubscription(EndpointOwner owner, std::string topic_fqn,
                                                const std::string& dds_type_name, const QoS& qos, Callback callback)
-    : SerializedSubscription(std::move(owner), std::move(topic_fqn), SerializedCodec(dds_type_name), qos,
-                             std::move(callback)) {}
+    : SerializedSubscription(
+          owner, std::move(topic_fqn),
+          SerializedCodec(dds_type_name, SerializedCodec::Use::kRawBytes, owner.context->participant()), qos,
+          std::move(callback)) {}
 
 SerializedSubscription::SerializedSubscription(EndpointOwner owner, std::string topic_fqn, SerializedCodec codec,
                                                const QoS& qos, Callback callback)

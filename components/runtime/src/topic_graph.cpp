@@ -4,16 +4,14 @@
 #include <fastdds/rtps/reader/ReaderDiscoveryInfo.h>
 #include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
+#include <algorithm>
+
 #include "alphanav/runtime/names.hpp"
 
 namespace alphanav::runtime {
 namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 Gid participant_of(const rtps::GUID_t& guid) {
   rtps::GUID_t p = guid;
@@ -29,10 +27,10 @@ bool parse_dds_topic(const std::string& dds_topic, DiscoveredEndpoint::Kind& kin
   std::string rest = dds_topic.substr(2);  // "/a/b…", the leading '/' kept
   if (prefix == "rt") {
     kind = DiscoveredEndpoint::Kind::Topic;
-  } else if (prefix == "rq" && ends_with(rest, "Request") && rest.size() > 8) {
+  } else if (prefix == "rq" && has_suffix(rest, "Request") && rest.size() > 8) {
     kind = DiscoveredEndpoint::Kind::Request;
     rest.resize(rest.size() - 7);
-  } else if (prefix == "rr" && ends_with(rest, "Reply") && rest.size() > 6) {
+  } else if (prefix == "rr" && has_suffix(rest, "Reply") && rest.size() > 6) {
     kind = DiscoveredEndpoint::Kind::Reply;
     rest.resize(rest.size() - 5);
   } else {
@@ -40,6 +38,49 @@ bool parse_dds_topic(const std::string& dds_topic, DiscoveredEndpoint::Kind& kin
   }
   ros_name = std::move(rest);
   return true;
+}
+
+bool TopicOffer::all_reliable() const {
+  return std::all_of(reliable.begin(), reliable.end(), [](bool b) { return b; });
+}
+
+bool TopicOffer::all_transient_local() const {
+  return std::all_of(transient_local.begin(), transient_local.end(), [](bool b) { return b; });
+}
+
+bool is_hidden_name(const std::string& name) {
+  return name.find("/_") != std::string::npos;
+}
+
+std::map<std::string, TopicOffer> topic_offers(const TopicGraphSnapshot& snapshot, bool include_hidden) {
+  std::map<std::string, TopicOffer> out;
+  for (const auto& e : snapshot.endpoints) {
+    if (e.kind != DiscoveredEndpoint::Kind::Topic || !e.writer) continue;
+    if (!include_hidden && is_hidden_name(e.name)) continue;
+    auto [it, fresh] = out.try_emplace(e.name);
+    TopicOffer& o = it->second;
+    if (fresh) {
+      o.ros_type = e.ros_type;
+      o.dds_type = e.dds_type;
+    } else if (o.dds_type != e.dds_type) {
+      o.types_agree = false;
+    }
+    o.reliable.push_back(e.reliable);
+    o.transient_local.push_back(e.transient_local);
+  }
+  return out;
+}
+
+std::map<std::string, std::string> service_offers(const TopicGraphSnapshot& snapshot, bool include_hidden) {
+  const std::string suffix = "_Request";
+  std::map<std::string, std::string> out;
+  for (const auto& e : snapshot.endpoints) {
+    if (e.kind != DiscoveredEndpoint::Kind::Request || e.writer) continue;  // the server's request reader
+    if (!include_hidden && is_hidden_name(e.name)) continue;
+    if (e.ros_type.size() <= suffix.size() || !has_suffix(e.ros_type, suffix)) continue;
+    out.try_emplace(e.name, e.ros_type.substr(0, e.ros_type.size() - suffix.size()));
+  }
+  return out;
 }
 
 std::uint64_t TopicGraph::version() const {
@@ -75,28 +116,30 @@ void TopicGraph::update(bool present, DiscoveredEndpoint endpoint, const std::st
   ++version_;
 }
 
-void TopicGraph::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
-  using S = rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+namespace {
+// A writer's or reader's announcement as an endpoint (WriterProxyData and
+// ReaderProxyData have the same accessors).
+template <class ProxyData>
+DiscoveredEndpoint endpoint_of(const ProxyData& d, bool writer) {
   DiscoveredEndpoint e;
-  e.gid = to_gid(info.info.guid());
-  e.participant = participant_of(info.info.guid());
-  e.dds_type = info.info.typeName().to_string();
-  e.writer = true;
-  e.reliable = info.info.m_qos.m_reliability.kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
-  e.transient_local = info.info.m_qos.m_durability.kind != eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS;
-  update(info.status != S::REMOVED_WRITER, std::move(e), info.info.topicName().to_string());
+  e.gid = to_gid(d.guid());
+  e.participant = participant_of(d.guid());
+  e.dds_type = d.typeName().to_string();
+  e.writer = writer;
+  e.reliable = d.m_qos.m_reliability.kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
+  e.transient_local = d.m_qos.m_durability.kind != eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS;
+  return e;
+}
+}  // namespace
+
+void TopicGraph::on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) {
+  update(info.status != rtps::WriterDiscoveryInfo::REMOVED_WRITER, endpoint_of(info.info, true),
+         info.info.topicName().to_string());
 }
 
 void TopicGraph::on_subscriber_discovery(eprosima::fastdds::dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) {
-  using S = rtps::ReaderDiscoveryInfo::DISCOVERY_STATUS;
-  DiscoveredEndpoint e;
-  e.gid = to_gid(info.info.guid());
-  e.participant = participant_of(info.info.guid());
-  e.dds_type = info.info.typeName().to_string();
-  e.writer = false;
-  e.reliable = info.info.m_qos.m_reliability.kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
-  e.transient_local = info.info.m_qos.m_durability.kind != eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS;
-  update(info.status != S::REMOVED_READER, std::move(e), info.info.topicName().to_string());
+  update(info.status != rtps::ReaderDiscoveryInfo::REMOVED_READER, endpoint_of(info.info, false),
+         info.info.topicName().to_string());
 }
 
 void TopicGraph::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,

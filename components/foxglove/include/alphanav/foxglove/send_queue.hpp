@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@ struct Frame {
   std::string bytes;
   bool binary = false;
   bool droppable = false;  ///< message data: may give way to newer frames
+  std::uint64_t tag = 0;   ///< who it is for (a subscription): drop_tagged() withdraws them; 0: none
 };
 
 class SendQueue {
@@ -29,6 +31,8 @@ class SendQueue {
   /// client does not read and must be closed.
   bool push(Frame frame);
   std::optional<Frame> pop();
+  /// Withdraws every queued frame tagged `tag` (a subscription that ended). Not counted as dropped.
+  void drop_tagged(std::uint64_t tag);
   bool empty() const { return frames_.empty(); }
   std::size_t bytes() const { return bytes_; }
   /// Message data frames dropped so far.

@@ -85,21 +85,52 @@ class JsonWriter {
       first_.back() = false;
     }
   }
+  // Escapes as RFC 8259 asks, and writes valid UTF-8 only: a byte that does
+  // not start a well-formed sequence becomes U+FFFD (a WebSocket text frame
+  // with invalid UTF-8 is refused by the peer; a file name or a parameter may hold any bytes).
   void string_literal(const std::string& s) {
     out_ << '"';
-    for (const char ch : s) {
-      const auto c = static_cast<unsigned char>(ch);
+    for (std::size_t i = 0; i < s.size();) {
+      const auto c = static_cast<unsigned char>(s[i]);
       if (c == '"' || c == '\\') {
-        out_ << '\\' << ch;
+        out_ << '\\' << s[i++];
       } else if (c < 0x20) {
         char buf[8];
         std::snprintf(buf, sizeof buf, "\\u%04x", c);
         out_ << buf;
+        ++i;
+      } else if (c < 0x80) {
+        out_ << s[i++];
       } else {
-        out_ << ch;
+        const std::size_t n = utf8_sequence_length(s, i);
+        if (n == 0) {
+          out_ << "\xEF\xBF\xBD";  // U+FFFD
+          ++i;
+        } else {
+          out_.write(s.data() + i, static_cast<std::streamsize>(n));
+          i += n;
+        }
       }
     }
     out_ << '"';
+  }
+  // The length of the well-formed UTF-8 sequence at s[i] (2..4), or 0.
+  static std::size_t utf8_sequence_length(const std::string& s, std::size_t i) {
+    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+    const auto cont = [&](std::size_t k) { return i + k < s.size() && (b(k) & 0xC0) == 0x80; };
+    const unsigned char c = b(0);
+    if (c >= 0xC2 && c <= 0xDF) return cont(1) ? 2 : 0;
+    if (c >= 0xE0 && c <= 0xEF) {
+      if (!cont(1) || !cont(2)) return 0;
+      if ((c == 0xE0 && b(1) < 0xA0) || (c == 0xED && b(1) > 0x9F)) return 0;  // overlong, surrogate
+      return 3;
+    }
+    if (c >= 0xF0 && c <= 0xF4) {
+      if (!cont(1) || !cont(2) || !cont(3)) return 0;
+      if ((c == 0xF0 && b(1) < 0x90) || (c == 0xF4 && b(1) > 0x8F)) return 0;  // overlong, past U+10FFFF
+      return 4;
+    }
+    return 0;
   }
   std::ostream& out_;
   std::vector<bool> first_;

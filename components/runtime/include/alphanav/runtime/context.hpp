@@ -51,6 +51,8 @@ class Context {
   /// Every participant's nodes and their writers, as announced on ros_discovery_info.
   const GraphCache& graph_cache() const { return *graph_cache_; }
   const DiscoveryOptions& discovery() const { return options_.discovery; }
+  /// What it was made with: another context like it (a bridge's own) takes these.
+  const ContextOptions& options() const { return options_; }
   /// The topics and services the other participants announced.
   const TopicGraph& topic_graph() const { return *topic_graph_; }
 

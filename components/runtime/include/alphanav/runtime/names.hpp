@@ -40,6 +40,9 @@ std::string dds_type_name(std::string_view ros_type);
 /// Inverse of dds_type_name; returns the input unchanged when it is not mangled.
 std::string ros_type_name(std::string_view dds_type);
 
+/// True when `s` ends with `tail` ("/planner/get_parameters", "/get_parameters").
+bool has_suffix(std::string_view s, std::string_view tail);
+
 /// A node's logger name as rclcpp makes it: the namespace without its leading
 /// '/', '/' as '.', then the name ("/nav/planner_server" → "nav.planner_server").
 std::string node_logger_name(const std::string& ns, const std::string& name);

@@ -256,6 +256,11 @@ class Node {
   std::vector<std::weak_ptr<ClientBase>> clients_;
 };
 
+/// `options` with a Context of its own, made like the given one (discovery,
+/// enclave): for a node that reads every topic (a bridge, a recorder), whose
+/// matching the other nodes of its process should not share.
+NodeOptions with_own_context(NodeOptions options);
+
 /// Process-wide shutdown request (signals, a callback's uncaught exception, or
 /// a component that finished its job). The container waits on it.
 void request_shutdown(const std::string& reason, int exit_code = 0);

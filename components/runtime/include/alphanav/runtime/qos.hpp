@@ -52,6 +52,17 @@ struct QoS {
   /// /parameter_events as rmw_qos_profile_parameter_events: reliable, volatile, keep last 1000.
   static QoS parameter_events() { return {Reliability::Reliable, Durability::Volatile, History::KeepLast, 1000}; }
 
+  /// A reader that matches every writer of a topic (foxglove_bridge's and
+  /// rosbag2's rule): reliable only when every writer is, transient local
+  /// only when every writer is (such a reader never matches a volatile
+  /// writer), keep last 10.
+  static QoS matching(bool all_writers_reliable, bool all_writers_transient_local) {
+    QoS q;
+    if (!all_writers_reliable) q.reliability = Reliability::BestEffort;
+    if (all_writers_transient_local) q.durability = Durability::TransientLocal;
+    return q;
+  }
+
   QoS& keep_last(std::size_t d) {
     history = History::KeepLast;
     depth = d;

@@ -16,6 +16,10 @@
 #include <string>
 #include <vector>
 
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+}
+
 namespace alphanav::runtime {
 
 struct SerializedMessage {
@@ -36,11 +40,17 @@ class SerializedType : public eprosima::fastdds::dds::TopicDataType {
 };
 
 /// How a serialized endpoint of one DDS type name keeps its samples: the
-/// typed support when we have it (samples converted to and from bytes),
-/// SerializedType otherwise (samples are the bytes).
+/// typed support (samples converted to and from bytes), or SerializedType
+/// (samples are the bytes).
 class SerializedCodec {
  public:
-  explicit SerializedCodec(const std::string& dds_type_name);
+  enum class Use {
+    kTyped,     ///< the typed support whenever we have the type: bytes are checked (writers)
+    kRawBytes,  ///< the bytes as they travel unless `participant` has the typed support registered
+                ///< already (readers: no decode and re-encode; a typed endpoint made later refuses)
+  };
+  SerializedCodec(const std::string& dds_type_name, Use use,
+                  const eprosima::fastdds::dds::DomainParticipant* participant);
   const eprosima::fastdds::dds::TypeSupport& type() const { return type_; }
   /// True when the type is one of ours (typed support).
   bool typed() const { return typed_; }

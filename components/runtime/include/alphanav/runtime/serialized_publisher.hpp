@@ -17,7 +17,8 @@ namespace alphanav::runtime {
 class SerializedPublisher : public PublisherBase {
  public:
   SerializedPublisher(EndpointOwner owner, std::string topic_fqn, const std::string& dds_type_name, const QoS& qos)
-      : SerializedPublisher(std::move(owner), std::move(topic_fqn), SerializedCodec(dds_type_name), qos) {}
+      : SerializedPublisher(std::move(owner), std::move(topic_fqn),
+                            SerializedCodec(dds_type_name, SerializedCodec::Use::kTyped, nullptr), qos) {}
   /// False when the bytes are not a message of the type (too short, or not
   /// its CDR) or DDS did not take them. From one thread at a time.
   bool publish(const SerializedMessage& message);

@@ -4,8 +4,10 @@
 // types it does not compile in. The bytes are the CDR payload as it came,
 // its 4-byte encapsulation header first.
 //
-// For a type of our IDL it reads with the typed support (serialized_message.hpp),
-// so it shares a participant with typed endpoints of that type.
+// It reads the bytes as they travel (no decode, no re-encode) unless its
+// participant has the typed support of that type registered already; then it
+// reads typed samples and serializes them (serialized_message.hpp). A typed
+// endpoint of the type made after it in the same participant is refused.
 #pragma once
 
 #include <cstdint>

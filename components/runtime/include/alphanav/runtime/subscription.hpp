@@ -23,7 +23,8 @@ namespace alphanav::runtime {
 
 /// What came with a sample besides the message (rclcpp's MessageInfo).
 struct MessageInfo {
-  Gid publisher{};  ///< the writer that sent it
+  Gid publisher{};             ///< the writer that sent it
+  std::int64_t source_ns = 0;  ///< [ns] when the writer wrote it (DDS source timestamp; 0 if none)
 };
 
 class SubscriptionBase : public std::enable_shared_from_this<SubscriptionBase>,
@@ -55,6 +56,7 @@ class SubscriptionBase : public std::enable_shared_from_this<SubscriptionBase>,
       if (!info.valid_data) continue;
       MessageInfo mi;
       mi.publisher = to_gid(info.sample_identity.writer_guid());
+      mi.source_ns = info.source_timestamp.to_ns();
       deliver(mi);
     }
     return taken;

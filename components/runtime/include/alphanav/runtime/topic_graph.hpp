@@ -63,6 +63,23 @@ class TopicGraph : public eprosima::fastdds::dds::DomainParticipantListener {
   std::map<Gid, DiscoveredEndpoint> endpoints_;
 };
 
+/// One topic as the graph's writers offer it: what a bridge or a recorder
+/// subscribes with.
+struct TopicOffer {
+  std::string ros_type, dds_type;               ///< of the first writer seen
+  bool types_agree = true;                      ///< false: writers of several types (nobody can read them all)
+  std::vector<bool> reliable, transient_local;  ///< each writer's (as rosbag2 records them)
+  bool all_reliable() const;
+  bool all_transient_local() const;
+};
+
+/// The topics with at least one writer ("/_…" hidden ones only when asked).
+std::map<std::string, TopicOffer> topic_offers(const TopicGraphSnapshot& snapshot, bool include_hidden);
+/// The services: request readers' name → type ("nav_msgs/srv/GetPlan").
+std::map<std::string, std::string> service_offers(const TopicGraphSnapshot& snapshot, bool include_hidden);
+/// True for a name with a part starting with '_' ("/planner/_action/status"): ROS 2's hidden names.
+bool is_hidden_name(const std::string& name);
+
 /// Splits a DDS topic name as rmw_fastrtps names them: "rt/a" → {Topic, "/a"},
 /// "rq/a/bRequest" → {Request, "/a/b"}, "rr/a/bReply" → {Reply, "/a/b"}.
 /// False for names that are not ROS topics (DDS' own, ros_discovery_info).
