@@ -10,6 +10,8 @@ target_include_directories(alphanav_json PUBLIC json/include)
 target_link_libraries(alphanav_json PRIVATE alphanav_warnings)
 
 add_subdirectory(foxglove)
+add_subdirectory(mcap)
+add_subdirectory(bag)
 add_subdirectory(foxglove_server)
 
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.

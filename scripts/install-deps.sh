@@ -16,6 +16,7 @@ packages=(
   stress-ng                                    # CPU hog: the tests must pass on a loaded machine too
   libwebsocketpp-dev libasio-dev               # the Foxglove WebSocket server (as foxglove_bridge)
   chromium                                     # the live-view page's test, in a real (headless) browser
+  libzstd-dev liblz4-dev                       # MCAP bags: zstd and lz4 chunks
 )
 # Node runs the independent Foxglove clients (tests/foxglove); where a node is
 # installed already (NodeSource, nvm) its npm comes with it.

@@ -43,6 +43,7 @@ endfunction()
 # --- backbone -----------------------------------------------------------------
 alphanav_add_catch_test(test_type_hash SOURCES runtime/test_type_hash.cpp LIBS alphanav_msgs)
 alphanav_add_catch_test(test_json_value SOURCES json/test_json_value.cpp LIBS alphanav_json)
+alphanav_add_catch_test(test_mcap SOURCES mcap/test_mcap.cpp LIBS alphanav_mcap)
 alphanav_add_catch_test(test_foxglove_protocol
   SOURCES foxglove_protocol/test_protocol.cpp foxglove_protocol/test_send_queue.cpp LIBS alphanav_foxglove)
 alphanav_add_catch_test(test_runtime_config
