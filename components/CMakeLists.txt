@@ -28,6 +28,8 @@ set(ALPHANAV_COMPONENTS
   navigator
   run_recorder
   foxglove_server
+  recorder
+  player
 )
 set(component_sources "")
 foreach(c IN LISTS ALPHANAV_COMPONENTS)
@@ -48,7 +50,7 @@ target_include_directories(alphanav_path_follower PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(alphanav_path_follower PRIVATE alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json alphanav_foxglove_transport PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json alphanav_foxglove_transport alphanav_bag PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

@@ -43,6 +43,11 @@ components:
   - type: run_recorder
     parameters:
       - {world_yaml: $(dirname)/worlds/room.yaml, output_dir: .}
+  # The run as a ROS 2 bag (MCAP, rosbag2's layout), in --output's folder or here:
+  # `alphanav bag info rosbag2_…`, Foxglove opens the .mcap, `alphanav play` replays it.
+  - type: recorder
+    parameters:
+      - {all_topics: true, output_dir: .}
   # Watch it live: Foxglove/Lichtblick "Open connection" ws://127.0.0.1:8765,
   # or a browser at http://127.0.0.1:8765/ (click to send a goal; run with
   # --params-file params/keep_running.params.yaml so that the run outlives the first goal).

@@ -161,6 +161,7 @@ foreach(t npm_client page bad_clients)
   alphanav_script_test(foxglove_${t} 240 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_${t}.sh $<TARGET_FILE:alphanav>)
   set_tests_properties(foxglove_${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+alphanav_script_test(bags 300 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bags.sh $<TARGET_FILE:alphanav> $<TARGET_FILE:dds_probe>)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)
 
 # --- hostile input (tests/hostile) -------------------------------------------------

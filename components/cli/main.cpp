@@ -41,6 +41,17 @@ const CommandHelp kCommands[] = {
                   [--max-wheel-speed V] [--wheel-separation L] [--min-duty D] [--trim-left T] [--trim-right T]
                   drive a step pattern and print what to measure to fit the motor calibration
 )"},
+    {"record", R"(  record -o DIR (--topics T... | --all) [--compression none|zstd|lz4] [--duration S] [--chunk-size B]
+                  ros2 bag record: the graph's topics into the bag folder DIR (rosbag2's
+                  MCAP layout with metadata.yaml), until SIGINT/SIGTERM or S seconds
+)"},
+    {"play", R"(  play BAG [--rate R] [--start-offset S] [--loop] [--topics T...] [--remap A:=B...] [--clock]
+                  ros2 bag play: every message on its topic with its recorded QoS and timing
+                  (scaled by R); --clock publishes /clock in bag time (for use_sim_time)
+)"},
+    {"bag info", R"(  bag info BAG     ros2 bag info: topics, types, counts, duration, compression of a
+                  bag folder or an .mcap (ours or rosbag2's; says if it was not closed)
+)"},
     {"bench movingai", R"(  bench movingai --map F.map [--scen F.map.scen] [--algo A] [--every N] [--last N] [--json]
                   a planner against Moving AI optimal lengths (exit 3 on a mismatch)
 )"},
@@ -138,7 +149,8 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   // `alphanav COMMAND [SUB] ... --help`: that command's usage, exit 0.
   if (std::any_of(args.begin(), args.end(), is_help)) {
-    const bool sub = (command == "bench" || command == "motor") && !args.empty() && !is_help(args[0]);
+    const bool sub =
+        (command == "bench" || command == "motor" || command == "bag") && !args.empty() && !is_help(args[0]);
     if (print_command_help(sub ? command + " " + args[0] : command)) return 0;
     if (sub && print_command_help(command)) return 0;
     std::cerr << "alphanav: unknown command '" << command << "' (see alphanav --help)\n";
@@ -149,6 +161,9 @@ int main(int argc, char** argv) {
     if (command == "components") return alphanav::cli::components_command(args);
     if (command == "plan") return alphanav::cli::plan_command(args);
     if (command == "motor") return alphanav::cli::motor_command(args);
+    if (command == "record") return alphanav::cli::record_command(args);
+    if (command == "bag") return alphanav::cli::bag_command(args);
+    if (command == "play") return alphanav::cli::play_command(args);
     if (command == "bench") {
       const std::string what = args.empty() ? "" : args[0];
       const alphanav::cli::Args rest(args.begin() + (args.empty() ? 0 : 1), args.end());

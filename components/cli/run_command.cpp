@@ -18,16 +18,16 @@
 namespace alphanav::cli {
 
 namespace {
-// --output DIR: every file a run writes goes into DIR. The run_recorder is
-// what writes them (run_report.json, run.png), so DIR becomes its output_dir,
-// applied after every params file (the command line wins); the recorder
-// creates DIR and fails at start, naming it, if it cannot.
+// --output DIR: every file a run writes goes into DIR. The run_recorder
+// (run_report.json, run.png) and the recorder (the bag) write them, so DIR
+// becomes their output_dir, applied after every params file (the command
+// line wins); they create DIR and fail at start, naming it, if they cannot.
 void direct_output_to(const std::string& dir, const runtime::LaunchDescription& launch,
                       std::vector<runtime::ParamsFileEntry>& extra) {
   std::size_t writers = 0;
   for (const auto& spec : launch.components) {
     const auto* info = runtime::ComponentRegistry::instance().find(spec.type);
-    if (info == nullptr || info->name != "run_recorder") continue;
+    if (info == nullptr || (info->name != "run_recorder" && info->name != "recorder")) continue;
     runtime::ParamsFileEntry e;
     e.node_pattern = runtime::node_fqn(spec.ns, spec.name);
     e.params["output_dir"] = {dir, "--output"};
@@ -36,19 +36,11 @@ void direct_output_to(const std::string& dir, const runtime::LaunchDescription& 
   }
   if (writers == 0)
     throw runtime::ConfigError("--output '" + dir + "': " + launch.path +
-                               " has no run_recorder, so the run writes no files to put there");
+                               " has no run_recorder or recorder, so the run writes no files to put there");
 }
 }  // namespace
 
 int run_command(const Args& args) {
-  // Signals first: every thread created later inherits the blocked mask.
-  runtime::SignalWatcher signals;
-  // An exception nothing catches (or a noexcept breach) ends in std::terminate: motors off first.
-  runtime::check_environment();
-  std::set_terminate([] {
-    runtime::run_emergency_stops("terminate");
-    std::abort();
-  });
   std::string launch_path;
   std::vector<runtime::ParamsFileEntry> extra;
   std::optional<double> time_scale;
@@ -92,6 +84,20 @@ int run_command(const Args& args) {
     throw runtime::ConfigError("usage: alphanav run LAUNCH.yaml [--params-file P.yaml]... [--output DIR]");
   const runtime::LaunchDescription launch = runtime::load_launch_file(launch_path);
   if (output) direct_output_to(*output, launch, extra);
+  return run_launch(launch, extra, time_scale, ros_distro);
+}
+
+int run_launch(const runtime::LaunchDescription& launch, const std::vector<runtime::ParamsFileEntry>& extra,
+               std::optional<double> time_scale, const std::optional<std::string>& ros_distro) {
+  // Signals first: every thread created later inherits the blocked mask.
+  runtime::SignalWatcher signals;
+  // An exception nothing catches (or a noexcept breach) ends in std::terminate: motors off first.
+  runtime::check_environment();
+  std::set_terminate([] {
+    runtime::run_emergency_stops("terminate");
+    std::abort();
+  });
+  const std::string& launch_path = launch.path;
   // Before any participant exists: the graph's layout is fixed by the first.
   if (ros_distro) {
     runtime::set_ros_distro(*ros_distro, "--ros-distro");
