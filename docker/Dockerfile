@@ -20,7 +20,7 @@ RUN cd build && ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ctest --output-on-failur
 FROM ${BASE} AS runtime
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libgpiod2 libpng16-16 \
+      libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libgpiod2 libpng16-16 libzstd1 liblz4-1 \
  && rm -rf /var/lib/apt/lists/* \
  && groupadd --system gpio \
  && useradd --create-home --uid 1000 --groups gpio alphanav

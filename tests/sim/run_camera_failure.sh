@@ -17,6 +17,7 @@ navigator:
   ros__parameters:
     goal_timeout: 18.0
 Y
+cd "$work"  # the run writes its bag here
 timeout 60 "$alphanav" run "$launch" --params-file "$work/failure.params.yaml" \
   --params-file "$any_port" >"$work/log" 2>&1
 rc=$?
