@@ -4,13 +4,8 @@
 # without node or the npm packages.
 set -u
 alphanav="$(realpath "$1")"
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
-. "$here/../lib/wait.sh"
-export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-command -v node >/dev/null || { echo "skipped: node is not installed (scripts/install-deps.sh installs it)"; exit 77; }
-[ -d "$here/node_modules/ws" ] ||
-  { echo "skipped: tests/foxglove/node_modules is missing (scripts/install-deps.sh runs npm ci)"; exit 77; }
+. "$(dirname "${BASH_SOURCE[0]}")/npm_env.sh"
+need_npm ws
 work="$(mktemp -d)"
 . "$here/live_sim.sh"
 node "$here/bad_clients.mjs" "ws://127.0.0.1:$live_port/" --pid "$live_pid" --timeout-s 180

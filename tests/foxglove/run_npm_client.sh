@@ -8,13 +8,8 @@
 # Skipped (77) without node or the packages.
 set -u
 alphanav="$(realpath "$1")"
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
-. "$here/../lib/wait.sh"
-export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-command -v node >/dev/null || { echo "skipped: node is not installed (scripts/install-deps.sh installs it)"; exit 77; }
-[ -d "$here/node_modules/@foxglove/ws-protocol" ] ||
-  { echo "skipped: tests/foxglove/node_modules is missing (scripts/install-deps.sh runs npm ci)"; exit 77; }
+. "$(dirname "${BASH_SOURCE[0]}")/npm_env.sh"
+need_npm @foxglove/ws-protocol
 work="$(mktemp -d)"
 live_time_scale=2
 . "$here/live_sim.sh"

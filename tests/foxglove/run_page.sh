@@ -8,13 +8,8 @@
 set -u
 alphanav="$(realpath "$1")"
 out_dir="${2:-}"
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
-. "$here/../lib/wait.sh"
-export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-command -v node >/dev/null || { echo "skipped: node is not installed (scripts/install-deps.sh installs it)"; exit 77; }
-[ -d "$here/node_modules/puppeteer-core" ] ||
-  { echo "skipped: tests/foxglove/node_modules is missing (scripts/install-deps.sh runs npm ci)"; exit 77; }
+. "$(dirname "${BASH_SOURCE[0]}")/npm_env.sh"
+need_npm puppeteer-core
 export CHROMIUM="${CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}"
 [ -n "$CHROMIUM" ] || { echo "skipped: chromium is not installed (scripts/install-deps.sh installs it)"; exit 77; }
 work="$(mktemp -d)"
