@@ -463,6 +463,18 @@ async function main(browser) {
   const last = xyOf(s4.plan.at(-1));
   ok(`re-planned: plan has ${s4.plan.length} points ending at ${fmtXY(last)} (${dist(last, goal).toFixed(3)} m from the goal)`);
 
+  // The click drives the robot: it gets closer to the clicked goal by 0.2 m (or reaches it).
+  {
+    const d0 = dist(xyOf(s4.robot), goal);
+    const { s: s5 } = await waitState(
+      "drive",
+      `the robot to close in on the clicked goal by 0.2 m (from ${d0.toFixed(3)} m)`,
+      (s) => s.robot && (dist(xyOf(s.robot), goal) <= d0 - 0.2 || dist(xyOf(s.robot), goal) <= opts.toleranceM),
+      { describe: (s) => `robot ${JSON.stringify(s?.robot)}, ${s?.robot ? dist(xyOf(s.robot), goal).toFixed(3) : "?"} m from the goal` },
+    );
+    ok(`the robot drives to the clicked goal: ${d0.toFixed(3)} m -> ${dist(xyOf(s5.robot), goal).toFixed(3)} m`);
+  }
+
   const shot3 = await screenshot("live_view_3.png", region);
   // The robot may already be close to (or at) the clicked goal, so the plan can be short here.
   requireDrawn("screenshot 3", shot3, ["costmap", "robot"]);
