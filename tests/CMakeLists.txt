@@ -164,6 +164,8 @@ endforeach()
 alphanav_script_test(bags 300 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bags.sh $<TARGET_FILE:alphanav> $<TARGET_FILE:dds_probe>)
 alphanav_script_test(bag_replay_npm 240 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bag_replay.sh $<TARGET_FILE:alphanav>)
 set_tests_properties(bag_replay_npm PROPERTIES SKIP_RETURN_CODE 77)
+alphanav_script_test(bad_bags 180 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bad_bags.sh $<TARGET_FILE:alphanav>)
+set_tests_properties(bad_bags PROPERTIES SKIP_RETURN_CODE 77)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)
 
 # --- hostile input (tests/hostile) -------------------------------------------------

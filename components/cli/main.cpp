@@ -68,7 +68,9 @@ const CommandHelp kCommands[] = {
                   the seed paper's Tables II and III on tb3_sandbox
 )"},
     {"bench costmap", R"(  bench costmap [--shared DIR] [--iterations N] [--stride S] [--json]
-                  per-frame costmap update time (640x480, 848x480, recorded frames)
+              [--bag BAG [--depth-topic T] [--info-topic T]]
+                  per-frame costmap update time (640x480, 848x480, recorded frames);
+                  --bag: over every depth frame of a bag (realsense-ros topic names by default)
 )"},
     {"bench service", R"(  bench service --map M.yaml [--requests N] [--paced N] [--json]
                   GetPlan round trips to a planner_server in a second process

@@ -599,7 +599,9 @@ class FoxgloveServer : public runtime::Node {
   };
 
   void read_parameters(ClientId client, const std::vector<std::string>& names, const std::string& id) {
-    auto read = std::make_shared<ParameterRead>(ParameterRead{client, id});
+    auto read = std::make_shared<ParameterRead>();
+    read->client = client;
+    read->id = id;
     std::map<std::string, std::vector<std::string>> by_node;  // node → parameter names (empty: all)
     if (names.empty()) {
       for (const auto& node : parameter_servers_) by_node[node];

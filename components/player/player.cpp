@@ -85,7 +85,14 @@ class Player : public runtime::Node {
     if (params_.clock) clock_pub_ = create_publisher<rosgraph_msgs::msg::Clock>("/clock", runtime::QoS::clock());
     logger().info("playing " + params_.bag + ": " + std::to_string(publishers_.size()) + " topic(s) at rate " +
                   std::to_string(params_.rate) + (params_.clock ? ", /clock in bag time" : ""));
-    create_worker("player", [this](runtime::StopToken& stop) { play(stop); });
+    create_worker("player", [this](runtime::StopToken& stop) {
+      try {
+        play(stop);
+      } catch (const mcap::McapError& e) {  // a damaged bag: said plainly, and the run ends as failed
+        logger().error("cannot play on: " + std::string(e.what()));
+        runtime::request_shutdown("player: the bag is damaged", 1);
+      }
+    });
   }
 
   ~Player() override { stop(); }

@@ -5,7 +5,9 @@
 // sensor_msgs/Image, their sensor_msgs/CameraInfo, and /tf with the robot
 // standing at POSE — in rosbag2's ros2 profile, for alphanav play.
 //   node mcap_write.mjs OUT.mcap --frames DIR --k fx,fy,cx,cy [--scale S] [--pose x,y,yaw]
-//                       [--rate HZ] [--seconds S]
+//                       [--rate HZ] [--seconds S] [--foreign]
+// --foreign adds /foreign, of a type no IDL of ours has (foo_msgs/msg/Bar), and
+// /untyped, a channel without a schema (the player must skip it, saying so).
 import fs from "node:fs";
 import path from "node:path";
 import { McapWriter } from "@mcap/core";
@@ -24,6 +26,7 @@ const scale = Number(opt("--scale", "0.001"));  // [m] per raw unit of the PNGs
 const [px, py, pyaw] = nums(opt("--pose", "0,0,0"));
 const rate = Number(opt("--rate", "2"));
 const seconds = Number(opt("--seconds", "10"));
+const foreign = args.includes("--foreign");
 if (!out || !framesDir) {
   console.error("usage: node mcap_write.mjs OUT.mcap --frames DIR --k fx,fy,cx,cy [--scale S] [--pose x,y,yaw]");
   process.exit(2);
@@ -91,6 +94,12 @@ for (const [topic, type] of [
   writers[topic] = new MessageWriter(parse(SCHEMAS[type], { ros2: true }));
 }
 
+if (foreign) {
+  const bar = await writer.registerSchema({ name: "foo_msgs/msg/Bar", encoding: "ros2msg", data: new TextEncoder().encode("int32 x") });
+  channels["/foreign"] = await writer.registerChannel({ topic: "/foreign", messageEncoding: "cdr", schemaId: bar, metadata: new Map([["offered_qos_profiles", QOS]]) });
+  channels["/untyped"] = await writer.registerChannel({ topic: "/untyped", messageEncoding: "cdr", schemaId: 0, metadata: new Map() });
+}
+
 const t0 = BigInt(Date.now()) * 1000000n;
 let sequence = 0;
 const put = async (topic, t, msg) =>
@@ -113,6 +122,11 @@ for (let i = 0; i < n; ++i) {
     k: [fx, 0, cx, 0, fy, cy, 0, 0, 1], r: [1, 0, 0, 0, 1, 0, 0, 0, 1], p: [fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0],
     binning_x: 0, binning_y: 0, roi: { x_offset: 0, y_offset: 0, height: 0, width: 0, do_rectify: false },
   });
+  if (foreign) {
+    const bytes = new Uint8Array([0, 1, 0, 0, i & 0xff, 0, 0, 0]);  // CDR of int32 x = i
+    for (const topic of ["/foreign", "/untyped"])
+      await writer.addMessage({ channelId: channels[topic], sequence: ++sequence, logTime: t, publishTime: t, data: bytes });
+  }
   await put("/camera/camera/depth/image_rect_raw", t, {
     header, height: f.height, width: f.width, encoding: "16UC1", is_bigendian: 0, step: f.width * 2, data: f.bytes,
   });

@@ -37,6 +37,10 @@ grep -q "Closed:            yes" "$work/info.txt" && grep -q "Topic: /costmap | 
 mcap_check "$bag"/*.mcap --compression zstd \
   --require-topics /costmap,/plan,/tf,/tf_static,/odom,/camera/camera/depth/image_rect_raw,/camera/camera/depth/camera_info,/map
 
+# The costmap's per-frame update time over the bag's depth frames.
+"$alphanav" bench costmap --bag "$bag" --json >"$work/bench.json" 2>&1 && grep -q '"runs":[1-9]' "$work/bench.json" &&
+  echo "ok: bench costmap --bag: $(cat "$work/bench.json")" || { echo "FAIL: bench costmap --bag: $(cat "$work/bench.json")"; fail=1; }
+
 # 2. alphanav record, lz4 and none, beside a talker.
 cat >"$work/talk.yaml" <<'YAML'
 components:
