@@ -12,6 +12,7 @@ target_link_libraries(alphanav_json PRIVATE alphanav_warnings)
 add_subdirectory(foxglove)
 add_subdirectory(mcap)
 add_subdirectory(bag)
+add_subdirectory(depth_filters)
 add_subdirectory(foxglove_server)
 
 # Every shipped component: one .cpp each, ending in ALPHANAV_REGISTER_COMPONENT.
@@ -50,7 +51,7 @@ target_include_directories(alphanav_path_follower PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(alphanav_path_follower PRIVATE alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
-target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json alphanav_foxglove_transport alphanav_bag PRIVATE alphanav_warnings)
+target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json alphanav_foxglove_transport alphanav_bag alphanav_depth_filters PRIVATE alphanav_warnings)
 set(ALPHANAV_COMPONENTS "${ALPHANAV_COMPONENTS}" CACHE INTERNAL "registered component names")
 
 add_subdirectory(cli)

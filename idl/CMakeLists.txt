@@ -38,6 +38,7 @@ set(ALPHANAV_IDL_FILES
   nav2_msgs/action/ComputePathThroughPoses.idl
   sensor_msgs/msg/RegionOfInterest.idl
   sensor_msgs/msg/Image.idl
+  sensor_msgs/msg/CompressedImage.idl
   sensor_msgs/msg/CameraInfo.idl
   tf2_msgs/msg/TFMessage.idl
   rosgraph_msgs/msg/Clock.idl

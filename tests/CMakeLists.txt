@@ -44,6 +44,8 @@ endfunction()
 alphanav_add_catch_test(test_type_hash SOURCES runtime/test_type_hash.cpp LIBS alphanav_msgs)
 alphanav_add_catch_test(test_json_value SOURCES json/test_json_value.cpp LIBS alphanav_json)
 alphanav_add_catch_test(test_mcap SOURCES mcap/test_mcap.cpp LIBS alphanav_mcap)
+alphanav_add_catch_test(test_depth_filters SOURCES depth_filters/test_depth_filters.cpp
+  LIBS alphanav_depth_filters alphanav_map_io)
 alphanav_add_catch_test(test_foxglove_protocol
   SOURCES foxglove_protocol/test_protocol.cpp foxglove_protocol/test_send_queue.cpp LIBS alphanav_foxglove)
 alphanav_add_catch_test(test_runtime_config
@@ -164,6 +166,8 @@ endforeach()
 alphanav_script_test(bags 300 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bags.sh $<TARGET_FILE:alphanav> $<TARGET_FILE:dds_probe>)
 alphanav_script_test(bag_replay_npm 240 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bag_replay.sh $<TARGET_FILE:alphanav>)
 set_tests_properties(bag_replay_npm PROPERTIES SKIP_RETURN_CODE 77)
+alphanav_script_test(compressed_depth 180 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_compressed_depth.sh $<TARGET_FILE:alphanav>)
+set_tests_properties(compressed_depth PROPERTIES SKIP_RETURN_CODE 77)
 alphanav_script_test(bad_bags 180 ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run_bad_bags.sh $<TARGET_FILE:alphanav>)
 set_tests_properties(bad_bags PROPERTIES SKIP_RETURN_CODE 77)
 alphanav_script_test(sim_tb3_sandbox 200 ${CMAKE_CURRENT_SOURCE_DIR}/sim/run_sim_tb3_sandbox.sh $<TARGET_FILE:alphanav>)

@@ -26,6 +26,7 @@ int bench_replan(const Args& args);        // alphanav bench replan ...
 int bench_paper(const Args& args);         // alphanav bench paper
 int bench_costmap(const Args& args);       // alphanav bench costmap
 int bench_service(const Args& args);       // alphanav bench service
+int bench_filters(const Args& args);       // alphanav bench filters
 int motor_command(const Args& args);       // alphanav motor calibrate ...
 
 }  // namespace alphanav::cli

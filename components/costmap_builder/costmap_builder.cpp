@@ -6,11 +6,11 @@
 // between whole maps the changed window on `costmap_updates` and
 // `costmap_raw_updates`, as Nav2's Costmap2DPublisher.
 //
-// Inputs: depth as realsense-ros publishes it (16UC1 mm or 32FC1 m) with its
-// camera_info; the robot pose from /tf (map → odom → base_link) or an
-// Odometry topic; the camera mount from parameters or /tf_static.
-// Parameters: costmap_builder_params.hpp. Frames that
-// cannot be used are dropped with one rate-limited log line each and counted.
+// Inputs: depth as realsense-ros publishes it (16UC1 mm or 32FC1 m), raw or
+// as image_transport's compressedDepth (depth_transport), with its
+// camera_info, through librealsense's filters when enabled (16UC1); the robot pose from /tf (map → odom → base_link) or
+// an Odometry topic; the camera mount from parameters or /tf_static. Parameters: costmap_builder_params.hpp. Frames
+// that cannot be used are dropped with one rate-limited log line each and counted.
 #include <alphanav_msgs/msg/CostmapStats.h>
 #include <map_msgs/msg/OccupancyGridUpdate.h>
 #include <nav2_msgs/msg/Costmap.h>
@@ -18,6 +18,7 @@
 #include <nav_msgs/msg/OccupancyGrid.h>
 #include <nav_msgs/msg/Odometry.h>
 #include <sensor_msgs/msg/CameraInfo.h>
+#include <sensor_msgs/msg/CompressedImage.h>
 #include <sensor_msgs/msg/Image.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
@@ -28,6 +29,7 @@
 #include <optional>
 
 #include "alphanav/costmap_2d/costmap_layers.hpp"
+#include "alphanav/depth_filters/compressed_depth.hpp"
 #include "alphanav/planner_core/snapshot_history.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/ros_conversions/costmap_messages.hpp"
@@ -50,6 +52,7 @@ class CostmapBuilder : public runtime::Node {
     global_frame_ = p.global_frame;
     base_frame_ = p.robot_base_frame;
     depth_scale_ = p.depth_scale;
+    filters_ = depth_filters::FilterChain(p.filters);
     camera_from_tf_ = p.camera_from_tf;
     base_T_camera_ = optical_in_base(p.camera_mount);  // the simulator's mount helper too
     transform_tolerance_ = p.transform_tolerance;
@@ -80,8 +83,13 @@ class CostmapBuilder : public runtime::Node {
     info_sub_ = create_subscription<sensor_msgs::msg::CameraInfo>(
         p.camera_info_topic, depth_qos,
         [this](const sensor_msgs::msg::CameraInfo& c, const runtime::MessageInfo& i) { on_camera_info(c, i); });
-    depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
-        p.depth_topic, depth_qos, [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
+    if (p.depth_transport == "compressedDepth")
+      compressed_sub_ = create_subscription<sensor_msgs::msg::CompressedImage>(
+          p.depth_topic + "/compressedDepth", depth_qos,
+          [this](const sensor_msgs::msg::CompressedImage& c) { on_compressed_depth(c); });
+    else
+      depth_sub_ = create_subscription<sensor_msgs::msg::Image>(
+          p.depth_topic, depth_qos, [this](const sensor_msgs::msg::Image& im) { on_depth(im); });
     tf_sub_ = create_subscription<tf2_msgs::msg::TFMessage>(
         "/tf", runtime::QoS::default_profile(),
         [this](const tf2_msgs::msg::TFMessage& m, const runtime::MessageInfo& i) { on_tf(m, i); });
@@ -217,20 +225,51 @@ class CostmapBuilder : public runtime::Node {
       d.encoding = costmap_2d::DepthEncoding::k32FC1;
     else
       return drop("encoding", "encoding '" + im.encoding() + "' (expected 16UC1 or 32FC1)");
-    const std::string bad = costmap_2d::validate_depth(d, im.data().size(), *intrinsics_);
+    use_depth(d, im.data().size(), im.header());
+  }
+
+  // image_transport's compressedDepth: decoded (a 16UC1 PNG) into a buffer kept for the next frame too.
+  void on_compressed_depth(const sensor_msgs::msg::CompressedImage& c) {
+    if (!layers_) return drop("no_map", "no static map received yet on the map topic");
+    if (!intrinsics_) return drop("no_camera_info", "no camera_info received yet");
+    try {
+      decoded_ = depth_filters::decode_compressed_depth(c.format(), c.data().data(), c.data().size());
+    } catch (const depth_filters::CompressedDepthError& e) {
+      return drop("compressed", e.what());
+    }
+    costmap_2d::DepthImage d = costmap_2d::depth_view(decoded_.data, decoded_.width, decoded_.height);
+    d.depth_scale = depth_scale_;
+    use_depth(d, decoded_.data.size() * 2, c.header());
+  }
+
+  // One frame, raw or decoded: checked, filtered (16UC1), then into the layers at its pose.
+  void use_depth(costmap_2d::DepthImage d, std::size_t data_size, const std_msgs::msg::Header& header) {
+    const std::string bad = costmap_2d::validate_depth(d, data_size, *intrinsics_);
     if (!bad.empty()) return drop("malformed", bad);
-    const double stamp = ros_conversions::to_seconds(im.header().stamp());
+    costmap_2d::PinholeIntrinsics k = *intrinsics_;
+    if (filters_.params().any()) {
+      if (d.encoding != costmap_2d::DepthEncoding::k16UC1 || d.big_endian) {
+        throttled_.log(logger(), runtime::LogLevel::Warn, "filters",
+                       "the depth filters take 16UC1 little endian: this frame goes in unfiltered");
+      } else {
+        filtered_ = filters_.apply(d.data, d.width, d.height, d.step, k);
+        k = filtered_.k;
+        d = costmap_2d::depth_view(filtered_.data, filtered_.width, filtered_.height);
+        d.depth_scale = depth_scale_;
+      }
+    }
+    const double stamp = ros_conversions::to_seconds(header.stamp());
     Eigen::Isometry3d map_T_base, base_T_cam = base_T_camera_;
     try {
       map_T_base = pose_at(stamp);
-      if (camera_from_tf_) base_T_cam = tf_.lookup(base_frame_, im.header().frame_id(), stamp, transform_tolerance_);
+      if (camera_from_tf_) base_T_cam = tf_.lookup(base_frame_, header.frame_id(), stamp, transform_tolerance_);
     } catch (const tf_buffer::TransformError& e) {
       return drop("pose", e.what());
     }
     if (!map_T_base.matrix().allFinite()) return drop("pose", "the robot pose is not finite");
     const Eigen::Isometry3d map_T_cam = map_T_base * base_T_cam;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto box = layers_->add_depth(d, *intrinsics_, map_T_cam, map_T_base.translation().head<2>());
+    const auto box = layers_->add_depth(d, k, map_T_cam, map_T_base.translation().head<2>());
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     update_ms_last_ = ms;
     update_ms_total_ += ms;
@@ -308,6 +347,9 @@ class CostmapBuilder : public runtime::Node {
   costmap_2d::LayersParams params_;
   std::optional<costmap_2d::CostmapLayers> layers_;
   std::optional<costmap_2d::PinholeIntrinsics> intrinsics_;
+  depth_filters::FilterChain filters_{{}};
+  depth_filters::FilteredDepth filtered_;  // the last filtered frame (reused)
+  depth_filters::DecodedDepth decoded_;    // the last decoded compressedDepth frame (reused)
   tf_buffer::TransformBuffer tf_;
   TfIntake tf_intake_{*this, tf_};
   PoseHistory poses_;  // map_T_base by stamp: each frame is projected with the pose it was taken at
@@ -324,6 +366,7 @@ class CostmapBuilder : public runtime::Node {
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::OccupancyGrid>> map_sub_;
   std::shared_ptr<runtime::Subscription<sensor_msgs::msg::CameraInfo>> info_sub_;
   std::shared_ptr<runtime::Subscription<sensor_msgs::msg::Image>> depth_sub_;
+  std::shared_ptr<runtime::Subscription<sensor_msgs::msg::CompressedImage>> compressed_sub_;
   std::shared_ptr<runtime::Subscription<tf2_msgs::msg::TFMessage>> tf_sub_, tf_static_sub_;
   std::shared_ptr<runtime::Subscription<nav_msgs::msg::Odometry>> odom_sub_;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::OccupancyGrid>> costmap_pub_;

@@ -8,6 +8,8 @@
 // (obstacle_layer.max_range, inflation_layer.inflation_radius).
 #pragma once
 
+#include "alphanav/depth_filters/depth_filters.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -82,6 +84,46 @@ inline costmap_2d::LayersParams declare_layers_params(const runtime::ParameterSc
   return out;
 }
 
+/// The depth filters, named as realsense-ros names librealsense's (all off by default, as it ships them).
+inline depth_filters::FilterParams declare_depth_filter_params(const runtime::ParameterScope& p) {
+  using runtime::describe;
+  depth_filters::FilterParams out;
+  const auto d = p.scope("decimation_filter");
+  out.decimation.enable = d.declare("enable", out.decimation.enable, describe("median of each n x n block"));
+  out.decimation.filter_magnitude = static_cast<int>(d.declare<std::int64_t>(
+      "filter_magnitude", out.decimation.filter_magnitude, describe("[px] block side n").range(2, 8)));
+  const auto s = p.scope("spatial_filter");
+  out.spatial.enable = s.declare("enable", out.spatial.enable, describe("edge-preserving smoothing"));
+  out.spatial.filter_magnitude = static_cast<int>(
+      s.declare<std::int64_t>("filter_magnitude", out.spatial.filter_magnitude, describe("passes").range(1, 5)));
+  out.spatial.filter_smooth_alpha = s.declare("filter_smooth_alpha", out.spatial.filter_smooth_alpha,
+                                              describe("weight of the pixel itself").range(0.25, 1.0));
+  out.spatial.filter_smooth_delta =
+      static_cast<int>(s.declare<std::int64_t>("filter_smooth_delta", out.spatial.filter_smooth_delta,
+                                               describe("[depth units] a larger step is an edge").range(1, 50)));
+  out.spatial.holes_fill = static_cast<int>(
+      s.declare<std::int64_t>("holes_fill", out.spatial.holes_fill,
+                              describe("[px] holes this wide filled from the left (0: none)").range(0, 16)));
+  const auto t = p.scope("temporal_filter");
+  out.temporal.enable = t.declare("enable", out.temporal.enable, describe("smoothing and persistence over frames"));
+  out.temporal.filter_smooth_alpha = t.declare("filter_smooth_alpha", out.temporal.filter_smooth_alpha,
+                                               describe("weight of the new frame").range(0.0, 1.0));
+  out.temporal.filter_smooth_delta = static_cast<int>(
+      t.declare<std::int64_t>("filter_smooth_delta", out.temporal.filter_smooth_delta,
+                              describe("[depth units] a larger change is not smoothed").range(1, 100)));
+  out.temporal.holes_fill = static_cast<int>(t.declare<std::int64_t>(
+      "holes_fill", out.temporal.holes_fill,
+      describe("persistence: a missing pixel keeps its last value if valid in this many of the last 8 frames (0: off)")
+          .range(0, 8)));
+  const auto k = p.scope("speckle_filter");
+  out.speckle.enable = k.declare("enable", out.speckle.enable, describe("remove small blobs"));
+  out.speckle.max_size = static_cast<int>(k.declare<std::int64_t>(
+      "max_size", out.speckle.max_size, describe("[px] blobs smaller than this go").range(1, 100000)));
+  out.speckle.max_diff = static_cast<int>(k.declare<std::int64_t>(
+      "max_diff", out.speckle.max_diff, describe("[depth units] neighbours within this are one blob").range(1, 10000)));
+  return out;
+}
+
 /// Every parameter of the costmap_builder node.
 struct CostmapBuilderParams {
   std::string global_frame = "map";
@@ -90,7 +132,10 @@ struct CostmapBuilderParams {
   std::string camera_info_topic = "/camera/camera/depth/camera_info";
   std::string depth_qos = "sensor_data";  ///< runtime::QoS::from_name
   double depth_scale = 0.001;             ///< [m] per unit of 16UC1 depth
-  bool camera_from_tf = false;            ///< mount from /tf_static instead of camera_mount
+  std::string depth_transport =
+      "raw";  ///< image_transport's: "raw" (Image) or "compressedDepth" (<depth_topic>/compressedDepth)
+  depth_filters::FilterParams filters;
+  bool camera_from_tf = false;  ///< mount from /tf_static instead of camera_mount
   CameraMountParams camera_mount;
   std::string pose_source = "tf";  ///< "tf" or "odom"
   std::string odom_topic = "odom";
@@ -139,6 +184,12 @@ inline CostmapBuilderParams declare_costmap_builder_params(const runtime::Parame
   out.camera_from_tf =
       p.declare("camera_from_tf", out.camera_from_tf, describe("camera mount from /tf_static instead of camera_mount"));
   out.camera_mount = declare_camera_mount_params(p.scope("camera_mount"));
+  out.depth_transport = p.declare<std::string>(
+      "depth_transport", out.depth_transport,
+      describe("raw: sensor_msgs/Image on depth_topic; compressedDepth: sensor_msgs/CompressedImage on "
+               "<depth_topic>/compressedDepth (image_transport's compressed_depth)")
+          .choices({"raw", "compressedDepth"}));
+  out.filters = declare_depth_filter_params(p);
   out.pose_source = p.declare("pose_source", out.pose_source,
                               describe("robot pose from /tf or an Odometry topic").choices({"tf", "odom"}));
   out.odom_topic = p.declare("odom_topic", out.odom_topic, describe("nav_msgs/Odometry, with pose_source odom"));

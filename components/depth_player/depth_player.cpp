@@ -5,12 +5,14 @@
 // on /tf (map → odom → base_link) so a costmap can be built from the frames.
 #include <geometry_msgs/msg/TransformStamped.h>
 #include <sensor_msgs/msg/CameraInfo.h>
+#include <sensor_msgs/msg/CompressedImage.h>
 #include <sensor_msgs/msg/Image.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
 #include <algorithm>
 #include <filesystem>
 
+#include "alphanav/depth_filters/compressed_depth.hpp"
 #include "alphanav/map_io/map_io.hpp"
 #include "alphanav/ros_conversions/camera_messages.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
@@ -31,8 +33,10 @@ struct DepthPlayerParams {
   std::string frame_id = ros_conversions::kDepthOpticalFrame;
   std::string depth_topic = "/camera/camera/depth/image_rect_raw";
   std::string camera_info_topic = "/camera/camera/depth/camera_info";
-  std::string depth_qos = "realsense_default";       ///< QoS of both publishers (runtime::QoS::from_name)
-  bool publish_tf = false;                           ///< publish robot_pose on /tf (map -> odom -> base_link)
+  std::string depth_qos = "realsense_default";  ///< QoS of both publishers (runtime::QoS::from_name)
+  std::string depth_transport =
+      "raw";                ///< raw (Image on depth_topic) or compressedDepth (on <depth_topic>/compressedDepth)
+  bool publish_tf = false;  ///< publish robot_pose on /tf (map -> odom -> base_link)
   std::vector<double> robot_pose = {0.0, 0.0, 0.0};  ///< x [m], y [m], yaw [rad] in map
 };
 
@@ -52,6 +56,11 @@ DepthPlayerParams declare_depth_player_params(const runtime::ParameterScope& p) 
   out.depth_qos = p.declare(
       "depth_qos", out.depth_qos,
       describe("as realsense-ros under Fast DDS, or sensor_data").choices({"realsense_default", "sensor_data"}));
+  out.depth_transport = p.declare<std::string>(
+      "depth_transport", out.depth_transport,
+      describe("raw: sensor_msgs/Image on depth_topic; compressedDepth: sensor_msgs/CompressedImage on "
+               "<depth_topic>/compressedDepth, as image_transport's compressed_depth")
+          .choices({"raw", "compressedDepth"}));
   out.publish_tf =
       p.declare("publish_tf", out.publish_tf, describe("publish robot_pose on /tf (map -> odom -> base_link)"));
   out.robot_pose = p.declare("robot_pose", out.robot_pose, describe("x [m], y [m], yaw [rad] in map").array_length(3));
@@ -99,13 +108,18 @@ class DepthPlayer : public runtime::Node {
       throw runtime::ConfigError("node " + fqn() + ": " + info_yaml + ": " + e.what());
     }
     const runtime::QoS qos = runtime::QoS::from_name(params_.depth_qos, "node " + fqn() + ": parameter 'depth_qos'");
-    depth_pub_ = create_publisher<sensor_msgs::msg::Image>(params_.depth_topic, qos);
+    if (params_.depth_transport == "compressedDepth")
+      compressed_pub_ =
+          create_publisher<sensor_msgs::msg::CompressedImage>(params_.depth_topic + "/compressedDepth", qos);
+    else
+      depth_pub_ = create_publisher<sensor_msgs::msg::Image>(params_.depth_topic, qos);
     info_pub_ = create_publisher<sensor_msgs::msg::CameraInfo>(params_.camera_info_topic, qos);
     if (params_.publish_tf)
       tf_pub_ = create_publisher<tf2_msgs::msg::TFMessage>("/tf", runtime::QoS::default_profile());
     timer_ = create_timer(std::chrono::duration<double>(1.0 / params_.rate), [this] { tick(); });
     logger().info("playing " + std::to_string(frames_.size()) + " frame(s) from " + folder + " at " +
-                  std::to_string(params_.rate) + " Hz on " + depth_pub_->topic());
+                  std::to_string(params_.rate) + " Hz on " +
+                  (depth_pub_ ? depth_pub_->topic() : compressed_pub_->topic()));
   }
 
  private:
@@ -127,6 +141,15 @@ class DepthPlayer : public runtime::Node {
     const auto header = ros_conversions::make_header(stamp, params_.frame_id);
     const auto info = ros_conversions::to_camera_info(header, calibration_);
     info_pub_->publish(info);
+    if (compressed_pub_) {
+      sensor_msgs::msg::CompressedImage c;
+      c.header(header);
+      c.format(depth_filters::kCompressedDepthFormat);
+      c.data(depth_filters::encode_compressed_depth(f.pixels.data(), static_cast<int>(info.width()),
+                                                    static_cast<int>(info.height())));
+      compressed_pub_->publish(c);
+      return;
+    }
     depth_pub_->publish(ros_conversions::to_depth_image_16uc1(header, info.width(), info.height(), f.pixels));
   }
 
@@ -135,6 +158,7 @@ class DepthPlayer : public runtime::Node {
   std::vector<map_io::Depth16Image> frames_;
   std::size_t next_ = 0;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::Image>> depth_pub_;
+  std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CompressedImage>> compressed_pub_;
   std::shared_ptr<runtime::Publisher<sensor_msgs::msg::CameraInfo>> info_pub_;
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_;
   std::unique_ptr<runtime::Timer> timer_;
