@@ -51,10 +51,13 @@ std::string g_filters = "decimation,spatial,temporal,speckle";
 
 // A scene at distance d [m] ahead of a robot at the origin facing +x: a box
 // face and two thin legs (2 cm square, as a chair's), all 30 cm high.
+// Faces 13 mm inside a 5 cm cell, not on a cell boundary, where the
+// evaluation would turn on rounding rather than on the depth.
 std::vector<sim_world::Box> scene(double d) {
-  return {{{d, -0.35, 0}, {d + 0.2, -0.05, 0.3}},
-          {{d, 0.15, 0}, {d + 0.02, 0.17, 0.3}},
-          {{d, 0.35, 0}, {d + 0.02, 0.37, 0.3}}};
+  const double e = 0.013;
+  return {{{d + e, -0.35 + e, 0}, {d + 0.2 + e, -0.05 + e, 0.3}},
+          {{d + e, 0.15 + e, 0}, {d + 0.02 + e, 0.17 + e, 0.3}},
+          {{d + e, 0.35 + e, 0}, {d + 0.02 + e, 0.37 + e, 0.3}}};
 }
 
 Costmap truth_of(const std::vector<sim_world::Box>& boxes, const Costmap& like) {
