@@ -7,9 +7,10 @@
 // builder's update time (costmap/stats), this process' CPU time and peak RSS,
 // and the map accuracy: the costmap's lethal cells against the true world's
 // obstacles (walls and dropped boxes, from sim/world) inside the area the
-// camera saw along the true trajectory. The picture: the true world, the
-// costmap as seen, every planned path, the driven trajectory and the dropped
-// obstacles.
+// camera saw along the true trajectory. The picture (run_picture.hpp, OpenCV):
+// the true world, the costmap as seen, every planned path, the driven
+// trajectory, start, goal, the dropped obstacles and the replans, with a
+// title, the summary, a legend and a scale bar.
 #include <alphanav_msgs/msg/CostmapStats.h>
 #include <alphanav_msgs/msg/NavigationResult.h>
 #include <alphanav_msgs/msg/PlannerStats.h>
@@ -37,6 +38,7 @@
 #include "alphanav/runtime/component.hpp"
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/sim_world/map_accuracy.hpp"
+#include "run_picture.hpp"
 
 namespace alphanav::components {
 
@@ -73,6 +75,7 @@ class RunRecorder : public runtime::Node {
   explicit RunRecorder(runtime::NodeOptions options) : Node(std::move(options)) {
     const RunRecorderParams params = declare_run_recorder_params(parameters().scope());
     output_dir_ = params.output_dir;
+    world_yaml_ = params.world_yaml;
     camera_hfov_ = params.camera_hfov;
     camera_range_ = params.camera_range;
     // Now, not at shutdown: a run whose report could not be written is a run lost.
@@ -293,21 +296,11 @@ class RunRecorder : public runtime::Node {
     logger().info(buf);
   }
 
+  // run_picture.hpp draws it; this gathers what it shows.
   void write_image() const {
-    // World in grey, the costmap's lethal cells in orange, paths in blue, dropped
-    // obstacles in magenta, the trajectory in red.
-    map_io::RgbImage img = map_io::render_costmap(truth_, {});
-    auto put = [&](double wx, double wy, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-      const auto c = truth_.world_to_cell(wx, wy);
-      if (!c) return;
-      const std::size_t i =
-          (static_cast<std::size_t>(truth_.height - 1 - c->y) * static_cast<std::size_t>(truth_.width) +
-           static_cast<std::size_t>(c->x)) *
-          3;
-      img.rgb[i] = r;
-      img.rgb[i + 1] = g;
-      img.rgb[i + 2] = b;
-    };
+    run_picture::RunPicture pic;
+    pic.world = truth_;
+    pic.static_world = static_truth_;
     if (costmap_) {
       const auto c = ros_conversions::to_costmap(*costmap_, ros_conversions::OccupancyEncoding::kNav2Costmap);
       for (int y = 0; y < c.height; ++y)
@@ -315,39 +308,53 @@ class RunRecorder : public runtime::Node {
           if (c.at({x, y}) == planner_core::cost::kLethal) {
             double wx, wy;
             c.cell_to_world({x, y}, wx, wy);
-            put(wx, wy, 240, 140, 20);
+            pic.lethal_seen.push_back({wx, wy});
           }
     }
-    for (const auto& p : paths_)
-      for (const auto& q : p.poses()) put(q.pose().position().x(), q.pose().position().y(), 40, 90, 230);
-    // Dropped obstacles: obstacles of the final true world that the world file does not have.
-    if (truth_.same_geometry(static_truth_))
-      for (std::size_t i = 0; i < truth_.size(); ++i)
-        if (truth_.cells[i] == planner_core::cost::kLethal && static_truth_.cells[i] != planner_core::cost::kLethal) {
-          double wx, wy;
-          truth_.cell_to_world(truth_.cell_of(i), wx, wy);
-          put(wx, wy, 200, 0, 200);
-        }
-    for (const auto& p : track_) put(p.x, p.y, 220, 20, 20);
-    // Small worlds are drawn bigger (nearest neighbour) so the picture is readable.
-    const int f = std::max(1, 400 / std::max(img.width, img.height));
-    map_io::RgbImage big{img.width * f, img.height * f,
-                         std::vector<std::uint8_t>(img.rgb.size() * static_cast<std::size_t>(f * f))};
-    for (int y = 0; y < big.height; ++y)
-      for (int x = 0; x < big.width; ++x)
-        for (int k = 0; k < 3; ++k)
-          big.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(big.width) + static_cast<std::size_t>(x)) *
-                      3 +
-                  static_cast<std::size_t>(k)] =
-              img.rgb[(static_cast<std::size_t>(y / f) * static_cast<std::size_t>(img.width) +
-                       static_cast<std::size_t>(x / f)) *
-                          3 +
-                      static_cast<std::size_t>(k)];
-    map_io::write_png(image_path(), big);
+    std::map<std::pair<std::int32_t, std::uint32_t>, const nav_msgs::msg::Path*> by_stamp;
+    for (const auto& p : paths_) {
+      std::vector<run_picture::Point> pts;
+      for (const auto& q : p.poses()) pts.push_back({q.pose().position().x(), q.pose().position().y()});
+      pic.plans.push_back(std::move(pts));
+      by_stamp[{p.header().stamp().sec(), p.header().stamp().nanosec()}] = &p;
+    }
+    for (const auto& t : track_) pic.track.push_back({t.x, t.y});
+    // A replan's path carries the stats' stamp; its first pose is where the robot was.
+    namespace codes = ros_conversions::stats_codes;
+    std::map<std::string, std::size_t> count;
+    double total_us = 0;
+    for (const auto& s : plans_) {
+      ++count[ros_conversions::reason_text(s.reason_code())];
+      total_us += ros_conversions::planning_us(s);
+      if (s.reason_code() != codes::REASON_REPLAN) continue;
+      const auto it = by_stamp.find({s.header().stamp().sec(), s.header().stamp().nanosec()});
+      if (it != by_stamp.end() && !it->second->poses().empty())
+        pic.replans.push_back(
+            {it->second->poses().front().pose().position().x(), it->second->poses().front().pose().position().y()});
+    }
+    const auto acc = accuracy();
+    char line[256];
+    pic.title = "alphanav run: " + std::filesystem::path(world_yaml_).stem().string();
+    std::snprintf(line, sizeof line, "goal %s in %.1f s, %.2f m driven; map precision %.2f, recall %.2f",
+                  result_ && result_->reached() ? "reached" : "NOT reached", duration_s(), distance_, acc.precision,
+                  acc.recall);
+    pic.summary.push_back(line);
+    std::string reasons;
+    for (const auto& [r, n] : count)
+      if (n > 0) reasons += (reasons.empty() ? "" : ", ") + std::to_string(n) + " " + r;
+    std::snprintf(line, sizeof line, "%zu plan requests (%s), planning %.1f ms in all", plans_.size(), reasons.c_str(),
+                  total_us / 1000);
+    pic.summary.push_back(line);
+    pic.summary.push_back(std::to_string(pic.replans.size()) + " replans marked");
+    if (costmap_stats_) {
+      std::snprintf(line, sizeof line, "costmap update %.2f ms mean", costmap_stats_->update_ms_mean());
+      pic.summary.push_back(line);
+    }
+    run_picture::write_run_picture(pic, image_path());
   }
 
   planner_core::Costmap truth_, static_truth_;
-  std::string output_dir_;
+  std::string output_dir_, world_yaml_;
   double camera_hfov_ = 1.52, camera_range_ = 3.0;
   double start_ = 0, distance_ = 0;
   mutable std::mutex m_;
