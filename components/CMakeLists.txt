@@ -50,12 +50,12 @@ add_library(alphanav_path_follower STATIC navigator/path_follower.cpp)
 target_include_directories(alphanav_path_follower PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/navigator)
 target_link_libraries(alphanav_path_follower PRIVATE alphanav_warnings)
 
-# The run picture (run.png): OpenCV drawing, no DDS.
+# The run picture (run.png): OpenCV drawing (core, imgproc), written with libpng; no DDS.
 add_library(alphanav_run_picture STATIC run_recorder/run_picture.cpp)
 target_include_directories(alphanav_run_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/run_recorder)
 target_include_directories(alphanav_run_picture SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(alphanav_run_picture PUBLIC alphanav_planner_core
-  PRIVATE ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY} ${OPENCV_imgcodecs_LIBRARY} alphanav_warnings)
+  PRIVATE alphanav_map_io ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY} alphanav_warnings)
 
 add_library(alphanav_components OBJECT ${component_sources})
 target_link_libraries(alphanav_components PUBLIC alphanav_runtime alphanav_costmap_2d alphanav_sim_world alphanav_ros_conversions alphanav_tf_buffer alphanav_step_controller alphanav_path_follower alphanav_planner_client alphanav_json alphanav_foxglove_transport alphanav_bag alphanav_depth_filters alphanav_run_picture PRIVATE alphanav_warnings)

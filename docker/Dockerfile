@@ -21,7 +21,7 @@ FROM ${BASE} AS runtime
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libgpiod2 libpng16-16 libzstd1 liblz4-1 \
-      libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 \
+      libopencv-core406 libopencv-imgproc406 \
  && rm -rf /var/lib/apt/lists/* \
  && groupadd --system gpio \
  && useradd --create-home --uid 1000 --groups gpio alphanav

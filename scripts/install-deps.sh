@@ -17,7 +17,7 @@ packages=(
   libwebsocketpp-dev libasio-dev               # the Foxglove WebSocket server (as foxglove_bridge)
   chromium                                     # the live-view page's test, in a real (headless) browser
   libzstd-dev liblz4-dev                       # MCAP bags: zstd and lz4 chunks
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # depth filters, compressedDepth
+  libopencv-core-dev libopencv-imgproc-dev      # depth filters, run.png (not imgcodecs: it brings GDAL)
 )
 # Node runs the independent Foxglove clients (tests/foxglove); where a node is
 # installed already (NodeSource, nvm) its npm comes with it.

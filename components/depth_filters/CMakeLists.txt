@@ -1,7 +1,8 @@
-# Depth post-processing (librealsense's filters) and compressedDepth images:
-# where the stack uses OpenCV (core, imgproc, imgcodecs; not planner_core).
+# Depth post-processing (librealsense's filters, on OpenCV's core) and
+# compressedDepth images (their PNG through map_io's libpng: Debian's
+# imgcodecs would bring GDAL into the robot's image).
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(m core imgproc imgcodecs)
+foreach(m core imgproc)
   find_library(OPENCV_${m}_LIBRARY opencv_${m} REQUIRED)
 endforeach()
 add_library(alphanav_depth_filters STATIC src/compressed_depth.cpp src/depth_filters.cpp)
@@ -9,4 +10,4 @@ target_include_directories(alphanav_depth_filters PUBLIC include)
 target_include_directories(alphanav_depth_filters SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(alphanav_depth_filters
   PUBLIC alphanav_costmap_2d
-  PRIVATE ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY} ${OPENCV_imgcodecs_LIBRARY} alphanav_warnings)
+  PRIVATE alphanav_map_io ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY} alphanav_warnings)

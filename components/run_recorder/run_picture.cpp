@@ -1,12 +1,13 @@
 #include "run_picture.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "alphanav/map_io/map_io.hpp"
 
 namespace alphanav::components::run_picture {
 namespace {
@@ -127,7 +128,16 @@ void write_run_picture(const RunPicture& in, const std::string& path) {
     text(img, in.summary[i], {lx, ly}, 0.42);
     ly += 18;
   }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  // OpenCV draws BGR; the PNG goes through map_io (libpng), RGB.
+  map_io::RgbImage out{img.cols, img.rows,
+                       std::vector<std::uint8_t>(static_cast<std::size_t>(img.cols * img.rows) * 3)};
+  cv::Mat rgb(img.rows, img.cols, CV_8UC3, out.rgb.data());
+  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
+  try {
+    map_io::write_png(path, out);
+  } catch (const map_io::MapFileError& e) {
+    throw std::runtime_error(e.what());
+  }
 }
 
 }  // namespace alphanav::components::run_picture

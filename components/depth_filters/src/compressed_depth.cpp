@@ -1,7 +1,6 @@
 #include "alphanav/depth_filters/compressed_depth.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "alphanav/map_io/map_io.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -28,28 +27,33 @@ DecodedDepth decode_compressed_depth(const std::string& format, const std::uint8
   std::memcpy(&coding, data, 4);
   if (coding != 0)
     throw CompressedDepthError("compressedDepth header says coding " + std::to_string(coding) + ", not 0 (PNG)");
-  const cv::Mat bytes(1, static_cast<int>(size - kHeaderSize), CV_8U, const_cast<std::uint8_t*>(data + kHeaderSize));
-  const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw CompressedDepthError("compressedDepth: the PNG after the header does not decode");
-  if (img.type() != CV_16UC1)
-    throw CompressedDepthError("compressedDepth: the PNG is not 16-bit single-channel (OpenCV type " +
-                               std::to_string(img.type()) + ")");
+  map_io::Depth16Image img;
+  try {
+    img = map_io::decode_png16(data + kHeaderSize, size - kHeaderSize, "compressedDepth");
+  } catch (const map_io::MapFileError& e) {
+    throw CompressedDepthError(std::string(e.what()) + ": the PNG after the header does not decode");
+  }
+  if (img.file_bit_depth != 16)
+    throw CompressedDepthError("compressedDepth: the PNG is " + std::to_string(img.file_bit_depth) +
+                               "-bit, not 16-bit single-channel");
   DecodedDepth out;
-  out.width = img.cols;
-  out.height = img.rows;
-  out.data.resize(static_cast<std::size_t>(img.cols) * static_cast<std::size_t>(img.rows));
-  for (int v = 0; v < img.rows; ++v)
-    std::memcpy(out.data.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(img.cols), img.ptr(v),
-                static_cast<std::size_t>(img.cols) * 2);
+  out.width = img.width;
+  out.height = img.height;
+  out.data = std::move(img.pixels);
   return out;
 }
 
 std::vector<std::uint8_t> encode_compressed_depth(const std::uint16_t* depth, int width, int height, int png_level) {
-  const cv::Mat img(height, width, CV_16UC1, const_cast<std::uint16_t*>(depth));
+  map_io::Depth16Image img;
+  img.width = width;
+  img.height = height;
+  img.pixels.assign(depth, depth + static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", img, png, {cv::IMWRITE_PNG_COMPRESSION, png_level}))
-    throw CompressedDepthError("compressedDepth: OpenCV could not encode a " + std::to_string(width) + "x" +
-                               std::to_string(height) + " PNG");
+  try {
+    png = map_io::encode_png16(img, png_level);
+  } catch (const map_io::MapFileError& e) {
+    throw CompressedDepthError("compressedDepth: " + std::string(e.what()));
+  }
   std::vector<std::uint8_t> out(kHeaderSize + png.size(), 0);  // coding 0 (PNG), quantization unused for 16UC1
   std::copy(png.begin(), png.end(), out.begin() + static_cast<std::ptrdiff_t>(kHeaderSize));
   return out;

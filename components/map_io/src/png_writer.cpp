@@ -10,21 +10,32 @@ namespace alphanav::map_io {
 
 namespace detail {
 
-void write_png_rows(const std::string& path, int width, int height, int bit_depth, int color_type, bool swap16,
-                    const std::function<const std::uint8_t*(int)>& row) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw MapFileError(path + ": cannot write PNG");
+namespace {
+struct Sink {
+  std::vector<std::uint8_t> bytes;
+};
+void sink_write(png_structp png, png_bytep data, png_size_t n) {
+  auto* s = static_cast<Sink*>(png_get_io_ptr(png));
+  s->bytes.insert(s->bytes.end(), data, data + n);
+}
+void sink_flush(png_structp) {}
+}  // namespace
+
+std::vector<std::uint8_t> encode_png_rows(int width, int height, int bit_depth, int color_type, bool swap16, int level,
+                                          const std::function<const std::uint8_t*(int)>& row) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, &info);
-    throw MapFileError(path + ": libpng init failed");
+    throw MapFileError("libpng init failed");
   }
+  Sink sink;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw MapFileError(path + ": PNG encoding failed");
+    throw MapFileError("PNG encoding failed");
   }
-  png_init_io(png, file.get());
+  png_set_write_fn(png, &sink, sink_write, sink_flush);
+  png_set_compression_level(png, level);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth, color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -32,6 +43,21 @@ void write_png_rows(const std::string& path, int width, int height, int bit_dept
   for (int y = 0; y < height; ++y) png_write_row(png, row(y));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  return std::move(sink.bytes);
+}
+
+// A file is the bytes written out: one encoder for both.
+void write_png_rows(const std::string& path, int width, int height, int bit_depth, int color_type, bool swap16,
+                    const std::function<const std::uint8_t*(int)>& row) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = encode_png_rows(width, height, bit_depth, color_type, swap16, 6, row);
+  } catch (const MapFileError& e) {
+    throw MapFileError(path + ": " + e.what());
+  }
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file || std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())
+    throw MapFileError(path + ": cannot write PNG");
 }
 
 }  // namespace detail

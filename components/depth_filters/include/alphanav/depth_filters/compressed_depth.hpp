@@ -2,7 +2,7 @@
 // 16UC1 depth image in a sensor_msgs/CompressedImage (what users record and
 // stream over Wi-Fi): format "16UC1; compressedDepth png", data = a 12-byte
 // ConfigHeader (int32 format: 0 PNG, 1 RVL; float depthQuantA, depthQuantB,
-// used only for 32FC1) then the PNG of the image. OpenCV's imgcodecs.
+// used only for 32FC1) then the PNG of the image (libpng, through map_io).
 #pragma once
 
 #include <cstdint>

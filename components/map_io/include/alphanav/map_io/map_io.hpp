@@ -104,6 +104,11 @@ struct Depth16Image {
 /// Reads a 16-bit greyscale PNG (8-bit greyscale is widened); errors name the file.
 Depth16Image read_png16(const std::string& path, std::size_t max_pixels = kDefaultMaxMapCells);
 void write_png16(const std::string& path, const Depth16Image& image);
+/// The same from and to bytes in memory (compressedDepth's PNG); `what` names
+/// the bytes in errors. `level`: zlib's 0..9.
+Depth16Image decode_png16(const std::uint8_t* data, std::size_t size, const std::string& what,
+                          std::size_t max_pixels = kDefaultMaxMapCells);
+std::vector<std::uint8_t> encode_png16(const Depth16Image& image, int level = 1);
 
 /// A camera calibration in ROS's camera_info YAML format (camera_calibration_parsers).
 struct CameraCalibration {
