@@ -50,14 +50,31 @@ components:
 YAML
 "$alphanav" run "$work/talk.yaml" >"$work/talker.log" 2>&1 &
 pids+=($!)
+# Until a few chunks are on disk (a deadline, not a fixed span: discovery takes its time on a busy machine).
 for c in lz4 none; do
-  "$alphanav" record -o "$work/rec_$c" --topics /chatter --compression "$c" --duration 3 >"$work/rec_$c.log" 2>&1
+  "$alphanav" record -o "$work/rec_$c" --topics /chatter --compression "$c" --chunk-size 4096 >"$work/rec_$c.log" 2>&1 &
+  rec=$!
+  grown() { [ "$(stat -c %s "$work"/rec_$c/*.mcap 2>/dev/null || echo 0)" -gt 6000 ]; }
+  wait_for 60 grown
+  kill -INT "$rec"; wait "$rec"
   [ $? -eq 0 ] && [ -f "$work/rec_$c/metadata.yaml" ] && echo "ok: alphanav record --compression $c" ||
     { echo "FAIL: record $c: $(tail -5 "$work/rec_$c.log")"; fail=1; }
   mcap_check "$work/rec_$c"/*.mcap --require-topics /chatter
 done
 
-# 3. SIGKILL: every complete chunk still read, and the bag says it was not closed.
+# 3. SIGINT closes the bag properly; after SIGKILL every complete chunk is still read, and the bag says it
+#    was not closed.
+"$alphanav" record -o "$work/interrupted" --topics /chatter --chunk-size 4096 >"$work/int.log" 2>&1 &
+rec=$!
+wait_for 60 log_has "$work/int.log" "recording /chatter"
+some_recorded() { [ "$(stat -c %s "$work"/interrupted/*.mcap 2>/dev/null || echo 0)" -gt 6000 ]; }
+wait_for 60 some_recorded
+kill -INT "$rec"; wait "$rec"; rc=$?
+"$alphanav" bag info "$work/interrupted" >"$work/int_info.txt" 2>&1
+[ $rc -eq 0 ] && grep -q "Closed:            yes" "$work/int_info.txt" && [ -f "$work/interrupted/metadata.yaml" ] &&
+  ! grep -q "Messages:          0$" "$work/int_info.txt" &&
+  echo "ok: SIGINT: the bag closed properly ($(grep Messages "$work/int_info.txt" | tr -s ' '))" ||
+  { echo "FAIL: SIGINT (exit $rc): $(cat "$work/int_info.txt")"; fail=1; }
 "$alphanav" record -o "$work/killed" --all --chunk-size 4096 >"$work/killed.log" 2>&1 &
 rec=$!
 wait_for 60 log_has "$work/killed.log" "recording /chatter"
