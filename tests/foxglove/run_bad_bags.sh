@@ -11,9 +11,7 @@ set -u
 alphanav="$(realpath "$1")"
 . "$(dirname "${BASH_SOURCE[0]}")/npm_env.sh"
 need_npm @mcap/core
-work="$(mktemp -d)"
-pids=()
-trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; rm -rf "$work"' EXIT
+work_dir
 fail=0
 # expect_error WHAT PATTERN CMD...: CMD fails and says PATTERN
 expect_error() {

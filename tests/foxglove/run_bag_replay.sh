@@ -10,9 +10,7 @@ set -u
 alphanav="$(realpath "$1")"
 . "$(dirname "${BASH_SOURCE[0]}")/npm_env.sh"
 need_npm @mcap/core
-work="$(mktemp -d)"
-pids=()
-trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; rm -rf "$work"' EXIT
+work_dir
 fail=0
 shared="$root/../shared/depth"
 if [ -f "$shared/open3d_redwood_livingroom1_depth_00000.png" ]; then
