@@ -53,6 +53,7 @@ class CostmapBuilder : public runtime::Node {
     base_frame_ = p.robot_base_frame;
     depth_scale_ = p.depth_scale;
     filters_ = depth_filters::FilterChain(p.filters);
+    max_camera_motion_ = p.max_camera_motion;
     camera_from_tf_ = p.camera_from_tf;
     base_T_camera_ = optical_in_base(p.camera_mount);  // the simulator's mount helper too
     transform_tolerance_ = p.transform_tolerance;
@@ -246,18 +247,6 @@ class CostmapBuilder : public runtime::Node {
   void use_depth(costmap_2d::DepthImage d, std::size_t data_size, const std_msgs::msg::Header& header) {
     const std::string bad = costmap_2d::validate_depth(d, data_size, *intrinsics_);
     if (!bad.empty()) return drop("malformed", bad);
-    costmap_2d::PinholeIntrinsics k = *intrinsics_;
-    if (filters_.params().any()) {
-      if (d.encoding != costmap_2d::DepthEncoding::k16UC1 || d.big_endian) {
-        throttled_.log(logger(), runtime::LogLevel::Warn, "filters",
-                       "the depth filters take 16UC1 little endian: this frame goes in unfiltered");
-      } else {
-        filtered_ = filters_.apply(d.data, d.width, d.height, d.step, k);
-        k = filtered_.k;
-        d = costmap_2d::depth_view(filtered_.data, filtered_.width, filtered_.height);
-        d.depth_scale = depth_scale_;
-      }
-    }
     const double stamp = ros_conversions::to_seconds(header.stamp());
     Eigen::Isometry3d map_T_base, base_T_cam = base_T_camera_;
     try {
@@ -268,6 +257,22 @@ class CostmapBuilder : public runtime::Node {
     }
     if (!map_T_base.matrix().allFinite()) return drop("pose", "the robot pose is not finite");
     const Eigen::Isometry3d map_T_cam = map_T_base * base_T_cam;
+    costmap_2d::PinholeIntrinsics k = *intrinsics_;
+    if (filters_.params().any()) {
+      if (d.encoding != costmap_2d::DepthEncoding::k16UC1 || d.big_endian) {
+        throttled_.log(logger(), runtime::LogLevel::Warn, "filters",
+                       "the depth filters take 16UC1 little endian: this frame goes in unfiltered");
+      } else {
+        // The temporal filter holds for a still camera (librealsense's premise): frames taken
+        // after the camera moved start it over, so no pixel blends two points of the world.
+        if (last_camera_ && camera_motion(*last_camera_, map_T_cam) > max_camera_motion_) filters_.reset();
+        last_camera_ = map_T_cam;
+        filtered_ = filters_.apply(d.data, d.width, d.height, d.step, k);
+        k = filtered_.k;
+        d = costmap_2d::depth_view(filtered_.data, filtered_.width, filtered_.height);
+        d.depth_scale = depth_scale_;
+      }
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const auto box = layers_->add_depth(d, k, map_T_cam, map_T_base.translation().head<2>());
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -280,6 +285,12 @@ class CostmapBuilder : public runtime::Node {
       changed_ = true;
       pending_ = planner_core::box_union(pending_, box);
     }
+  }
+
+  // [m] how far the camera went between two poses: its translation plus its rotation over a 1 m lever.
+  static double camera_motion(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    const Eigen::Isometry3d d = a.inverse() * b;
+    return d.translation().norm() + Eigen::AngleAxisd(d.rotation()).angle();
   }
 
   void publish() {
@@ -348,8 +359,10 @@ class CostmapBuilder : public runtime::Node {
   std::optional<costmap_2d::CostmapLayers> layers_;
   std::optional<costmap_2d::PinholeIntrinsics> intrinsics_;
   depth_filters::FilterChain filters_{{}};
-  depth_filters::FilteredDepth filtered_;  // the last filtered frame (reused)
-  depth_filters::DecodedDepth decoded_;    // the last decoded compressedDepth frame (reused)
+  double max_camera_motion_ = 0.01;               // [m] temporal_filter.max_camera_motion
+  std::optional<Eigen::Isometry3d> last_camera_;  // the last filtered frame's camera pose
+  depth_filters::FilteredDepth filtered_;         // the last filtered frame (reused)
+  depth_filters::DecodedDepth decoded_;           // the last decoded compressedDepth frame (reused)
   tf_buffer::TransformBuffer tf_;
   TfIntake tf_intake_{*this, tf_};
   PoseHistory poses_;  // map_T_base by stamp: each frame is projected with the pose it was taken at

@@ -135,6 +135,8 @@ struct CostmapBuilderParams {
   std::string depth_transport =
       "raw";  ///< image_transport's: "raw" (Image) or "compressedDepth" (<depth_topic>/compressedDepth)
   depth_filters::FilterParams filters;
+  double max_camera_motion =
+      0.01;  ///< [m] the temporal filter starts over after a larger camera motion (rotation over 1 m)
   bool camera_from_tf = false;  ///< mount from /tf_static instead of camera_mount
   CameraMountParams camera_mount;
   std::string pose_source = "tf";  ///< "tf" or "odom"
@@ -190,6 +192,11 @@ inline CostmapBuilderParams declare_costmap_builder_params(const runtime::Parame
                "<depth_topic>/compressedDepth (image_transport's compressed_depth)")
           .choices({"raw", "compressedDepth"}));
   out.filters = declare_depth_filter_params(p);
+  out.max_camera_motion =
+      p.declare("temporal_filter.max_camera_motion", out.max_camera_motion,
+                describe("[m] the temporal filter starts over when the camera moved more between two "
+                         "frames (its rotation counted over a 1 m lever): it holds for a still camera")
+                    .range(0.0, 10.0));
   out.pose_source = p.declare("pose_source", out.pose_source,
                               describe("robot pose from /tf or an Odometry topic").choices({"tf", "odom"}));
   out.odom_topic = p.declare("odom_topic", out.odom_topic, describe("nav_msgs/Odometry, with pose_source odom"));
