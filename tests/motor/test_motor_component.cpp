@@ -36,11 +36,24 @@ TEST_CASE("motor_step_controller turns cmd_vel into steps and odometry, and stop
   REQUIRE(sub->wait_for_matched(1, 5s));
   geometry_msgs::msg::Twist t;
   t.linear().x(0.2);
-  for (int i = 0; i < 20; ++i) {  // 1 s of commands at 20 Hz
+  // About 1 s of commands at 20 Hz; how long they really took is measured (a loaded machine stretches it).
+  const auto sent_from = std::chrono::steady_clock::now();
+  for (int i = 0; i < 20; ++i) {
     cmd->publish(t);
     std::this_thread::sleep_for(50ms);
   }
-  std::this_thread::sleep_for(800ms);  // > cmd_timeout: the watchdog stops it
+  const double sent_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent_from).count();
+  // The watchdog stops it cmd_timeout (0.5 s) after the last command: wait until no new odometry comes.
+  std::size_t seen = 0;
+  alphanav::test::wait_until(
+      [&] {
+        std::this_thread::sleep_for(300ms);
+        std::lock_guard<std::mutex> lock(m);
+        const bool still = odom.size() == seen;
+        seen = odom.size();
+        return still;
+      },
+      10s);
   double x_stopped;
   std::size_t n_stopped;
   {
@@ -52,9 +65,10 @@ TEST_CASE("motor_step_controller turns cmd_vel into steps and odometry, and stop
     CHECK(odom.back().child_frame_id() == "base_link");
     CHECK(odom.back().pose().covariance()[0] > odom.front().pose().covariance()[0]);  // grows with distance
   }
-  // About 1 s × 0.2 m/s × 2/3 duty cycle (pulse 0.1 s, pause 0.05 s), less the ramp.
+  // 0.2 m/s for the time commands came, plus at most cmd_timeout after the last, at a 2/3 duty cycle
+  // (pulse 0.1 s, pause 0.05 s), less the ramp: below full speed over that span.
   CHECK(x_stopped > 0.05);
-  CHECK(x_stopped < 0.2);
+  CHECK(x_stopped < 0.2 * (sent_s + 0.5));
   std::this_thread::sleep_for(500ms);
   {
     std::lock_guard<std::mutex> lock(m);
