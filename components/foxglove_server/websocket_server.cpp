@@ -4,7 +4,6 @@
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
-#include <atomic>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -40,7 +39,6 @@ struct WebSocketServer::Impl {
   std::map<ClientId, Session> sessions;
   std::map<Hdl, ClientId, std::owner_less<Hdl>> ids;
   ClientId next_id = 1;
-  std::atomic<std::size_t> dropped{0};
 
   void warn(const std::string& text) const {
     if (handlers.on_warning) handlers.on_warning(text);
@@ -97,10 +95,7 @@ struct WebSocketServer::Impl {
       if (it == ids.end()) return;  // a handshake that failed: never opened
       id = it->second;
       ids.erase(it);
-      if (auto s = sessions.find(id); s != sessions.end()) {
-        dropped += s->second.queue.dropped();
-        sessions.erase(s);
-      }
+      sessions.erase(id);
     }
     guarded("close", [&] {
       if (handlers.on_close) handlers.on_close(id);
@@ -287,13 +282,6 @@ void WebSocketServer::close(ClientId client, const std::string& reason) {
 std::size_t WebSocketServer::client_count() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->sessions.size();
-}
-
-std::size_t WebSocketServer::dropped_frames() const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  std::size_t n = impl_->dropped;
-  for (const auto& [id, s] : impl_->sessions) n += s.queue.dropped();
-  return n;
 }
 
 }  // namespace alphanav::components::foxglove_server

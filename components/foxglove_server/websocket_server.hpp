@@ -80,8 +80,6 @@ class WebSocketServer {
   /// Closes `client` with a reason (any thread).
   void close(ClientId client, const std::string& reason);
   std::size_t client_count() const;
-  /// Message data frames dropped for slow clients, over all clients so far.
-  std::size_t dropped_frames() const;
 
  private:
   struct Impl;

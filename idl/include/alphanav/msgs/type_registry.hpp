@@ -15,7 +15,5 @@ namespace alphanav::msgs {
 /// A new fastddsgen TopicDataType of the type registered as `dds_type_name`
 /// ("nav_msgs::msg::dds_::OccupancyGrid_"), or nullptr when no IDL file of ours defines it.
 std::unique_ptr<eprosima::fastdds::dds::TopicDataType> make_type_support(std::string_view dds_type_name);
-/// How many types the table holds.
-std::size_t type_support_count();
 
 }  // namespace alphanav::msgs

@@ -46,8 +46,6 @@ class Writer {
 
   const Statistics& statistics() const { return stats_; }
   const std::string& path() const { return path_; }
-  /// Bytes written to the file so far.
-  std::uint64_t bytes_written() const { return offset_; }
 
  private:
   struct ChunkIndexEntry {

@@ -52,8 +52,6 @@ class SerializedCodec {
   SerializedCodec(const std::string& dds_type_name, Use use,
                   const eprosima::fastdds::dds::DomainParticipant* participant);
   const eprosima::fastdds::dds::TypeSupport& type() const { return type_; }
-  /// True when the type is one of ours (typed support).
-  bool typed() const { return typed_; }
   /// A sample of the support's kind, to take into or write from.
   std::shared_ptr<void> make_sample() const;
   /// The sample's bytes (for SerializedType: a copy of them).
