@@ -1,7 +1,6 @@
 #include "websocket_server.hpp"
 
-#define ASIO_STANDALONE
-#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/config/asio_no_tls.hpp>  // standalone asio: ASIO_STANDALONE comes from CMakeLists.txt
 #include <websocketpp/server.hpp>
 
 #include <map>
@@ -76,9 +75,8 @@ struct WebSocketServer::Impl {
     {
       std::lock_guard<std::mutex> lock(mutex);
       id = next_id++;
-      Session s{hdl, foxglove::SendQueue(options.send_buffer_limit)};
-      s.timer = std::make_unique<asio::steady_timer>(io);
-      sessions.emplace(id, std::move(s));
+      sessions.emplace(id, Session{hdl, foxglove::SendQueue(options.send_buffer_limit), false, false, kRetryMin,
+                                   std::make_unique<asio::steady_timer>(io)});
       ids[hdl] = id;
     }
     const std::string remote = server.get_con_from_hdl(hdl)->get_remote_endpoint();
