@@ -35,6 +35,14 @@ class ByteWriter {
     u32(static_cast<std::uint32_t>(inner.bytes.size()));
     raw(inner.bytes.data(), inner.bytes.size());
   }
+  /// A Map<uint16, uint64> (channel → count or offset): its byte length, then the pairs.
+  void u16_u64_map(const std::map<std::uint16_t, std::uint64_t>& m) {
+    u32(static_cast<std::uint32_t>(m.size() * 10));
+    for (const auto& [k, v] : m) {
+      u16(k);
+      u64(v);
+    }
+  }
 
  private:
   void le(std::uint64_t v, int n) {
@@ -67,6 +75,18 @@ class ByteReader {
     while (inner.remaining() > 0) {
       std::string k = inner.string();
       m[k] = inner.string();
+    }
+    return m;
+  }
+  std::map<std::uint16_t, std::uint64_t> u16_u64_map() {
+    const std::uint32_t n = u32();
+    need(n, "a map");
+    ByteReader inner(p_ + at_, n, what_);
+    at_ += n;
+    std::map<std::uint16_t, std::uint64_t> m;
+    while (inner.remaining() > 0) {
+      const std::uint16_t k = inner.u16();
+      m[k] = inner.u64();
     }
     return m;
   }

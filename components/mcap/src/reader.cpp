@@ -154,12 +154,7 @@ bool Reader::read_summary() {
         s.chunk_count = b.u32();
         s.message_start_time = b.u64();
         s.message_end_time = b.u64();
-        const std::uint32_t n = b.u32();
-        ByteReader counts(b.take(n, "the channel message counts"), n, where(at));
-        while (counts.remaining() > 0) {
-          const std::uint16_t ch = counts.u16();
-          s.channel_message_counts[ch] = counts.u64();
-        }
+        s.channel_message_counts = b.u16_u64_map();
         break;
       }
       case Opcode::kChunkIndex: {

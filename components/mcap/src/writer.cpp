@@ -200,13 +200,7 @@ void Writer::close() {
     s.u32(stats_.chunk_count);
     s.u64(stats_.message_start_time);
     s.u64(stats_.message_end_time);
-    ByteWriter counts;
-    for (const auto& [ch, n] : stats_.channel_message_counts) {
-      counts.u16(ch);
-      counts.u64(n);
-    }
-    s.u32(static_cast<std::uint32_t>(counts.bytes.size()));
-    s.raw(counts.bytes.data(), counts.bytes.size());
+    s.u16_u64_map(stats_.channel_message_counts);
     put_record(Opcode::kStatistics, s.bytes);
   });
   group(Opcode::kChunkIndex, [&] {
@@ -216,13 +210,7 @@ void Writer::close() {
       c.u64(e.end_time);
       c.u64(e.offset);
       c.u64(e.length);
-      ByteWriter offsets;
-      for (const auto& [ch, off] : e.index_offsets) {
-        offsets.u16(ch);
-        offsets.u64(off);
-      }
-      c.u32(static_cast<std::uint32_t>(offsets.bytes.size()));
-      c.raw(offsets.bytes.data(), offsets.bytes.size());
+      c.u16_u64_map(e.index_offsets);
       c.u64(e.index_length);
       c.string(compression_name(e.compression));
       c.u64(e.compressed);
