@@ -3,29 +3,15 @@
 // default 0.9), and A must have some. Reads with @mcap/core and decodes
 // with @foxglove/rosmsg2-serialization from each bag's schema.
 //   node costmap_compare.mjs A.mcap B.mcap [--min 0.9]
-import fs from "node:fs/promises";
-import { McapIndexedReader } from "@mcap/core";
-import { loadDecompressHandlers } from "@mcap/support";
+import { openMcap } from "./mcap_file.mjs";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 
 const [a, b] = process.argv.slice(2);
 const min = Number(process.argv.includes("--min") ? process.argv[process.argv.indexOf("--min") + 1] : 0.9);
-const handlers = await loadDecompressHandlers();
 
 async function lastCostmap(file) {
-  const h = await fs.open(file, "r");
-  const reader = await McapIndexedReader.Initialize({
-    readable: {
-      size: async () => BigInt((await h.stat()).size),
-      read: async (o, n) => {
-        const buf = new Uint8Array(Number(n));
-        await h.read(buf, 0, Number(n), Number(o));
-        return buf;
-      },
-    },
-    decompressHandlers: handlers,
-  });
+  const { reader, close } = await openMcap(file);
   let last = null, count = 0;
   for await (const m of reader.readMessages({ topics: ["/costmap"] })) {
     const ch = reader.channelsById.get(m.channelId);
@@ -33,7 +19,7 @@ async function lastCostmap(file) {
     last = new MessageReader(parse(new TextDecoder().decode(schema.data), { ros2: true })).readMessage(m.data);
     ++count;
   }
-  await h.close();
+  await close();
   if (!last) throw new Error(`${file}: no /costmap message`);
   const lethal = new Set();
   last.data.forEach((v, i) => v === 100 && lethal.add(i));

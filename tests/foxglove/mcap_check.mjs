@@ -3,9 +3,7 @@
 // channels, and decodes every message with @foxglove/rosmsg2-serialization
 // from the bag's own schema texts.
 //   node mcap_check.mjs FILE.mcap [--require-topics a,b] [--compression zstd|lz4|none]
-import fs from "node:fs/promises";
-import { McapIndexedReader } from "@mcap/core";
-import { loadDecompressHandlers } from "@mcap/support";
+import { openMcap } from "./mcap_file.mjs";
 import { parse } from "@foxglove/rosmsg";
 import { MessageReader } from "@foxglove/rosmsg2-serialization";
 
@@ -19,16 +17,7 @@ const fail = (why) => {
   process.exit(1);
 };
 
-const handle = await fs.open(file, "r");
-const readable = {
-  size: async () => BigInt((await handle.stat()).size),
-  read: async (offset, length) => {
-    const buf = new Uint8Array(Number(length));
-    await handle.read(buf, 0, Number(length), Number(offset));
-    return buf;
-  },
-};
-const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers: await loadDecompressHandlers() });
+const { reader, close } = await openMcap(file);
 if (reader.header.profile !== "ros2") fail(`profile '${reader.header.profile}', not ros2`);
 console.log(`ok: header profile ros2, library '${reader.header.library}'`);
 const stats = reader.statistics;
@@ -70,4 +59,4 @@ const total = [...counts.values()].reduce((a, b) => a + b, 0);
 if (BigInt(total) !== stats.messageCount) fail(`decoded ${total} messages, Statistics says ${stats.messageCount}`);
 for (const t of required) if (!counts.get(t)) fail(`no message on ${t}`);
 console.log(`PASS: mcap_check: every one of ${total} messages on ${counts.size} topics decoded from the bag's schemas`);
-await handle.close();
+await close();

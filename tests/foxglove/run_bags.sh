@@ -21,6 +21,8 @@ fail=0
 npm_ok=1
 command -v node >/dev/null && [ -d "$here/node_modules/@mcap/core" ] || { npm_ok=0; echo "note: node or @mcap/core missing: the npm reader's checks are skipped"; }
 mcap_check() { [ $npm_ok -eq 1 ] || return 0; node "$here/mcap_check.mjs" "$@" || fail=1; }
+# bag_holds FOLDER BYTES: its .mcap has more than BYTES on disk (chunks are written as they fill).
+bag_holds() { [ "$(stat -c %s "$1"/*.mcap 2>/dev/null || echo 0)" -gt "$2" ]; }
 
 # 1. The sim demo records itself.
 (cd "$work" && timeout 170 "$alphanav" run "$root/params/sim_demo.yaml" --time-scale 2 --output "$work/out" \
@@ -54,8 +56,7 @@ pids+=($!)
 for c in lz4 none; do
   "$alphanav" record -o "$work/rec_$c" --topics /chatter --compression "$c" --chunk-size 4096 >"$work/rec_$c.log" 2>&1 &
   rec=$!
-  grown() { [ "$(stat -c %s "$work"/rec_$c/*.mcap 2>/dev/null || echo 0)" -gt 6000 ]; }
-  wait_for 60 grown
+  wait_for 60 bag_holds "$work/rec_$c" 6000
   kill -INT "$rec"; wait "$rec"
   [ $? -eq 0 ] && [ -f "$work/rec_$c/metadata.yaml" ] && echo "ok: alphanav record --compression $c" ||
     { echo "FAIL: record $c: $(tail -5 "$work/rec_$c.log")"; fail=1; }
@@ -67,8 +68,7 @@ done
 "$alphanav" record -o "$work/interrupted" --topics /chatter --chunk-size 4096 >"$work/int.log" 2>&1 &
 rec=$!
 wait_for 60 log_has "$work/int.log" "recording /chatter"
-some_recorded() { [ "$(stat -c %s "$work"/interrupted/*.mcap 2>/dev/null || echo 0)" -gt 6000 ]; }
-wait_for 60 some_recorded
+wait_for 60 bag_holds "$work/interrupted" 6000
 kill -INT "$rec"; wait "$rec"; rc=$?
 "$alphanav" bag info "$work/interrupted" >"$work/int_info.txt" 2>&1
 [ $rc -eq 0 ] && grep -q "Closed:            yes" "$work/int_info.txt" && [ -f "$work/interrupted/metadata.yaml" ] &&
@@ -79,8 +79,7 @@ kill -INT "$rec"; wait "$rec"; rc=$?
 rec=$!
 wait_for 60 log_has "$work/killed.log" "recording /chatter"
 # Small chunks: a few are on disk within seconds of the talker's 20 messages a second.
-chunked() { [ "$(stat -c %s "$work"/killed/*.mcap 2>/dev/null || echo 0)" -gt 10000 ]; }
-wait_for 60 chunked
+wait_for 60 bag_holds "$work/killed" 10000
 kill -9 "$rec"; wait "$rec" 2>/dev/null
 "$alphanav" bag info "$work/killed"/*.mcap >"$work/killed_info.txt" 2>&1
 grep -q "Closed:            NO" "$work/killed_info.txt" && echo "ok: a killed recorder's bag reads, and says it was not closed" ||
