@@ -118,7 +118,8 @@ inline depth_filters::FilterParams declare_depth_filter_params(const runtime::Pa
   const auto k = p.scope("speckle_filter");
   out.speckle.enable = k.declare("enable", out.speckle.enable, describe("remove small blobs"));
   out.speckle.max_size = static_cast<int>(k.declare<std::int64_t>(
-      "max_size", out.speckle.max_size, describe("[px] blobs smaller than this go").range(1, 100000)));
+      "max_size", out.speckle.max_size,
+      describe("[px] blobs of at most this many pixels go (cv::filterSpeckles)").range(1, 100000)));
   out.speckle.max_diff = static_cast<int>(k.declare<std::int64_t>(
       "max_diff", out.speckle.max_diff, describe("[depth units] neighbours within this are one blob").range(1, 10000)));
   return out;

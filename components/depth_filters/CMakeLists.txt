@@ -8,6 +8,9 @@ endforeach()
 add_library(alphanav_depth_filters STATIC src/compressed_depth.cpp src/depth_filters.cpp)
 target_include_directories(alphanav_depth_filters PUBLIC include)
 target_include_directories(alphanav_depth_filters SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+# The filters' per-pixel selects only vectorize when comparisons may not trap;
+# nothing here reads floating-point exception flags.
+target_compile_options(alphanav_depth_filters PRIVATE -fno-trapping-math)
 target_link_libraries(alphanav_depth_filters
   PUBLIC alphanav_costmap_2d
   PRIVATE alphanav_map_io ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY} alphanav_warnings)

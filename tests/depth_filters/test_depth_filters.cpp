@@ -132,6 +132,24 @@ TEST_CASE("speckle filter: small blobs go, large regions stay") {
   CHECK(depth_stats(out.data).valid_share == Approx(1.0 - 9.0 / (w * h)));
 }
 
+TEST_CASE("speckle filter: a blob of max_size pixels goes and one of max_size + 1 stays, as cv::filterSpeckles") {
+  const int w = 40, h = 8;
+  std::vector<std::uint16_t> img(static_cast<std::size_t>(w * h), 0);
+  for (int u = 2; u < 2 + 20; ++u) img[static_cast<std::size_t>(2 * w + u)] = 1000;  // 20 pixels in a row
+  for (int u = 2; u < 2 + 21; ++u) img[static_cast<std::size_t>(5 * w + u)] = 1500;  // 21
+  FilterParams p;
+  p.speckle.enable = true;
+  p.speckle.max_size = 20;
+  p.speckle.max_diff = 50;
+  FilterChain chain(p);
+  for (int frame = 0; frame < 2; ++frame) {  // the second frame reuses the filter's working memory
+    const auto out = run(chain, img, w, h, {w, h, 20, 20, 19.5, 3.5});
+    CHECK(out.data[static_cast<std::size_t>(2 * w + 10)] == 0);
+    CHECK(out.data[static_cast<std::size_t>(5 * w + 10)] == 1500);
+    CHECK(depth_stats(out.data).valid_share == Approx(21.0 / (w * h)));
+  }
+}
+
 TEST_CASE("compressedDepth: a 16UC1 frame coded as image_transport does and decoded back") {
   std::vector<std::uint16_t> img(64 * 48);
   for (std::size_t i = 0; i < img.size(); ++i) img[i] = static_cast<std::uint16_t>(i * 37 % 9000);

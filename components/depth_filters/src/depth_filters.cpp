@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -40,44 +41,33 @@ cv::Mat_<std::uint16_t> decimate(const cv::Mat_<std::uint16_t>& in, int n) {
   return out;
 }
 
-// One recursive pass along a line of `n` values `stride` apart, forwards then
-// backwards: a valid value takes alpha of itself and 1-alpha of the one before,
-// unless they differ by more than delta (an edge) or the one before is missing.
-void smooth_line(float* p, int n, std::ptrdiff_t stride, float alpha, float delta) {
-  for (int i = 1; i < n; ++i) {
-    float& cur = p[i * stride];
-    const float prev = p[(i - 1) * stride];
-    if (cur > 0 && prev > 0 && std::fabs(cur - prev) <= delta) cur = alpha * cur + (1 - alpha) * prev;
-  }
-  for (int i = n - 2; i >= 0; --i) {
-    float& cur = p[i * stride];
-    const float next = p[(i + 1) * stride];
-    if (cur > 0 && next > 0 && std::fabs(cur - next) <= delta) cur = alpha * cur + (1 - alpha) * next;
-  }
-}
-
-// The same pass down and up the columns, a row at a time (row-major: cache-friendly and vectorizable).
+// One recursive pass down the columns and back up, a row at a time (row-major:
+// cache-friendly, and the inner loop over a row vectorizes): a valid value takes
+// alpha of itself and 1-alpha of the one before, unless they differ by more than
+// delta (an edge) or the one before is missing. The rows get the same pass on
+// the transposed image, which costs two transposes instead of a serial
+// recursion along every row.
 void smooth_columns(cv::Mat_<float>& m, float alpha, float delta) {
-  for (int v = 1; v < m.rows; ++v) {
-    float* cur = m.ptr<float>(v);
-    const float* prev = m.ptr<float>(v - 1);
-    for (int u = 0; u < m.cols; ++u)
-      if (cur[u] > 0 && prev[u] > 0 && std::fabs(cur[u] - prev[u]) <= delta)
-        cur[u] = alpha * cur[u] + (1 - alpha) * prev[u];
-  }
-  for (int v = m.rows - 2; v >= 0; --v) {
-    float* cur = m.ptr<float>(v);
-    const float* next = m.ptr<float>(v + 1);
-    for (int u = 0; u < m.cols; ++u)
-      if (cur[u] > 0 && next[u] > 0 && std::fabs(cur[u] - next[u]) <= delta)
-        cur[u] = alpha * cur[u] + (1 - alpha) * next[u];
-  }
+  const int w = m.cols;
+  // __restrict and & (not &&): two distinct rows, every lane computed, so the loop vectorizes.
+  const auto blend = [alpha, delta, w](float* __restrict cur, const float* __restrict prev) {
+    for (int u = 0; u < w; ++u) {
+      const float c = cur[u], p = prev[u];
+      const bool smooth = (c > 0) & (p > 0) & (std::fabs(c - p) <= delta);
+      cur[u] = smooth ? alpha * c + (1 - alpha) * p : c;
+    }
+  };
+  for (int v = 1; v < m.rows; ++v) blend(m.ptr<float>(v), m.ptr<float>(v - 1));
+  for (int v = m.rows - 2; v >= 0; --v) blend(m.ptr<float>(v), m.ptr<float>(v + 1));
 }
 
 void spatial(cv::Mat_<float>& m, const SpatialParams& p) {
   const auto alpha = static_cast<float>(p.filter_smooth_alpha), delta = static_cast<float>(p.filter_smooth_delta);
+  cv::Mat_<float> transposed;
   for (int pass = 0; pass < p.filter_magnitude; ++pass) {
-    for (int v = 0; v < m.rows; ++v) smooth_line(m.ptr<float>(v), m.cols, 1, alpha, delta);
+    cv::transpose(m, transposed);
+    smooth_columns(transposed, alpha, delta);  // along the rows of m
+    cv::transpose(transposed, m);
     smooth_columns(m, alpha, delta);
   }
   if (p.holes_fill <= 0) return;
@@ -100,37 +90,56 @@ void spatial(cv::Mat_<float>& m, const SpatialParams& p) {
 
 // cv::filterSpeckles' rule (which is in calib3d, a module this library does not
 // take on): 4-connected regions of valid pixels whose neighbours differ by at
-// most max_diff; a region of fewer than max_size pixels is set to 0.
-void remove_speckles(cv::Mat_<std::uint16_t>& m, int max_size, int max_diff) {
+// most max_diff; a region of at most max_size pixels is set to 0.
+void remove_speckles(cv::Mat_<std::uint16_t>& m, int max_size, int max_diff, SpeckleScratch& scratch) {
   const int w = m.cols, h = m.rows;
-  std::vector<int> label(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), -1);
-  std::vector<int> stack, region;
-  stack.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  region.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  auto& seen = scratch.seen;
+  auto& stack = scratch.stack;
+  auto& region = scratch.region;  // the blob's first max_size pixels: all of it when it goes
+  seen.assign(n, 0);
   std::uint16_t* d = m.ptr<std::uint16_t>(0);
-  int next = 0;
-  for (int start = 0; start < w * h; ++start) {
-    if (d[start] == 0 || label[static_cast<std::size_t>(start)] >= 0) continue;
-    region.clear();
-    stack.assign(1, start);
-    label[static_cast<std::size_t>(start)] = next;
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      region.push_back(i);
-      const int u = i % w, v = i / w;
-      const int nb[4] = {u > 0 ? i - 1 : -1, u + 1 < w ? i + 1 : -1, v > 0 ? i - w : -1, v + 1 < h ? i + w : -1};
-      for (const int j : nb) {
-        if (j < 0 || d[j] == 0 || label[static_cast<std::size_t>(j)] >= 0) continue;
-        if (std::abs(int{d[j]} - int{d[i]}) > max_diff) continue;
-        label[static_cast<std::size_t>(j)] = next;
-        stack.push_back(j);
+  const auto at = [w](int u, int v) {
+    return static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u);
+  };
+  for (int v0 = 0; v0 < h; ++v0)
+    for (int u0 = 0; u0 < w; ++u0) {
+      if (d[at(u0, v0)] == 0 || seen[at(u0, v0)]) continue;
+      region.clear();
+      int size = 0;
+      stack.assign(1, SpeckleScratch::Pixel{u0, v0});
+      seen[at(u0, v0)] = 1;
+      while (!stack.empty()) {
+        const auto p = stack.back();
+        stack.pop_back();
+        if (++size <= max_size) region.push_back(p);
+        const int here = d[at(p.u, p.v)];
+        const auto visit = [&](int u, int v) {
+          const std::size_t j = at(u, v);
+          if (d[j] == 0 || seen[j] || std::abs(int{d[j]} - here) > max_diff) return;
+          seen[j] = 1;
+          stack.push_back(SpeckleScratch::Pixel{u, v});
+        };
+        if (p.u > 0) visit(p.u - 1, p.v);
+        if (p.u + 1 < w) visit(p.u + 1, p.v);
+        if (p.v > 0) visit(p.u, p.v - 1);
+        if (p.v + 1 < h) visit(p.u, p.v + 1);
       }
+      if (size <= max_size)
+        for (const auto& p : region) d[at(p.u, p.v)] = 0;
     }
-    if (static_cast<int>(region.size()) < max_size)
-      for (const int i : region) d[i] = 0;
-    ++next;
-  }
+}
+
+// How many of the last 8 frames a pixel was valid in (a bit each); a table,
+// as the popcount instruction is not in the baseline x86-64 the image targets.
+int valid_frames(std::uint8_t bits) {
+  static const auto table = [] {
+    std::array<std::uint8_t, 256> t{};
+    for (int i = 1; i < 256; ++i)
+      t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>((i & 1) + t[static_cast<std::size_t>(i >> 1)]);
+    return t;
+  }();
+  return table[bits];
 }
 
 }  // namespace
@@ -175,7 +184,7 @@ FilteredDepth FilterChain::apply(const std::uint8_t* data, int width, int height
     float* p = f.ptr<float>(0);
     for (std::size_t i = 0; i < n; ++i) {
       const bool valid = p[i] > 0;
-      const int seen = __builtin_popcount(history_[i]);
+      const int seen = valid_frames(history_[i]);
       history_[i] = static_cast<std::uint8_t>((history_[i] << 1) | (valid ? 1 : 0));
       if (valid && previous_[i] > 0 && std::fabs(p[i] - previous_[i]) <= delta)
         p[i] = alpha * p[i] + (1 - alpha) * previous_[i];
@@ -186,7 +195,8 @@ FilteredDepth FilterChain::apply(const std::uint8_t* data, int width, int height
   }
   cv::Mat_<std::uint16_t> result;
   f.convertTo(result, CV_16U);  // rounds, saturates
-  if (params_.speckle.enable) remove_speckles(result, params_.speckle.max_size, params_.speckle.max_diff);
+  if (params_.speckle.enable)
+    remove_speckles(result, params_.speckle.max_size, params_.speckle.max_diff, speckle_scratch_);
   out.width = result.cols;
   out.height = result.rows;
   out.data.assign(result.begin(), result.end());

@@ -8,7 +8,7 @@
 //                      stops at steps over filter_smooth_delta), then hole filling
 //   temporal_filter    smoothing over the frames before, and persistence (holes_fill):
 //                      a pixel missing now keeps its last value if it was valid often enough
-//   speckle_filter     blobs of fewer than max_size pixels, whose neighbours differ
+//   speckle_filter     blobs of at most max_size pixels, whose neighbours differ
 //                      by at most max_diff, are removed (cv::filterSpeckles' rule)
 // Applied in that order (librealsense's). Uses OpenCV (core, imgproc); no DDS.
 #pragma once
@@ -41,7 +41,7 @@ struct TemporalParams {
 };
 struct SpeckleParams {
   bool enable = false;
-  int max_size = 100;  ///< [px] blobs smaller than this go
+  int max_size = 100;  ///< [px] blobs of at most this many pixels go
   int max_diff = 50;   ///< [raw units] neighbours within this are one blob
 };
 
@@ -58,6 +58,16 @@ struct FilteredDepth {
   std::vector<std::uint16_t> data;
   int width = 0, height = 0;  ///< [px]
   costmap_2d::PinholeIntrinsics k;
+};
+
+/// The speckle filter's working memory, kept from frame to frame (a fresh
+/// 640×480 flood fill's buffers cost more in page faults than the fill).
+struct SpeckleScratch {
+  struct Pixel {
+    int u, v;  ///< [px]
+  };
+  std::vector<std::uint8_t> seen;
+  std::vector<Pixel> stack, region;
 };
 
 /// One camera's filter chain: the temporal filter remembers the frames before,
@@ -77,6 +87,7 @@ class FilterChain {
   std::vector<float> previous_;        // the temporal filter's last output
   std::vector<std::uint8_t> history_;  // per pixel: a bit per frame of the last 8, set when valid
   int history_width_ = 0, history_height_ = 0;
+  SpeckleScratch speckle_scratch_;
 };
 
 /// What a 16-bit frame holds: for the recorded-frame check.
