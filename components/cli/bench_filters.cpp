@@ -3,7 +3,8 @@
 // - quality: boxes and thin legs at 1, 2 and 3 m rendered with the
 //   simulator's D435 noise (σ = z²·0.08/(f·0.05), 2 % dropouts), 20 frames
 //   each into the costmap layers without and with the filter chain: precision
-//   and recall of lethal cells against the rasterized truth (map_accuracy)
+//   and recall of lethal cells against the rasterized truth (map_accuracy),
+//   and the flicker of a still camera's costmap from frame to frame
 // - time: the chain per frame at 640×480 and 848×480
 // - recorded: the frames of ../shared/depth before and after (valid share,
 //   z range, time)
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <random>
+#include <sstream>
 
 #include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/depth_filters/depth_filters.hpp"
@@ -29,10 +31,10 @@ using namespace costmap_2d;
 using planner_core::Costmap;
 namespace cost = planner_core::cost;
 
-// The chain the figures use, as realsense-ros users run it: decimation by 2
-// first (what keeps the rest within a frame's budget), then spatial (with
-// small holes filled), temporal and speckle (on the smaller image: 25 px).
-depth_filters::FilterParams chain_params(const std::string& which = "decimation,spatial,temporal,speckle") {
+// The chain the figures use, librealsense's recommended one: decimation by 2,
+// then spatial (with small holes filled) and temporal on disparity, then
+// speckle (on the smaller image: 25 px).
+depth_filters::FilterParams chain_params(const std::string& which) {
   const auto on = [&](const char* f) {
     return ("," + which + ",").find("," + std::string(f) + ",") != std::string::npos;
   };
@@ -40,6 +42,7 @@ depth_filters::FilterParams chain_params(const std::string& which = "decimation,
   p.decimation.enable = on("decimation");
   p.decimation.filter_magnitude = 2;
   p.speckle.max_size = p.decimation.enable ? 25 : 100;
+  p.disparity.enable = on("disparity");
   p.spatial.enable = on("spatial");
   p.spatial.holes_fill = 2;
   p.temporal.enable = on("temporal");
@@ -47,7 +50,7 @@ depth_filters::FilterParams chain_params(const std::string& which = "decimation,
   return p;
 }
 // --filters: which of them (a comma list); the figures are per combination.
-std::string g_filters = "decimation,spatial,temporal,speckle";
+std::string g_filters = "decimation,disparity,spatial,temporal,speckle";
 
 // A scene at distance d [m] ahead of a robot at the origin facing +x: a box
 // face and two thin legs (2 cm square, as a chair's), all 30 cm high.
@@ -77,6 +80,11 @@ Costmap truth_of(const std::vector<sim_world::Box>& boxes, const Costmap& like) 
 struct Quality {
   double precision, recall;
   std::size_t lethal;
+  // Flicker, from a still camera after the first 5 frames: how many frames
+  // changed the inflated costmap (each would turn a reuse into a replan) and
+  // how many lethal cells flipped per frame on average.
+  int changed_frames = 0, compared_frames = 0;
+  double flipped_per_frame = 0;
 };
 
 Quality run_scene(double d, bool filtered, int frames, std::uint32_t seed) {
@@ -94,6 +102,9 @@ Quality run_scene(double d, bool filtered, int frames, std::uint32_t seed) {
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::vector<std::uint16_t> noisy(exact.size());
+  Costmap before_costmap, before_obstacles;
+  std::size_t flipped = 0;
+  int changed = 0, compared = 0;
   for (int f = 0; f < frames; ++f) {
     for (std::size_t i = 0; i < exact.size(); ++i) {
       double z = exact[i] * 0.001;
@@ -107,12 +118,22 @@ Quality run_scene(double d, bool filtered, int frames, std::uint32_t seed) {
     } else {
       layers.add_depth(depth_view(noisy, k.width, k.height), k, cam, {0, 0});
     }
+    const Costmap& obstacles = layers.obstacles().grid();
+    if (f >= 5) {
+      ++compared;
+      if (layers.costmap().cells != before_costmap.cells) ++changed;
+      for (std::size_t i = 0; i < obstacles.cells.size(); ++i)
+        flipped += (obstacles.cells[i] == cost::kLethal) != (before_obstacles.cells[i] == cost::kLethal);
+    }
+    before_costmap = layers.costmap();
+    before_obstacles = obstacles;
   }
   const Costmap& seen = layers.obstacles().grid();  // the marked obstacles, before inflation
   const Costmap truth = truth_of(boxes, seen);
   const auto observed = sim_world::observed_cells(truth, {{0.1, 0, 0}}, 2 * std::atan(k.width / (2 * k.fx)), 4.0);
   const auto acc = sim_world::map_accuracy(truth, seen, observed);
-  return {acc.precision, acc.recall, acc.lethal};
+  return {acc.precision, acc.recall, acc.lethal,
+          changed,       compared,   compared > 0 ? static_cast<double>(flipped) / compared : 0.0};
 }
 
 double chain_ms(const PinholeIntrinsics& k, const std::vector<std::uint16_t>& frame, int runs) {
@@ -132,6 +153,12 @@ double chain_ms(const PinholeIntrinsics& k, const std::vector<std::uint16_t>& fr
 int bench_filters(const Args& args) {
   const Options o(args, {"--shared", "--frames", "--runs", "--filters"}, {"--json"});
   g_filters = o.get("--filters", g_filters);
+  {
+    std::stringstream list(g_filters);
+    for (std::string f; std::getline(list, f, ',');)
+      if (f != "decimation" && f != "disparity" && f != "spatial" && f != "temporal" && f != "speckle")
+        throw UsageError("--filters: '" + f + "' is not one of decimation, disparity, spatial, temporal, speckle");
+  }
   const std::string shared = o.get("--shared", std::string(ALPHANAV_DEFAULT_SHARED_DIR));
   const int frames = static_cast<int>(o.integer("--frames", 20));
   const int runs = static_cast<int>(o.integer("--runs", 50));
@@ -148,6 +175,11 @@ int bench_filters(const Args& args) {
         .field("precision_filtered", fil.precision)
         .field("recall_filtered", fil.recall)
         .field("lethal_filtered", fil.lethal)
+        .field("compared_frames", raw.compared_frames)
+        .field("changed_frames_raw", raw.changed_frames)
+        .field("changed_frames_filtered", fil.changed_frames)
+        .field("flipped_cells_per_frame_raw", raw.flipped_per_frame)
+        .field("flipped_cells_per_frame_filtered", fil.flipped_per_frame)
         .end_object();
   }
   j.end_array().key("time").begin_array();

@@ -72,9 +72,11 @@ const CommandHelp kCommands[] = {
                   per-frame costmap update time (640x480, 848x480, recorded frames);
                   --bag: over every depth frame of a bag (realsense-ros topic names by default)
 )"},
-    {"bench filters", R"(  bench filters [--shared DIR] [--frames N] [--runs N] [--filters decimation,spatial,temporal,speckle]
-                  the depth filters: lethal-cell precision/recall on noisy rendered scenes
-                  at 1, 2, 3 m with and without them, their time per frame, recorded frames
+    {"bench filters", R"(  bench filters [--shared DIR] [--frames N] [--runs N]
+                [--filters decimation,disparity,spatial,temporal,speckle]
+                  the depth filters: lethal-cell precision/recall and frame-to-frame flicker
+                  on noisy rendered scenes at 1, 2, 3 m with and without them, their time
+                  per frame, recorded frames
 )"},
     {"bench service", R"(  bench service --map M.yaml [--requests N] [--paced N] [--json]
                   GetPlan round trips to a planner_server in a second process
@@ -179,7 +181,8 @@ int main(int argc, char** argv) {
       if (what == "costmap") return alphanav::cli::bench_costmap(rest);
       if (what == "service") return alphanav::cli::bench_service(rest);
       if (what == "filters") return alphanav::cli::bench_filters(rest);
-      std::cerr << "alphanav bench: unknown benchmark '" << what << "' (movingai, replan, paper, costmap, service, filters)\n";
+      std::cerr << "alphanav bench: unknown benchmark '" << what
+                << "' (movingai, replan, paper, costmap, service, filters)\n";
       return 2;
     }
   } catch (const alphanav::cli::UsageError& e) {

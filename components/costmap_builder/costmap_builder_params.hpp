@@ -92,15 +92,20 @@ inline depth_filters::FilterParams declare_depth_filter_params(const runtime::Pa
   out.decimation.enable = d.declare("enable", out.decimation.enable, describe("median of each n x n block"));
   out.decimation.filter_magnitude = static_cast<int>(d.declare<std::int64_t>(
       "filter_magnitude", out.decimation.filter_magnitude, describe("[px] block side n").range(2, 8)));
+  const auto q = p.scope("disparity_filter");
+  out.disparity.enable = q.declare("enable", out.disparity.enable,
+                                   describe("spatial and temporal filters on disparity (1/32 px), not depth"));
+  out.disparity.baseline =
+      q.declare("baseline", out.disparity.baseline, describe("[m] stereo baseline (D435: 0.05)").range(0.001, 1.0));
   const auto s = p.scope("spatial_filter");
   out.spatial.enable = s.declare("enable", out.spatial.enable, describe("edge-preserving smoothing"));
   out.spatial.filter_magnitude = static_cast<int>(
       s.declare<std::int64_t>("filter_magnitude", out.spatial.filter_magnitude, describe("passes").range(1, 5)));
   out.spatial.filter_smooth_alpha = s.declare("filter_smooth_alpha", out.spatial.filter_smooth_alpha,
                                               describe("weight of the pixel itself").range(0.25, 1.0));
-  out.spatial.filter_smooth_delta =
-      static_cast<int>(s.declare<std::int64_t>("filter_smooth_delta", out.spatial.filter_smooth_delta,
-                                               describe("[depth units] a larger step is an edge").range(1, 50)));
+  out.spatial.filter_smooth_delta = static_cast<int>(s.declare<std::int64_t>(
+      "filter_smooth_delta", out.spatial.filter_smooth_delta,
+      describe("[depth units; 1/32 px with disparity_filter] a larger step is an edge").range(1, 50)));
   out.spatial.holes_fill = static_cast<int>(
       s.declare<std::int64_t>("holes_fill", out.spatial.holes_fill,
                               describe("[px] holes this wide filled from the left (0: none)").range(0, 16)));
@@ -108,9 +113,9 @@ inline depth_filters::FilterParams declare_depth_filter_params(const runtime::Pa
   out.temporal.enable = t.declare("enable", out.temporal.enable, describe("smoothing and persistence over frames"));
   out.temporal.filter_smooth_alpha = t.declare("filter_smooth_alpha", out.temporal.filter_smooth_alpha,
                                                describe("weight of the new frame").range(0.0, 1.0));
-  out.temporal.filter_smooth_delta = static_cast<int>(
-      t.declare<std::int64_t>("filter_smooth_delta", out.temporal.filter_smooth_delta,
-                              describe("[depth units] a larger change is not smoothed").range(1, 100)));
+  out.temporal.filter_smooth_delta = static_cast<int>(t.declare<std::int64_t>(
+      "filter_smooth_delta", out.temporal.filter_smooth_delta,
+      describe("[depth units; 1/32 px with disparity_filter] a larger change is not smoothed").range(1, 100)));
   out.temporal.holes_fill = static_cast<int>(t.declare<std::int64_t>(
       "holes_fill", out.temporal.holes_fill,
       describe("persistence: a missing pixel keeps its last value if valid in this many of the last 8 frames (0: off)")
@@ -193,6 +198,7 @@ inline CostmapBuilderParams declare_costmap_builder_params(const runtime::Parame
                "<depth_topic>/compressedDepth (image_transport's compressed_depth)")
           .choices({"raw", "compressedDepth"}));
   out.filters = declare_depth_filter_params(p);
+  out.filters.disparity.depth_scale = out.depth_scale;
   out.max_camera_motion =
       p.declare("temporal_filter.max_camera_motion", out.max_camera_motion,
                 describe("[m] the temporal filter starts over when the camera moved more between two "

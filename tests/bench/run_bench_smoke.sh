@@ -43,6 +43,18 @@ check "paper (2 pairs)" "$alphanav" bench paper --shared "$shared" --pairs 2
 has "paper table" "Table III"
 check "costmap bench" "$alphanav" bench costmap --shared "$shared" --iterations 4 --json
 has "costmap json" '"cases":[{"name":"synthetic_640x480","width":640,"height":480,"p50_us":'
+# The depth filters: at 2 m the chain must remove the noise's extra lethal cells and their flicker.
+check "filters bench" "$alphanav" bench filters --shared "$shared" --frames 12 --runs 2
+if python3 - "$LAST" <<'PY'; then echo "ok: filters help at 2 m"; else echo "FAIL: filters at 2 m: $LAST"; failures=$((failures + 1)); fi
+import json, sys
+q = {r["distance_m"]: r for r in json.loads(sys.argv[1])["quality"]}[2]
+assert q["precision_filtered"] > q["precision_raw"] and q["recall_filtered"] >= 0.99, q
+assert q["flipped_cells_per_frame_filtered"] < q["flipped_cells_per_frame_raw"], q
+assert q["changed_frames_filtered"] < q["changed_frames_raw"], q
+PY
+bad_filters_out="$("$alphanav" bench filters --filters spatial,tmporal 2>&1)"
+grep -qF "'tmporal' is not one of" <<<"$bad_filters_out" && echo "ok: unknown filter named" ||
+  { echo "FAIL: unknown filter: $bad_filters_out"; failures=$((failures + 1)); }
 check "service bench" "$alphanav" bench service --map "$n/tb3_sandbox.yaml" --requests 10 --paced 2 --json
 has "service json" '"name":"reuse_max","count":10,"rtt_p50_us":'
 has "service unchanged windows" '"name":"unchanged_window_max","count":10,"rtt_p50_us":'

@@ -116,6 +116,38 @@ TEST_CASE("temporal filter: persistence fills a pixel that was valid often enoug
   CHECK(run(fresh, hole, 8, 8).data[0] == 0);
 }
 
+TEST_CASE("disparity domain: one delta smooths stereo noise far away, where depth's delta sees only edges") {
+  // A D435-like plane at 3 m: stereo noise is 0.08 px of disparity, so about
+  // 37 mm of depth at 3 m, more than the temporal filter's 20-unit delta in depth.
+  const int w = 64, h = 48;
+  const costmap_2d::PinholeIntrinsics k{w, h, 385.0, 385.0, 31.5, 23.5};
+  const double fb = 385.0 * 0.05;  // [px·m]
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.08);
+  std::vector<std::vector<std::uint16_t>> frames(12, std::vector<std::uint16_t>(static_cast<std::size_t>(w * h)));
+  for (auto& f : frames)
+    for (auto& z : f) z = static_cast<std::uint16_t>(std::lround(1000.0 * fb / (fb / 3.0 + noise(rng))));
+  const auto last_frame_spread = [&](bool disparity) {
+    FilterParams p;
+    p.temporal.enable = true;
+    p.disparity.enable = disparity;
+    FilterChain chain(p);
+    FilteredDepth out;
+    for (const auto& f : frames) out = run(chain, f, w, h, k);
+    return stddev(out.data, 0, out.data.size());
+  };
+  const double raw = stddev(frames.back(), 0, frames.back().size());
+  CHECK(raw > 30);
+  CHECK(last_frame_spread(false) > 0.8 * raw);  // depth: most differences exceed the delta
+  CHECK(last_frame_spread(true) < 0.6 * raw);   // disparity: smoothed over the frames
+  // Nothing to smooth: depth → disparity → depth returns each value to within a unit.
+  FilterParams p;
+  p.disparity.enable = p.temporal.enable = true;
+  FilterChain once(p);
+  const auto out = run(once, frames[0], w, h, k);
+  for (std::size_t i = 0; i < out.data.size(); ++i) REQUIRE(std::abs(int{out.data[i]} - int{frames[0][i]}) <= 1);
+}
+
 TEST_CASE("speckle filter: small blobs go, large regions stay") {
   const int w = 32, h = 32;
   std::vector<std::uint16_t> img(static_cast<std::size_t>(w * h), 2000);

@@ -170,6 +170,17 @@ FilteredDepth FilterChain::apply(const std::uint8_t* data, int width, int height
   }
   cv::Mat_<float> f;
   raw.convertTo(f, CV_32F);
+  // Disparity [1/32 px] = fx [px] · baseline [m] · 32 / z [m]; its own inverse with the same constant.
+  const bool disparity = params_.disparity.enable && (params_.spatial.enable || params_.temporal.enable);
+  const auto to_disparity =
+      static_cast<float>(out.k.fx * params_.disparity.baseline * 32.0 / params_.disparity.depth_scale);
+  const auto invert = [&f, to_disparity] {
+    for (int v = 0; v < f.rows; ++v) {
+      float* row = f.ptr<float>(v);
+      for (int u = 0; u < f.cols; ++u) row[u] = row[u] > 0 ? to_disparity / row[u] : 0.f;
+    }
+  };
+  if (disparity) invert();
   if (params_.spatial.enable) spatial(f, params_.spatial);
   if (params_.temporal.enable) {
     const std::size_t n = static_cast<std::size_t>(f.rows) * static_cast<std::size_t>(f.cols);
@@ -193,6 +204,7 @@ FilteredDepth FilterChain::apply(const std::uint8_t* data, int width, int height
       previous_[i] = p[i];
     }
   }
+  if (disparity) invert();
   cv::Mat_<std::uint16_t> result;
   f.convertTo(result, CV_16U);  // rounds, saturates
   if (params_.speckle.enable)

@@ -3,6 +3,10 @@
 // filters and their options, all off by default as realsense-ros ships them:
 //   decimation_filter  every n×n block becomes the median of its valid pixels
 //                      (the frame and its intrinsics shrink n times)
+//   disparity_filter   the spatial and temporal filters work on disparity
+//                      (1/32 px, librealsense's units) instead of depth and the
+//                      result is turned back into depth: stereo noise is the same
+//                      in disparity at every range, so one delta fits near and far
 //   spatial_filter     edge-preserving smoothing (librealsense's domain
 //                      transform: a recursive filter along rows and columns that
 //                      stops at steps over filter_smooth_delta), then hole filling
@@ -10,7 +14,7 @@
 //                      a pixel missing now keeps its last value if it was valid often enough
 //   speckle_filter     blobs of at most max_size pixels, whose neighbours differ
 //                      by at most max_diff, are removed (cv::filterSpeckles' rule)
-// Applied in that order (librealsense's). Uses OpenCV (core, imgproc); no DDS.
+// Applied in that order (librealsense's recommended chain). Uses OpenCV (core, imgproc); no DDS.
 #pragma once
 
 #include <cstdint>
@@ -25,17 +29,22 @@ struct DecimationParams {
   bool enable = false;
   int filter_magnitude = 2;  ///< [px] block side, 2..8
 };
+struct DisparityParams {
+  bool enable = false;
+  double baseline = 0.05;      ///< [m] between the stereo imagers (D435: 50 mm)
+  double depth_scale = 0.001;  ///< [m] per unit of the 16-bit depth
+};
 struct SpatialParams {
   bool enable = false;
   int filter_magnitude = 2;          ///< passes, 1..5
   double filter_smooth_alpha = 0.5;  ///< weight of the pixel itself, 0.25..1
-  int filter_smooth_delta = 20;      ///< [raw units] a step larger than this is an edge, 1..50
+  int filter_smooth_delta = 20;      ///< [depth units; 1/32 px with disparity] a larger step is an edge, 1..50
   int holes_fill = 0;                ///< [px] zeros filled from the left up to this wide (0: none; 1..16)
 };
 struct TemporalParams {
   bool enable = false;
   double filter_smooth_alpha = 0.4;  ///< weight of the new frame, 0..1
-  int filter_smooth_delta = 20;      ///< [raw units] a change larger than this is not smoothed, 1..100
+  int filter_smooth_delta = 20;      ///< [depth units; 1/32 px with disparity] a larger change is not smoothed, 1..100
   int holes_fill =
       3;  ///< persistence: a missing pixel keeps its last value if valid in this many of the last 8 frames (0: off)
 };
@@ -47,6 +56,7 @@ struct SpeckleParams {
 
 struct FilterParams {
   DecimationParams decimation;
+  DisparityParams disparity;
   SpatialParams spatial;
   TemporalParams temporal;
   SpeckleParams speckle;
