@@ -13,6 +13,7 @@ packages=(
   catch2                                       # unit tests (v2)
   cyclonedds-dev cyclonedds-tools              # interop tests: an independent DDS vendor
   iproute2 util-linux                          # hermetic tests: unshare -n + ip link set lo up
+  fastdds-tools ethtool python3                # field tests: fast-discovery-server, veth offloads, the link
   stress-ng                                    # CPU hog: the tests must pass on a loaded machine too
   libwebsocketpp-dev libasio-dev               # the Foxglove WebSocket server (as foxglove_bridge)
   chromium                                     # the live-view page's test, in a real (headless) browser

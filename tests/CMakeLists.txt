@@ -184,3 +184,12 @@ add_executable(emergency_exit_peer runtime/emergency_exit_peer.cpp)
 target_link_libraries(emergency_exit_peer PRIVATE alphanav_components alphanav_warnings)
 alphanav_script_test(emergency_exit 90 ${CMAKE_CURRENT_SOURCE_DIR}/runtime/run_emergency_exit.sh $<TARGET_FILE:emergency_exit_peer>)
 alphanav_add_catch_test(test_bad_messages SOURCES hostile/test_bad_messages.cpp LIBS alphanav_components)
+
+# --- field: robot and laptop on two hosts (network namespaces, a lossy link) ----
+# Each discovery mode through a 5 s partition, and SUBNET through 10 % loss and 200 ms delay.
+foreach(case "subnet partition" "static_peers partition" "discovery_server partition" "subnet loss" "subnet delay")
+  string(REPLACE " " "_" case_name "${case}")
+  separate_arguments(case_args UNIX_COMMAND "${case}")
+  alphanav_script_test(field_${case_name} 240 ${CMAKE_CURRENT_SOURCE_DIR}/field/run_field.sh $<TARGET_FILE:alphanav>
+    ${case_args})
+endforeach()

@@ -9,8 +9,10 @@
 #include <nav_msgs/msg/Odometry.h>
 #include <tf2_msgs/msg/TFMessage.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "alphanav/hardware/ir_sensors.hpp"
 #include "alphanav/hardware/sim_hardware.hpp"
@@ -86,7 +88,31 @@ class MotorStepController : public runtime::Node {
             warn_dropped(cmd_sub_->topic(), info, bad + " is not finite; motors off");
             return;
           }
-          controller_->command(t.linear().x(), t.angular().z(), now());
+          // Twist has no stamp; DDS's source timestamp says when the navigator wrote it. A
+          // command older than cmd_max_age (a partition's backlog, a link that delays) was
+          // decided on a world that has moved on: dropped, and the watchdog counts from
+          // when it was written, not from when it arrived.
+          double age = 0;
+          if (info.source_ns > 0) {
+            const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                     std::chrono::system_clock::now().time_since_epoch())
+                                     .count();
+            age =
+                std::max(0.0, static_cast<double>(wall_ns - info.source_ns) * 1e-9) * runtime::node_clock::time_scale();
+          }
+          if (params_.cmd_max_age > 0 && age > params_.cmd_max_age) {
+            ++stale_commands_;
+            char why[160];
+            std::snprintf(why, sizeof why,
+                          "written %.3f s ago, more than cmd_max_age %.3f s (%zu so far; if every command is "
+                          "this old, the two hosts' clocks disagree)",
+                          age, params_.cmd_max_age, stale_commands_);
+            warn_dropped(cmd_sub_->topic(), info, why);
+            return;
+          }
+          controller_->command(t.linear().x(), t.angular().z(), now() - age);
+          ++executed_commands_;
+          oldest_executed_ = std::max(oldest_executed_, age);
         });
     timer_ = create_timer(std::chrono::duration<double>(params_.tick_period), [this] { on_tick(); });
   }
@@ -94,7 +120,12 @@ class MotorStepController : public runtime::Node {
   ~MotorStepController() override { controller_->stop(); }
   void on_shutdown() override {
     controller_->stop();
-    logger().info("motors stopped (shutdown)");
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "motors stopped (shutdown); cmd_vel executed %zu, oldest when executed %.3f s, dropped as older "
+                  "than cmd_max_age %zu",
+                  executed_commands_, oldest_executed_, stale_commands_);
+    logger().info(line);
   }
 
  private:
@@ -118,8 +149,20 @@ class MotorStepController : public runtime::Node {
     }
     if (estopped_) logger().info("emergency stop cleared; waiting for a new cmd_vel");
     estopped_ = false;
+    // The watchdog, said once per silence: the motors go off cmd_timeout after the last command was written.
+    const double t = now();
+    const bool driving = controller_->fresh(t) && controller_->commanded_motion();
+    if (driving_ && !driving && controller_->commanded_motion()) {
+      char line[120];
+      std::snprintf(line, sizeof line, "no cmd_vel for %.3f s (cmd_timeout %.3f s): motors off",
+                    t - controller_->command_time(), params_.step.cmd_timeout);
+      logger().warn(line);
+    } else if (!driving_ && driving) {
+      logger().info("cmd_vel: driving");
+    }
+    driving_ = driving;
     ExecutedStep s;
-    if (!controller_->tick(now(), s)) return;
+    if (!controller_->tick(t, s)) return;
     // Dead reckoning of the executed pulse (midpoint heading).
     const double d = s.v * s.duration, dth = s.w * s.duration;
     x_ += d * std::cos(yaw_ + dth / 2);
@@ -170,6 +213,10 @@ class MotorStepController : public runtime::Node {
   std::shared_ptr<hardware::SimMotorDriver> sim_motors_;
   std::shared_ptr<hardware::SimObstacleSensors> sim_ir_;
   bool estopped_ = false;
+  bool driving_ = false;            // at the last tick: a fresh command asked for motion
+  std::size_t stale_commands_ = 0;  // dropped for cmd_max_age
+  std::size_t executed_commands_ = 0;
+  double oldest_executed_ = 0;  // [s] the largest age of a command given to the controller
   double x_ = 0, y_ = 0, yaw_ = 0, distance_ = 0, rotation_ = 0;
   std::shared_ptr<runtime::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
   std::shared_ptr<runtime::Publisher<tf2_msgs::msg::TFMessage>> tf_pub_;

@@ -98,6 +98,7 @@ struct MotorStepControllerParams {
   std::string driver = "sim";  ///< "sim" or "tb6612"
   std::string estop = "none";  ///< "none", "ir_gpio" or "sim"
   bool publish_tf = false;
+  double cmd_max_age = 0.5;  ///< [s] a cmd_vel written longer ago than this (DDS source time) is dropped; 0: no check
   std::string odom_frame = "odom";
   std::string robot_base_frame = "base_link";
 };
@@ -110,6 +111,11 @@ inline MotorStepControllerParams declare_motor_step_controller_params(const runt
   out.tick_period = p.declare("tick_period", out.tick_period, describe("step machine period [s]").range(0.001, 0.1));
   out.driver = p.declare("driver", out.driver, describe("motor backend").choices({"sim", "tb6612"}));
   out.publish_tf = p.declare("publish_tf", out.publish_tf, describe("also publish odom -> base_link on /tf"));
+  out.cmd_max_age = p.declare(
+      "cmd_max_age", out.cmd_max_age,
+      describe("[s] drop a cmd_vel written longer ago than this (the writer's source timestamp: the hosts' clocks "
+               "must agree to better than this; 0: no check)")
+          .range(0.0, 10.0));
   out.odom_frame = p.declare("odom_frame", out.odom_frame, describe("frame of the odometry"));
   out.robot_base_frame =
       p.declare("robot_base_frame", out.robot_base_frame, describe("the robot's base frame (the odometry's child)"));

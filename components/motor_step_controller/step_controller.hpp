@@ -53,6 +53,12 @@ class StepController {
   /// Motors off now (shutdown, e-stop); a new command is needed to move.
   void stop();
   bool moving() const { return phase_ == Phase::kPulse; }
+  /// The latest command is at most cmd_timeout old at `now` [s].
+  bool fresh(double now) const { return now - cmd_time_ <= p_.cmd_timeout; }
+  /// The latest command asks for motion (not a zero Twist, not a stop()).
+  bool commanded_motion() const { return cmd_v_ != 0 || cmd_w_ != 0; }
+  /// [s] when the latest command was given (its `now`).
+  double command_time() const { return cmd_time_; }
   /// Duty for a wheel speed [m/s] on one side (trim included), and back.
   double duty_for(double speed, double trim) const;
   double speed_for(double duty, double trim) const;

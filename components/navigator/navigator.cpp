@@ -89,7 +89,11 @@ class Navigator : public runtime::Node {
     base_frame_ = p.robot_base_frame;
     if (p.goal.size() == 3) set_goal(p.goal[0], p.goal[1], p.goal[2]);
 
-    cmd_pub_ = create_publisher<geometry_msgs::msg::Twist>("cmd_vel", runtime::QoS::default_profile());
+    // Reliable as rmw's default (matches every reader), but only the newest command is kept and
+    // none outlives its lifespan: after a lost link the writer does not replay old commands.
+    runtime::QoS cmd_qos = runtime::QoS::default_profile().keep_last(1);
+    cmd_qos.lifespan = p.cmd_vel_lifespan;
+    cmd_pub_ = create_publisher<geometry_msgs::msg::Twist>("cmd_vel", cmd_qos);
     result_pub_ = create_publisher<alphanav_msgs::msg::NavigationResult>("navigator/result", runtime::QoS::latched());
     tf_intake_.subscribe();
     goal_sub_ = create_subscription<geometry_msgs::msg::PoseStamped>(

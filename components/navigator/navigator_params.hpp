@@ -42,6 +42,7 @@ struct NavigatorParams {
   std::vector<double> goal;         ///< x [m], y [m], yaw [rad] in global_frame; empty: from goal_pose
   double planner_frequency = 2.0;   ///< [Hz] plan requests (the paper's 2 Hz)
   double control_frequency = 10.0;  ///< [Hz] cmd_vel
+  double cmd_vel_lifespan = 0.5;    ///< [s] DDS lifespan of a cmd_vel: not delivered (nor resent) later than this
   navigation::FollowerParams follower;
   double transform_tolerance = 0.5;  ///< [s] max age of the robot pose (global_frame -> robot_base_frame on /tf)
   double plan_timeout = 1.0;         ///< [s] GetPlan call timeout
@@ -60,6 +61,10 @@ inline NavigatorParams declare_navigator_params(const runtime::ParameterScope& p
       p.declare("planner_frequency", out.planner_frequency, describe("[Hz] plan requests").range(0.1, 50.0));
   out.control_frequency =
       p.declare("control_frequency", out.control_frequency, describe("[Hz] cmd_vel").range(1.0, 100.0));
+  out.cmd_vel_lifespan =
+      p.declare("cmd_vel_lifespan", out.cmd_vel_lifespan,
+                describe("[s] DDS lifespan of each cmd_vel: a command is not resent after a lost link later than this")
+                    .range(0.01, 10.0));
   out.follower = declare_follower_params(p);
   // The costmap_builder's (and Nav2's) name for the same thing.
   p.renamed("pose_timeout", "transform_tolerance");
