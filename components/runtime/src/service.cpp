@@ -28,6 +28,8 @@ namespace alphanav::runtime {
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
+constexpr std::size_t kServiceHistoryDepth = 1000;
+
 std::int64_t sequence_to_int(const rtps::SequenceNumber_t& sn) {
   return (static_cast<std::int64_t>(sn.high) << 32) | static_cast<std::int64_t>(sn.low);
 }
@@ -42,11 +44,20 @@ ServiceEndpoints::ServiceEndpoints(EndpointOwner owner, const std::string& servi
   Context& ctx = *owner_.context;
   writer_topic_ = ctx.acquire_topic(writer_topic, writer_type);
   reader_topic_ = ctx.acquire_topic(reader_topic, reader_type);
+  // The profile is ROS 2's (reliable, volatile, keep last 10), but the depth is
+  // not: rmw_fastrtps takes every request and reply out of the DDS history into
+  // its own unbounded list as it arrives, while here they wait in the history
+  // for the strand. With depth 10, a server that four clients each keep ten
+  // requests in front of loses the oldest ones (bench flood: 6 % unanswered);
+  // a reply kept until acknowledged by a slow client, the same. The depth is
+  // no part of matching, so peers see no difference.
+  QoS profile = QoS::services();
+  profile.depth = kServiceHistoryDepth;
   dds::DataWriterQos wqos = ctx.publisher()->get_default_datawriter_qos();
-  apply_qos(QoS::services(), wqos);
+  apply_qos(profile, wqos);
   apply_type_hash(writer_type.get_type_name(), wqos);  // a request's or a reply's type: S_Request / S_Response
   dds::DataReaderQos rqos = ctx.subscriber()->get_default_datareader_qos();
-  apply_qos(QoS::services(), rqos);
+  apply_qos(profile, rqos);
   apply_type_hash(reader_type.get_type_name(), rqos);
   writer_ = ctx.publisher()->create_datawriter(
       writer_topic_, wqos, writer_listener,
