@@ -11,6 +11,7 @@ endif()
 
 option(ALPHANAV_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ALPHANAV_TSAN "Build with ThreadSanitizer" OFF)
+option(ALPHANAV_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -41,6 +42,7 @@ add_subdirectory(idl)
 add_subdirectory(planner_core)
 add_subdirectory(hardware)
 add_subdirectory(components)
+add_subdirectory(fuzz)
 
 if(ALPHANAV_BUILD_TESTS)
   enable_testing()

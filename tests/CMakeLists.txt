@@ -184,6 +184,9 @@ add_executable(emergency_exit_peer runtime/emergency_exit_peer.cpp)
 target_link_libraries(emergency_exit_peer PRIVATE alphanav_components alphanav_warnings)
 alphanav_script_test(emergency_exit 90 ${CMAKE_CURRENT_SOURCE_DIR}/runtime/run_emergency_exit.sh $<TARGET_FILE:emergency_exit_peer>)
 alphanav_add_catch_test(test_bad_messages SOURCES hostile/test_bad_messages.cpp LIBS alphanav_components)
+# The fuzz targets (fuzz/) over their seeds and the findings kept in hostile/fuzz/.
+alphanav_script_test(fuzz_replay 300 ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_fuzz_replay.sh
+                     $<TARGET_FILE_DIR:fuzz_messages_replay>)
 
 # --- field: robot and laptop on two hosts (network namespaces, a lossy link) ----
 # Each discovery mode through a 5 s partition, and SUBNET through 10 % loss and 200 ms delay.

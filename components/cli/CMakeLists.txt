@@ -9,6 +9,8 @@ add_executable(alphanav
   bench_paper.cpp
   bench_costmap.cpp
   bench_service.cpp
+  bench_flood.cpp
+  planner_child.cpp
   bench_filters.cpp
   motor_calibrate.cpp
   replan_episode.cpp

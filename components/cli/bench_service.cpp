@@ -24,13 +24,9 @@
 #include <nav2_msgs/msg/Costmap.h>
 #include <nav2_msgs/msg/CostmapUpdate.h>
 #include <nav_msgs/msg/OccupancyGrid.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -42,6 +38,7 @@
 #include "alphanav/runtime/node.hpp"
 #include "bench_support.hpp"
 #include "commands.hpp"
+#include "planner_child.hpp"
 #include "planner_server/planner_client.hpp"
 
 namespace alphanav::cli {
@@ -51,48 +48,6 @@ using json::JsonWriter;
 using namespace std::chrono_literals;
 
 namespace {
-
-// Two planner_servers: in `ns` on the OccupancyGrid `costmap`, in `raw_ns` on
-// costmap_raw and its update windows.
-int run_server_child(const std::string& ns, const std::string& raw_ns) {
-  runtime::reset_shutdown();
-  runtime::Container container;
-  for (const std::string& n : {ns, raw_ns}) {
-    runtime::ComponentSpec spec;
-    spec.type = "planner_server";
-    spec.name = "planner_server";
-    spec.ns = n;
-    spec.source = "bench service";
-    runtime::ParamsFileEntry params;
-    params.node_pattern = n + "/planner_server";
-    params.params["costmap_timeout"] = {0.0, "bench service"};
-    params.params["tolerance"] = {0.2, "bench service"};  // as the GetPlan requests ask
-    if (n == raw_ns) {
-      params.params["costmap_topic"] = {std::string("costmap_raw"), "bench service"};
-      params.params["costmap_type"] = {std::string("costmap_raw"), "bench service"};
-    }
-    spec.parameters.push_back(params);
-    container.add(spec);
-  }
-  container.start();
-  runtime::wait_for_shutdown();
-  container.shutdown();
-  return 0;
-}
-
-// [ns] The CPU time the threads of process `pid` have run so far (its
-// threads live as long as the bench; one that ended would drop out).
-std::uint64_t process_cpu_ns(pid_t pid) {
-  std::uint64_t total = 0;
-  std::error_code ec;
-  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
-    std::ifstream in(task.path() / "schedstat");
-    std::uint64_t ns = 0;
-    if (in >> ns) total += ns;
-  }
-  if (ec) throw std::runtime_error("cannot read /proc/" + std::to_string(pid) + "/task: " + ec.message());
-  return total;
-}
 
 struct Series {
   std::string name;
@@ -122,14 +77,12 @@ int bench_service(const Args& args) {
   const std::string ns = "/bench_service_" + std::to_string(::getpid());
   const std::string raw_ns = ns + "_raw";
 
-  const pid_t child = ::fork();
-  if (child < 0) throw std::runtime_error("fork failed");
-  if (child == 0) {
-    // Only the child's own SIGTERM handler: leave through the container's shutdown.
-    runtime::SignalWatcher signals;
-    std::_Exit(run_server_child(ns, raw_ns));
-  }
-
+  // Two planner_servers: in `ns` on the OccupancyGrid `costmap`, in `raw_ns` on costmap_raw and its update windows.
+  const pid_t child = fork_planner_child({{ns, {{"tolerance", 0.2}}},  // as the GetPlan requests ask
+                                          {raw_ns,
+                                           {{"tolerance", 0.2},
+                                            {"costmap_topic", std::string("costmap_raw")},
+                                            {"costmap_type", std::string("costmap_raw")}}}});
   int rc = 0;
   std::vector<Series> series;
   try {
@@ -284,9 +237,7 @@ int bench_service(const Args& args) {
     std::cerr << "alphanav bench service: " << e.what() << "\n";
     rc = 1;
   }
-  ::kill(child, SIGTERM);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  stop_child(child);
 
   if (o.has("--json")) {
     JsonWriter j(std::cout);

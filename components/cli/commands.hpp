@@ -27,6 +27,7 @@ int bench_paper(const Args& args);         // alphanav bench paper
 int bench_costmap(const Args& args);       // alphanav bench costmap
 int bench_service(const Args& args);       // alphanav bench service
 int bench_filters(const Args& args);       // alphanav bench filters
+int bench_flood(const Args& args);         // alphanav bench flood
 int motor_command(const Args& args);       // alphanav motor calibrate ...
 
 }  // namespace alphanav::cli

@@ -81,6 +81,11 @@ const CommandHelp kCommands[] = {
     {"bench service", R"(  bench service --map M.yaml [--requests N] [--paced N] [--json]
                   GetPlan round trips to a planner_server in a second process
 )"},
+    {"bench flood", R"(  bench flood --map M.yaml [--clients 4] [--requests 2000] [--in-flight 10] [--json]
+                  the planning service under a flood of good and bad GetPlan requests
+                  (NaN, inf, huge, wrong frame, start = goal) from several clients at once:
+                  every one answered, latency p50/p99, the server's memory; exit 1 otherwise
+)"},
 };
 
 const char* kHeader = R"(alphanav - a navigation stack for low-cost robots, ROS 2-compatible over Fast DDS
@@ -181,8 +186,9 @@ int main(int argc, char** argv) {
       if (what == "costmap") return alphanav::cli::bench_costmap(rest);
       if (what == "service") return alphanav::cli::bench_service(rest);
       if (what == "filters") return alphanav::cli::bench_filters(rest);
+      if (what == "flood") return alphanav::cli::bench_flood(rest);
       std::cerr << "alphanav bench: unknown benchmark '" << what
-                << "' (movingai, replan, paper, costmap, service, filters)\n";
+                << "' (movingai, replan, paper, costmap, service, filters, flood)\n";
       return 2;
     }
   } catch (const alphanav::cli::UsageError& e) {

@@ -59,6 +59,10 @@ check "service bench" "$alphanav" bench service --map "$n/tb3_sandbox.yaml" --re
 has "service json" '"name":"reuse_max","count":10,"rtt_p50_us":'
 has "service unchanged windows" '"name":"unchanged_window_max","count":10,"rtt_p50_us":'
 has "service server cpu" '"server_cpu_us":'
+# A flood of good and bad requests from 4 clients, 10 in flight each: every one answered as expected.
+check "flood" "$alphanav" bench flood --map "$n/tb3_sandbox.yaml" --requests 200 --json
+has "flood all answered" '"requests":800,"answered":800,"as_expected":800'
+has "flood plans after" '"plans_after_flood":true'
 check "plan metres" "$alphanav" plan --map "$n/tb3_sandbox.yaml" --start=-1.5,-0.5 --goal 1.5,0.5 --json
 has "plan json" '"path":[['
 
