@@ -25,6 +25,7 @@
 #include "alphanav/costmap_2d/camera_model.hpp"
 #include "alphanav/costmap_2d/costmap_layers.hpp"
 #include "alphanav/costmap_2d/depth_image.hpp"
+#include "alphanav/msgs/type_support.hpp"
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/ros_conversions/message_checks.hpp"
@@ -35,9 +36,10 @@ namespace rtps = eprosima::fastrtps::rtps;
 
 namespace {
 
-template <typename Msg, typename Type>
+// Through the type support the runtime's readers use (msgs::TypeSupport).
+template <typename Msg>
 bool decode(const std::uint8_t* data, std::size_t size, Msg& out) {
-  Type type;
+  typename msgs::TypeSupport<Msg>::type type;
   rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
@@ -140,33 +142,29 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (kind) {
       case 0: {
         nav_msgs::msg::OccupancyGrid m;
-        if (decode<nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType>(data, size, m))
-          ros_conversions::to_costmap(m);
+        if (decode(data, size, m)) ros_conversions::to_costmap(m);
         break;
       }
       case 1: {
         nav2_msgs::msg::Costmap m;
-        if (decode<nav2_msgs::msg::Costmap, nav2_msgs::msg::CostmapPubSubType>(data, size, m))
-          ros_conversions::to_costmap(m);
+        if (decode(data, size, m)) ros_conversions::to_costmap(m);
         break;
       }
       case 2: {
         nav2_msgs::msg::CostmapUpdate m;
         planner_core::Costmap map(32, 32, 0.05);
-        if (decode<nav2_msgs::msg::CostmapUpdate, nav2_msgs::msg::CostmapUpdatePubSubType>(data, size, m))
-          ros_conversions::apply_update(map, m);
+        if (decode(data, size, m)) ros_conversions::apply_update(map, m);
         break;
       }
       case 3: {
         map_msgs::msg::OccupancyGridUpdate m;
         planner_core::Costmap map(32, 32, 0.05);
-        if (decode<map_msgs::msg::OccupancyGridUpdate, map_msgs::msg::OccupancyGridUpdatePubSubType>(data, size, m))
-          ros_conversions::apply_update(map, m, ros_conversions::OccupancyEncoding::kMap);
+        if (decode(data, size, m)) ros_conversions::apply_update(map, m, ros_conversions::OccupancyEncoding::kMap);
         break;
       }
       case 4: {
         sensor_msgs::msg::CameraInfo c;
-        if (!decode<sensor_msgs::msg::CameraInfo, sensor_msgs::msg::CameraInfoPubSubType>(data, size, c)) break;
+        if (!decode(data, size, c)) break;
         if (!ros_conversions::non_finite_field(c).empty()) break;
         const costmap_2d::PinholeIntrinsics k{static_cast<int>(std::min<std::uint32_t>(c.width(), INT32_MAX)),
                                               static_cast<int>(std::min<std::uint32_t>(c.height(), INT32_MAX)),
@@ -179,19 +177,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 5: {
         sensor_msgs::msg::Image im;
-        if (decode<sensor_msgs::msg::Image, sensor_msgs::msg::ImagePubSubType>(data, size, im)) take_image(im);
+        if (decode(data, size, im)) take_image(im);
         break;
       }
       case 6: {
         geometry_msgs::msg::Twist t;
-        if (decode<geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType>(data, size, t))
-          ros_conversions::non_finite_field(t);
+        if (decode(data, size, t)) ros_conversions::non_finite_field(t);
         break;
       }
       case 7: {
         nav_msgs::msg::Odometry o;
-        if (decode<nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType>(data, size, o))
-          ros_conversions::non_finite_field(o);
+        if (decode(data, size, o)) ros_conversions::non_finite_field(o);
         break;
       }
     }

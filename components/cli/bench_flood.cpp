@@ -91,15 +91,25 @@ GetPlan::Request make_request(int kind, int i, const geometry_msgs::msg::PoseSta
 
 int bench_flood(const Args& args) {
   const Options o(args,
-                  {"--map", "--clients", "--requests", "--in-flight", "--robot-radius", "--inflation-radius",
-                   "--cost-scaling-factor"},
+                  {"--map", "--clients", "--requests", "--in-flight", "--rate", "--duration", "--robot-radius",
+                   "--inflation-radius", "--cost-scaling-factor"},
                   {"--json"});
   const std::string map_path = o.require("--map");
   const int clients = static_cast<int>(o.integer("--clients", 4));
-  const int requests = static_cast<int>(o.integer("--requests", 2000));  // per client
-  const int in_flight = static_cast<int>(o.integer("--in-flight", 10));
+  int requests = static_cast<int>(o.integer("--requests", 2000));  // per client
+  int in_flight = static_cast<int>(o.integer("--in-flight", 10));
+  // The soak: each client at --rate Hz for --duration s, one request at a time, while the
+  // costmap changes at 2 Hz as a costmap_builder's does; the server's RSS sampled every 10 s.
+  const double rate = o.number("--rate", 0.0), duration = o.number("--duration", 0.0);
   if (clients < 1 || clients > 64) throw UsageError("--clients must be 1..64");
   if (requests < 1 || in_flight < 1 || in_flight > 1000) throw UsageError("--requests >= 1, --in-flight 1..1000");
+  if ((rate > 0) != (duration > 0) || rate < 0 || rate > 1000 || duration < 0)
+    throw UsageError("--rate (0..1000 Hz) and --duration [s] go together");
+  const bool soak = rate > 0;
+  if (soak) {
+    requests = static_cast<int>(std::ceil(rate * duration));
+    in_flight = 1;
+  }
   const planner_core::Costmap map = inflated_map(map_path, inflation_from(o));
   const std::string ns = "/bench_flood_" + std::to_string(::getpid());
   const pid_t child = fork_planner_child({{ns, {}}});
@@ -107,6 +117,7 @@ int bench_flood(const Args& args) {
   int rc = 0;
   std::vector<Tally> tallies(kKindCount);
   std::uint64_t rss_warm_kb = 0, rss_end_kb = 0;
+  std::vector<std::pair<double, std::uint64_t>> rss_samples;  // [s] since the start, [kB]
   bool plans_after = false;
   double seconds = 0;
   try {
@@ -161,7 +172,6 @@ int bench_flood(const Args& args) {
         };
         std::deque<Out> out;
         auto finish = [&](Out& x) {
-          Tally local;
           bool answered = true, expected = false;
           try {
             const auto r = x.reply.get();
@@ -180,6 +190,7 @@ int bench_flood(const Args& args) {
           }
         };
         for (int i = 0; i < requests; ++i) {
+          if (soak) std::this_thread::sleep_until(t_begin + std::chrono::duration<double>(i / rate));
           if (static_cast<int>(out.size()) >= in_flight) {
             finish(out.front());
             out.pop_front();
@@ -189,12 +200,33 @@ int bench_flood(const Args& args) {
               {calls[static_cast<std::size_t>(c)]->async_send_request(make_request(kind, i, start, goal), 30s),
                BenchClock::now(), kind});
           if (++sent_total == warm_up && !warm_sampled.exchange(true)) rss_warm_kb = process_rss_kb(child);
+          if (soak) {  // one at a time: its round trip ends when the reply is there, not at the next tick
+            finish(out.front());
+            out.pop_front();
+          }
         }
         while (!out.empty()) {
           finish(out.front());
           out.pop_front();
         }
       });
+    if (soak) {
+      // The costmap of a moving robot: a blob on the way toggles at 2 Hz. RSS every 10 s.
+      planner_core::Costmap changed = map;
+      const auto c0 = *map.world_to_cell((start.pose().position().x() + goal.pose().position().x()) / 2,
+                                         (start.pose().position().y() + goal.pose().position().y()) / 2);
+      for (int k = 1; micros(t_begin, BenchClock::now()) < duration * 1e6; ++k) {
+        std::this_thread::sleep_until(t_begin + std::chrono::milliseconds(500 * k));
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx) {
+            const planner_core::Cell cell{c0.x + dx, c0.y + dy};
+            if (map.contains(cell))
+              changed.at(cell) = (k % 2 == 0) ? map.at(cell) : std::max<std::uint8_t>(map.at(cell), 200);
+          }
+        pub->publish(ros_conversions::to_occupancy_grid(changed, "map", ros_conversions::now()));
+        if (k % 20 == 0) rss_samples.emplace_back(micros(t_begin, BenchClock::now()) * 1e-6, process_rss_kb(child));
+      }
+    }
     for (auto& t : threads) t.join();
     seconds = micros(t_begin, BenchClock::now()) * 1e-6;
     rss_end_kb = process_rss_kb(child);
@@ -236,9 +268,13 @@ int bench_flood(const Args& args) {
         .field("server_rss_warm_mb", mb(rss_warm_kb))
         .field("server_rss_end_mb", mb(rss_end_kb))
         .field("server_rss_growth_mb", growth_mb)
-        .field("plans_after_flood", plans_after)
-        .key("kinds")
-        .begin_array();
+        .field("plans_after_flood", plans_after);
+    if (soak) {
+      j.field("rate_hz", rate).field("duration_s", duration).key("server_rss_samples").begin_array();
+      for (const auto& [t, kb] : rss_samples) j.begin_array().value(t).value(mb(kb)).end_array();
+      j.end_array();
+    }
+    j.key("kinds").begin_array();
     for (int k = 0; k < kKindCount; ++k) {
       const auto& t = tallies[static_cast<std::size_t>(k)];
       j.begin_object()

@@ -52,7 +52,10 @@ void Field::invalidate(std::uint32_t vertex, double bound, SearchStats& stats) {
   first.g = kInf;
   ++stats.updated;
   while (!raise_stack_.empty()) {
-    const auto [u, g_before] = raise_stack_.back();
+    // Plain locals, not a structured binding: C++17 does not let the lambda below capture one (clang refuses).
+    const auto top = raise_stack_.back();
+    const auto u = top.first;
+    const auto g_before = top.second;
     raise_stack_.pop_back();
     const int ux = static_cast<int>(u % width), uy = static_cast<int>(u / width);
     detail::for_each_predecessor(view, u, ux, uy, [&](std::uint32_t p, double, int px, int py) {

@@ -41,7 +41,11 @@ Depth16Image decode_png16(const std::uint8_t* data, std::size_t size, const std:
     png_destroy_read_struct(&png, &info, nullptr);
     throw MapFileError(what + ": libpng init failed");
   }
+  // Everything with a destructor lives from before setjmp: libpng's longjmp
+  // back here skips the destructors of what was made after it (a leak found
+  // by fuzz/fuzz_compressed_depth: the row buffer of a PNG cut short).
   Depth16Image img;
+  std::vector<png_byte> row;
   Source source{data, size, 8};
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
@@ -75,7 +79,7 @@ Depth16Image decode_png16(const std::uint8_t* data, std::size_t size, const std:
     throw;
   }
   img.pixels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
-  std::vector<png_byte> row(png_get_rowbytes(png, info));
+  row.resize(png_get_rowbytes(png, info));
   for (int y = 0; y < img.height; ++y) {
     png_read_row(png, row.data(), nullptr);
     for (int x = 0; x < img.width; ++x) {

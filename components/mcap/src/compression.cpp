@@ -1,6 +1,8 @@
 #include "compression.hpp"
 
 #include <lz4frame.h>
+// ZSTD_decompressBound is in zstd's "static linking" section; libzstd.so 1.5 exports it.
+#define ZSTD_STATIC_LINKING_ONLY
 #include <zstd.h>
 
 namespace alphanav::mcap {
@@ -48,6 +50,19 @@ std::vector<std::uint8_t> decompress(Compression c, const std::uint8_t* in, std:
   if (uncompressed_size > (std::uint64_t{1} << 32))
     throw McapError(what + ": an uncompressed size of " + std::to_string(uncompressed_size) +
                     " bytes is not believable");
+  // The chunk's word for its size is checked against what its bytes can hold
+  // before anything is allocated: a few bytes saying "4 GB" must not take
+  // 4 GB (found by fuzz/fuzz_mcap).
+  std::uint64_t most = size;
+  if (c == Compression::kZstd) {
+    most = ZSTD_decompressBound(in, size);
+    if (most == ZSTD_CONTENTSIZE_ERROR) throw McapError(what + ": zstd: not a zstd frame");
+  } else if (c == Compression::kLz4) {
+    most = static_cast<std::uint64_t>(size) * 255 + 64;  // LZ4's longest match run: 255 bytes out per byte in
+  }
+  if (uncompressed_size > most)
+    throw McapError(what + ": the chunk says " + std::to_string(uncompressed_size) + " bytes uncompressed, but its " +
+                    std::to_string(size) + " bytes can hold at most " + std::to_string(most));
   std::vector<std::uint8_t> out(static_cast<std::size_t>(uncompressed_size));
   if (c == Compression::kNone) {
     if (size != uncompressed_size)

@@ -93,14 +93,14 @@ dds::Topic* Context::acquire_topic(const std::string& dds_name, dds::TypeSupport
   if (registered.empty()) {
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       throw DdsError("cannot register type " + type.get_type_name());
-  } else if (typeid(*registered.get()) != typeid(*type.get())) {
+  } else if (const auto& have = *registered.get(), &want = *type.get(); typeid(have) != typeid(want)) {
     // One name, one type support per participant: a typed message and raw
     // bytes would read each other's samples. (Serialized endpoints of our
     // own types use the typed support, so only a type we do not have can
     // meet this, registered by hand.)
     throw DdsError("type " + type.get_type_name() + " is registered in this participant with another type support (" +
-                   (typeid(*registered.get()) == typeid(SerializedType) ? "serialized" : "typed") + "); topic " +
-                   dds_name + " needs a context of its own");
+                   (typeid(have) == typeid(SerializedType) ? "serialized" : "typed") + "); topic " + dds_name +
+                   " needs a context of its own");
   }
   dds::Topic* topic = participant_->create_topic(dds_name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw DdsError("cannot create topic " + dds_name + " (" + type.get_type_name() + ")");
