@@ -184,6 +184,8 @@ add_executable(emergency_exit_peer runtime/emergency_exit_peer.cpp)
 target_link_libraries(emergency_exit_peer PRIVATE alphanav_components alphanav_warnings)
 alphanav_script_test(emergency_exit 90 ${CMAKE_CURRENT_SOURCE_DIR}/runtime/run_emergency_exit.sh $<TARGET_FILE:emergency_exit_peer>)
 alphanav_add_catch_test(test_bad_messages SOURCES hostile/test_bad_messages.cpp LIBS alphanav_components)
+alphanav_add_catch_test(test_malformed_cdr SOURCES hostile/test_malformed_cdr.cpp LIBS alphanav_runtime)
+target_compile_definitions(test_malformed_cdr PRIVATE ALPHANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The fuzz targets (fuzz/) over their seeds and the findings kept in hostile/fuzz/.
 alphanav_script_test(fuzz_replay 300 ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_fuzz_replay.sh
                      $<TARGET_FILE_DIR:fuzz_messages_replay>)
