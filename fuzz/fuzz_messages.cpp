@@ -4,8 +4,8 @@
 // Each goes through the checks and conversions its subscriber runs:
 //   0 OccupancyGrid → costmap   1 nav2 Costmap → costmap
 //   2 CostmapUpdate / 3 OccupancyGridUpdate onto a 32×32 costmap
-//   4 CameraInfo → intrinsics (costmap_builder's checks)
-//   5 Image → validate_depth, then into the costmap layers
+//   4 CameraInfo → intrinsics, 5 Image → a depth view → validate_depth → the
+//     costmap layers (costmap_builder's own code: depth_messages.hpp)
 //   6 Twist, 7 Odometry → the finiteness checks
 // Set ALPHANAV_FUZZ_SEEDS=DIR to write one valid message of each type there.
 #include <geometry_msgs/msg/TwistPubSubTypes.h>
@@ -29,6 +29,7 @@
 #include "alphanav/ros_conversions/conversions.hpp"
 #include "alphanav/ros_conversions/costmap_messages.hpp"
 #include "alphanav/ros_conversions/message_checks.hpp"
+#include "costmap_builder/depth_messages.hpp"
 #include "fuzz_input.hpp"
 
 using namespace alphanav;
@@ -109,17 +110,7 @@ void write_seeds(const std::string& dir) {
 
 void take_image(const sensor_msgs::msg::Image& im) {
   costmap_2d::DepthImage d;
-  d.width = static_cast<int>(std::min<std::uint32_t>(im.width(), INT32_MAX));
-  d.height = static_cast<int>(std::min<std::uint32_t>(im.height(), INT32_MAX));
-  d.step = im.step();
-  d.data = im.data().data();
-  d.big_endian = im.is_bigendian() != 0;
-  if (im.encoding() == "16UC1" || im.encoding() == "mono16")
-    d.encoding = costmap_2d::DepthEncoding::k16UC1;
-  else if (im.encoding() == "32FC1")
-    d.encoding = costmap_2d::DepthEncoding::k32FC1;
-  else
-    return;
+  if (!components::depth_view_of(im, 0.001, d).empty()) return;
   if (!costmap_2d::validate_depth(d, im.data().size(), kCamera).empty()) return;
   static costmap_2d::CostmapLayers layers(planner_core::Costmap(40, 40, 0.05, -1.0, -1.0, planner_core::cost::kUnknown),
                                           costmap_2d::LayersParams{});
@@ -165,14 +156,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 4: {
         sensor_msgs::msg::CameraInfo c;
         if (!decode(data, size, c)) break;
-        if (!ros_conversions::non_finite_field(c).empty()) break;
-        const costmap_2d::PinholeIntrinsics k{static_cast<int>(std::min<std::uint32_t>(c.width(), INT32_MAX)),
-                                              static_cast<int>(std::min<std::uint32_t>(c.height(), INT32_MAX)),
-                                              c.k()[0],
-                                              c.k()[4],
-                                              c.k()[2],
-                                              c.k()[5]};
-        costmap_2d::intrinsics_problem(k);
+        costmap_2d::PinholeIntrinsics k;
+        components::intrinsics_from(c, k);
         break;
       }
       case 5: {

@@ -5,7 +5,7 @@
 #     run's time, peak RSS and plan requests;
 #  2. a planner_server under 20 Hz GetPlan requests for SERVICE_SECONDS
 #     (default 600) while its costmap changes at 2 Hz (bench flood --rate):
-#     its RSS every 10 s, and the growth after warm-up (the first tenth).
+#     its RSS every 10 s, and the growth after warm-up (the first tenth); 0 skips it.
 # Hermetic (unshare -n, loopback only). Needs a build (scripts/build.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -36,6 +36,7 @@ PY
   fi
 done
 echo "sim demo: $failed of $runs runs failed"
+[ "$service_s" -gt 0 ] || exit $((failed > 0))
 [ -f "$maps/tb3_sandbox.yaml" ] || { echo "soak.sh: no $maps/tb3_sandbox.yaml: service soak skipped" >&2; exit $((failed > 0)); }
 unshare -n bash -c 'ip link set lo up && exec "$@"' _ "$alphanav" bench flood --map "$maps/tb3_sandbox.yaml" \
   --clients 1 --rate 20 --duration "$service_s" --json >"$work/service.json" 2>"$work/service.log" || {

@@ -38,6 +38,7 @@
 #include "alphanav/runtime/errors.hpp"
 #include "alphanav/tf_buffer/transform_buffer.hpp"
 #include "costmap_builder_params.hpp"
+#include "depth_messages.hpp"
 #include "pose_history.hpp"
 #include "shared/tf_intake.hpp"
 
@@ -141,15 +142,8 @@ class CostmapBuilder : public runtime::Node {
 
   // A camera_info that cannot be used is dropped; the last good one stays.
   void on_camera_info(const sensor_msgs::msg::CameraInfo& c, const runtime::MessageInfo& info) {
-    if (const std::string bad = ros_conversions::non_finite_field(c); !bad.empty())
-      return warn_dropped(info_sub_->topic(), info, "camera_info " + bad + " is not finite");
-    const costmap_2d::PinholeIntrinsics k{static_cast<int>(std::min<std::uint32_t>(c.width(), INT32_MAX)),
-                                          static_cast<int>(std::min<std::uint32_t>(c.height(), INT32_MAX)),
-                                          c.k()[0],
-                                          c.k()[4],
-                                          c.k()[2],
-                                          c.k()[5]};
-    if (const std::string problem = costmap_2d::intrinsics_problem(k); !problem.empty())
+    costmap_2d::PinholeIntrinsics k;
+    if (const std::string problem = intrinsics_from(c, k); !problem.empty())
       return warn_dropped(info_sub_->topic(), info, "camera_info " + problem);
     intrinsics_ = k;
   }
@@ -214,18 +208,8 @@ class CostmapBuilder : public runtime::Node {
     if (!layers_) return drop("no_map", "no static map received yet on the map topic");
     if (!intrinsics_) return drop("no_camera_info", "no camera_info received yet");
     costmap_2d::DepthImage d;
-    d.width = static_cast<int>(im.width());
-    d.height = static_cast<int>(im.height());
-    d.step = im.step();
-    d.data = im.data().data();
-    d.big_endian = im.is_bigendian() != 0;
-    d.depth_scale = depth_scale_;
-    if (im.encoding() == "16UC1" || im.encoding() == "mono16")
-      d.encoding = costmap_2d::DepthEncoding::k16UC1;
-    else if (im.encoding() == "32FC1")
-      d.encoding = costmap_2d::DepthEncoding::k32FC1;
-    else
-      return drop("encoding", "encoding '" + im.encoding() + "' (expected 16UC1 or 32FC1)");
+    if (const std::string problem = depth_view_of(im, depth_scale_, d); !problem.empty())
+      return drop("encoding", problem);
     use_depth(d, im.data().size(), im.header());
   }
 

@@ -34,6 +34,7 @@
 #include <tf2_msgs/msg/TFMessage.h>
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <set>
 
@@ -310,14 +311,18 @@ class PlannerServer : public runtime::Node {
     const auto& gp = goal_pose.pose().position();
     const auto s = costmap_->world_to_cell(sp.x(), sp.y());
     const auto g = costmap_->world_to_cell(gp.x(), gp.y());
+    // %g: a coordinate of 1e300 is one short word in the log, not 300 digits.
+    const auto point = [](double x, double y) {
+      char text[64];
+      std::snprintf(text, sizeof text, "(%g, %g)", x, y);
+      return std::string(text);
+    };
     if (!s)
-      return RequestError{
-          codes::ERROR_START_OUTSIDE_MAP, "start_outside_map",
-          "start (" + std::to_string(sp.x()) + ", " + std::to_string(sp.y()) + ") is outside the costmap"};
+      return RequestError{codes::ERROR_START_OUTSIDE_MAP, "start_outside_map",
+                          "start " + point(sp.x(), sp.y()) + " is outside the costmap"};
     if (!g)
-      return RequestError{
-          codes::ERROR_GOAL_OUTSIDE_MAP, "goal_outside_map",
-          "goal (" + std::to_string(gp.x()) + ", " + std::to_string(gp.y()) + ") is outside the costmap"};
+      return RequestError{codes::ERROR_GOAL_OUTSIDE_MAP, "goal_outside_map",
+                          "goal " + point(gp.x(), gp.y()) + " is outside the costmap"};
     start = *s;
     goal = *g;
     return std::nullopt;

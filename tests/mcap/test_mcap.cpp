@@ -180,3 +180,17 @@ TEST_CASE("damaged files are errors naming the file and what is wrong") {
   }
   fs::remove(path);
 }
+
+TEST_CASE("a file that is not MCAP is refused without leaving its descriptor open") {
+  // Found by fuzz/fuzz_mcap: a constructor that threw kept its FILE, and a
+  // player or `bag info` over many bad files ran out of descriptors.
+  const auto count_fds = [] {
+    return std::distance(std::filesystem::directory_iterator("/proc/self/fd"), std::filesystem::directory_iterator{});
+  };
+  const std::string path = std::filesystem::temp_directory_path() / ("not_mcap_" + std::to_string(::getpid()));
+  std::ofstream(path) << "hello, this is not an MCAP file";
+  const auto before = count_fds();
+  for (int i = 0; i < 200; ++i) CHECK_THROWS_AS(alphanav::mcap::Reader(path), alphanav::mcap::McapError);
+  CHECK(count_fds() == before);
+  std::filesystem::remove(path);
+}

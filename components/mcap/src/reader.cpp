@@ -50,13 +50,13 @@ Message parse_message(ByteReader& b) {
 }  // namespace
 
 Reader::Reader(std::string path) : path_(std::move(path)) {
-  file_ = std::fopen(path_.c_str(), "rb");
+  file_.reset(std::fopen(path_.c_str(), "rb"));
   if (file_ == nullptr) throw McapError("cannot open " + path_ + ": " + std::strerror(errno));
-  std::fseek(file_, 0, SEEK_END);
-  summary_.file_size = static_cast<std::uint64_t>(std::ftell(file_));
+  std::fseek(file_.get(), 0, SEEK_END);
+  summary_.file_size = static_cast<std::uint64_t>(std::ftell(file_.get()));
   char magic[8] = {};
-  std::fseek(file_, 0, SEEK_SET);
-  if (std::fread(magic, 1, 8, file_) != 8 || std::memcmp(magic, kMagic, 8) != 0)
+  std::fseek(file_.get(), 0, SEEK_SET);
+  if (std::fread(magic, 1, 8, file_.get()) != 8 || std::memcmp(magic, kMagic, 8) != 0)
     throw McapError(path_ + ": not an MCAP file (no MCAP magic at byte 0)");
   Record header;
   if (!read_record(8, header, summary_.file_size) || header.op != Opcode::kHeader)
@@ -73,9 +73,7 @@ Reader::Reader(std::string path) : path_(std::move(path)) {
   }
 }
 
-Reader::~Reader() {
-  if (file_ != nullptr) std::fclose(file_);
-}
+Reader::~Reader() = default;
 
 std::string Reader::where(std::uint64_t offset) const {
   return path_ + " at byte " + std::to_string(offset);
@@ -84,15 +82,15 @@ std::string Reader::where(std::uint64_t offset) const {
 bool Reader::read_record(std::uint64_t offset, Record& r, std::uint64_t end) {
   if (offset + kRecordHeader > end) return false;
   std::uint8_t head[kRecordHeader];
-  std::fseek(file_, static_cast<long>(offset), SEEK_SET);
-  if (std::fread(head, 1, kRecordHeader, file_) != kRecordHeader) return false;
+  std::fseek(file_.get(), static_cast<long>(offset), SEEK_SET);
+  if (std::fread(head, 1, kRecordHeader, file_.get()) != kRecordHeader) return false;
   ByteReader h(head, kRecordHeader, where(offset));
   r.op = static_cast<Opcode>(h.u8());
   const std::uint64_t length = h.u64();
   r.offset = offset;
   if (length > end - offset - kRecordHeader) return false;  // cut short (or a length that is garbage)
   r.body.resize(static_cast<std::size_t>(length));
-  return std::fread(r.body.data(), 1, r.body.size(), file_) == r.body.size();
+  return std::fread(r.body.data(), 1, r.body.size(), file_.get()) == r.body.size();
 }
 
 bool Reader::read_summary() {
@@ -101,8 +99,8 @@ bool Reader::read_summary() {
     return false;
   }
   char magic[8] = {};
-  std::fseek(file_, static_cast<long>(summary_.file_size - 8), SEEK_SET);
-  if (std::fread(magic, 1, 8, file_) != 8 || std::memcmp(magic, kMagic, 8) != 0) {
+  std::fseek(file_.get(), static_cast<long>(summary_.file_size - 8), SEEK_SET);
+  if (std::fread(magic, 1, 8, file_.get()) != 8 || std::memcmp(magic, kMagic, 8) != 0) {
     summary_.warnings.push_back("not closed: no MCAP magic at the end (the writer did not finish the file)");
     return false;
   }
@@ -124,8 +122,8 @@ bool Reader::read_summary() {
                     " is outside the file's records");
   // The summary's CRC covers it through the footer's summary_offset_start.
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(footer_at + kRecordHeader + 16 - summary_start));
-  std::fseek(file_, static_cast<long>(summary_start), SEEK_SET);
-  if (std::fread(bytes.data(), 1, bytes.size(), file_) != bytes.size())
+  std::fseek(file_.get(), static_cast<long>(summary_start), SEEK_SET);
+  if (std::fread(bytes.data(), 1, bytes.size(), file_.get()) != bytes.size())
     throw McapError(where(summary_start) + ": short read");
   if (summary_crc != 0 && crc32_update(0, bytes.data(), bytes.size()) != summary_crc)
     throw McapError(where(summary_start) + ": the summary's CRC does not match (the file is damaged)");

@@ -13,12 +13,18 @@ namespace alphanav::mcap {
 Writer::Writer(std::string path, WriterOptions options) : path_(std::move(path)), options_(std::move(options)) {
   file_ = std::fopen(path_.c_str(), "wb");
   if (file_ == nullptr) throw McapError("cannot create " + path_ + ": " + std::strerror(errno));
-  put(kMagic, sizeof kMagic);
-  ByteWriter h;
-  h.string(options_.profile);
-  h.string(options_.library);
-  put_record(Opcode::kHeader, h.bytes);
-  std::fflush(file_);
+  try {
+    put(kMagic, sizeof kMagic);
+    ByteWriter h;
+    h.string(options_.profile);
+    h.string(options_.library);
+    put_record(Opcode::kHeader, h.bytes);
+    std::fflush(file_);
+  } catch (...) {  // no destructor runs for a constructor that throws: close here
+    std::fclose(file_);
+    file_ = nullptr;
+    throw;
+  }
 }
 
 Writer::~Writer() {

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -61,7 +62,12 @@ class Reader {
   std::string where(std::uint64_t offset) const;
 
   std::string path_;
-  std::FILE* file_ = nullptr;
+  // Owned, so that a constructor that throws (a file that is not MCAP) still
+  // closes it: a leak of one FILE per bad file ran a fuzzer out of descriptors.
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Close> file_;
   FileSummary summary_;
   std::uint64_t data_start_ = 0;
   bool counting_ = false;  // scan() fills the statistics (no summary)
