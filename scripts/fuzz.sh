@@ -49,14 +49,14 @@ found=0
 printf '%-24s %12s %8s %8s %s\n' target runs exec/s cov findings
 for t in "${targets[@]}"; do
   log="$build/logs/$t.log"
-  runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
-  speed=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
-  cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
+  runs=$(grep -aoE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
+  speed=$(grep -aoE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
+  cov=$(grep -aoE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
   n=$(find "$build/findings" -name "$t-*" | wc -l)
   printf '%-24s %12s %8s %8s %s\n' "$t" "$runs" "$speed" "$cov" "$n"
   if [ "$n" -gt 0 ]; then
     found=1
-    grep -E "ERROR: |runtime error|SUMMARY" "$log" | head -5
+    grep -aE "ERROR: |runtime error|SUMMARY" "$log" | head -5
   fi
 done
 exit $found

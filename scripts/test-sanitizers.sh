@@ -10,10 +10,12 @@ which="${1:-both}"
 jobs="${ALPHANAV_JOBS:-2}"
 "$root/scripts/install-deps.sh" >/dev/null
 rc=0
+# new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes its StatisticsReaderImpl (64 bytes) through
+# RTPSReader's destructor with the size of another type (56), in every reader's deletion — its bug, not ours.
 run_suite() {  # build dir, ctest args...
   local build="$1"; shift
   unshare -n bash -c 'ip link set lo up && exec "$@"' _ env ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST \
-    ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+    ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
     ctest --test-dir "$build" -j"$jobs" --timeout 900 --output-on-failure "$@" || rc=1
 }
