@@ -15,7 +15,9 @@ expect_start_error() {  # expected substring, run arguments...
   local expected="$1"
   shift
   local out rc
-  out="$( (ulimit -v 4000000; timeout 30 "$alphanav" run "$@") 2>&1)"
+  # Under AddressSanitizer (scripts/test-sanitizers.sh sets ASAN_OPTIONS) the limit would refuse ASan's own
+  # shadow-memory reservation (terabytes of address space), so there only the timeout bounds a run.
+  out="$( (if [ -z "${ASAN_OPTIONS:-}" ]; then ulimit -v 4000000; fi; timeout 30 "$alphanav" run "$@") 2>&1)"
   rc=$?
   if [ $rc -eq 1 ] && grep -qF -- "$expected" <<<"$out"; then pass "$*: exit 1, '$expected'"
   else fail "$*: exit $rc, output: ${out:0:400}"; fi
