@@ -101,8 +101,9 @@ t_driving=$(date +%s.%N)
 
 t_cut="" t_heal=""
 if [ "$fault" = partition ]; then
-  # Cut mid-run (the robot has been driving for 2 s), everything lost both ways for 5 s.
-  sleep 2
+  # Cut mid-run: once the first obstacle has dropped in front of the robot (it is driving and about to
+  # replan), everything lost both ways. The 5 s is the fault's length, not a wait for anything.
+  wait_for 60 log_has "$work/robot.log" "obstacle dropped" || fail "the robot never reached the first obstacle"
   alive "$laptop" || fail "the laptop's run ended before the partition"
   kill -USR1 "$link"
   t_cut=$(date +%s.%N)
